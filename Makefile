@@ -1,0 +1,47 @@
+# dynbody — the README's two commands (`make demo`, `make test`) and the rest.
+# Everything installs itself: a virtual environment in .venv, the Python dependencies from
+# requirements-dev.txt, and the extension built in release mode by maturin.
+
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+# PyO3's build script must see the interpreter the extension is built for.
+export PYO3_PYTHON := $(abspath $(PY))
+
+.PHONY: setup build demo test test-rust test-python bench fmt clean
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+
+$(VENV)/.deps-installed: requirements-dev.txt | $(PY)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements-dev.txt
+	touch $@
+
+setup: $(VENV)/.deps-installed
+
+# Builds the engine and the extension (release) and installs the package into .venv.
+build: setup
+	$(VENV)/bin/maturin develop --release --quiet
+
+demo: build
+	$(PY) -m dynbody demo
+
+test: build test-rust test-python
+
+test-rust:
+	cargo test --workspace --release
+
+test-python:
+	$(PY) -m pytest -q tests/python
+
+bench: build
+	cargo bench -p dynbody --bench frames
+	$(PY) -m dynbody bench
+
+fmt:
+	cargo fmt --all
+
+clean:
+	cargo clean
+	rm -rf $(VENV) python/dynbody/*.so

@@ -1,0 +1,196 @@
+//! The engine's one error type.
+//!
+//! Every public operation that can fail returns [`Result<T>`]. Each variant names the
+//! offending object (a frame name, a field such as `"frame 'iss.structure' position"`) and
+//! the rule that was broken, so that a message read in a Python traceback or on the command
+//! line says what to fix. Operations validate before they change anything: when an `Err` is
+//! returned, the object it was called on is unchanged (DESIGN.md §5).
+
+use thiserror::Error;
+
+/// Shorthand for `std::result::Result<T, dynbody::Error>`.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Which rule an inertia tensor broke (see [`crate::math::InertiaTensor`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InertiaRule {
+    /// `I` must equal its transpose (within the tolerance stated in `InertiaTensor::new`).
+    Symmetric,
+    /// Every principal moment must be strictly positive.
+    PositiveDefinite,
+    /// Each principal moment must not exceed the sum of the other two.
+    TriangleInequality,
+}
+
+impl std::fmt::Display for InertiaRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            InertiaRule::Symmetric => "must be symmetric",
+            InertiaRule::PositiveDefinite => "must be positive definite",
+            InertiaRule::TriangleInequality => {
+                "must satisfy the triangle inequality (each principal moment <= sum of the other two)"
+            }
+        })
+    }
+}
+
+/// Everything that can go wrong in the engine.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An input number was NaN or infinite.
+    #[error("{what} contains NaN or infinity")]
+    NonFinite {
+        /// The input, e.g. `"frame 'a' velocity"`.
+        what: String,
+    },
+
+    /// A quaternion given as a unit (attitude) quaternion has a norm too far from 1.
+    #[error("{what} is not a unit quaternion: norm {norm} differs from 1 by more than {tolerance:e}")]
+    NotUnitQuaternion {
+        /// The input.
+        what: String,
+        /// Its Euclidean norm.
+        norm: f64,
+        /// The accepted deviation of the norm from 1.
+        tolerance: f64,
+    },
+
+    /// A matrix given as a transformation matrix is not orthonormal.
+    #[error("{what} is not orthonormal: max |T T^T - I| = {deviation:e} exceeds {tolerance:e}")]
+    NotOrthonormal {
+        /// The input.
+        what: String,
+        /// Largest element of `|T Tᵀ − I|`.
+        deviation: f64,
+        /// The accepted deviation.
+        tolerance: f64,
+    },
+
+    /// A matrix given as a transformation matrix is orthonormal but a reflection.
+    #[error("{what} is a reflection, not a rotation: determinant {determinant}")]
+    NotProperRotation {
+        /// The input.
+        what: String,
+        /// Its determinant (close to −1).
+        determinant: f64,
+    },
+
+    /// An inertia tensor broke one of the rules of [`InertiaRule`].
+    #[error("inertia tensor of {what} {rule}")]
+    InvalidInertia {
+        /// The owner, e.g. `"mass body 'tank'"`.
+        what: String,
+        /// The rule broken.
+        rule: InertiaRule,
+    },
+
+    /// A value is outside the range the operation accepts.
+    #[error("{what} is invalid: {rule}")]
+    InvalidValue {
+        /// The input.
+        what: String,
+        /// The rule, in words.
+        rule: String,
+    },
+
+    /// No object of this kind has this name.
+    #[error("unknown {kind} '{name}'")]
+    UnknownName {
+        /// `"frame"`, `"body"`, ...
+        kind: &'static str,
+        /// The name asked for.
+        name: String,
+    },
+
+    /// A handle refers to an object that has been removed (or to another arena).
+    #[error("{kind} handle {handle} does not refer to a live {kind}")]
+    StaleHandle {
+        /// `"frame"`, ...
+        kind: &'static str,
+        /// Debug form of the handle.
+        handle: String,
+    },
+
+    /// Names must be unique among objects of one kind.
+    #[error("a {kind} named '{name}' already exists")]
+    DuplicateName {
+        /// `"frame"`, ...
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
+
+    /// Names must be non-empty and free of surrounding white space.
+    #[error("invalid {kind} name '{name}': names must be non-empty and have no leading or trailing white space")]
+    InvalidName {
+        /// `"frame"`, ...
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
+
+    /// Re-parenting `frame` under `new_parent` would make a cycle (the new parent is the
+    /// frame itself or one of its descendants).
+    #[error("cannot make '{new_parent}' the parent of {kind} '{child}': '{new_parent}' is '{child}' or one of its descendants (cycle)")]
+    Cycle {
+        /// `"frame"`, ...
+        kind: &'static str,
+        /// The object being moved.
+        child: String,
+        /// The parent asked for.
+        new_parent: String,
+    },
+
+    /// An object that still has children cannot be removed.
+    #[error("cannot remove {kind} '{name}': it still has {count} child(ren), e.g. '{first_child}'")]
+    HasChildren {
+        /// `"frame"`, ...
+        kind: &'static str,
+        /// The object.
+        name: String,
+        /// How many children it has.
+        count: usize,
+        /// The name of one of them.
+        first_child: String,
+    },
+
+    /// Two frames are in different trees, so no relative state exists.
+    #[error("frames '{a}' and '{b}' are not connected: they have no common ancestor")]
+    NotConnected {
+        /// One frame.
+        a: String,
+        /// The other.
+        b: String,
+    },
+
+    /// An inertial frame must hang under an inertial frame (or be a root) and must not rotate
+    /// (spec §3.1.1.3).
+    #[error("inertial frame '{frame}': {rule}")]
+    InertialFrameRule {
+        /// The frame.
+        frame: String,
+        /// The rule broken, in words.
+        rule: String,
+    },
+
+    /// An epoch string could not be parsed, or a time computation overflowed.
+    #[error("time: {what}: {reason}")]
+    Time {
+        /// The input.
+        what: String,
+        /// Why it failed.
+        reason: String,
+    },
+}
+
+impl Error {
+    /// `Err(NonFinite)` unless every number is finite.
+    pub(crate) fn check_finite(what: impl FnOnce() -> String, values: &[f64]) -> Result<()> {
+        if values.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(Error::NonFinite { what: what() })
+        }
+    }
+}

@@ -1,0 +1,148 @@
+//! The state of one frame relative to another, and the algebra of relative states.
+//!
+//! Fields follow JEOD's `RefFrameState` (DESIGN.md §4). For "the state of frame B relative
+//! to frame A":
+//! - `position`: m, B's origin relative to A's origin, in A's axes;
+//! - `velocity`: m/s, time derivative of `position` as seen in A, in A's axes;
+//! - `attitude`: `T_A_B` (left quaternion and matrix, kept consistent);
+//! - `ang_vel`: rad/s, B's angular velocity relative to A, in B's axes.
+//!
+//! [`FrameState::compose`] and [`FrameState::inverse`] are the two operations from which any
+//! relative state is built (they generalise the forward and reverse propagations of spec
+//! §3.3.6, eqs. 3.20–3.27, to a moving offset: with `v_BC = 0` and `ω_BC = 0`, `compose` is
+//! exactly eqs. 3.20–3.23).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::math::{validate_transformation_matrix, LeftQuaternion, Matrix3, Vector3};
+
+/// Translational and rotational state of a frame relative to a reference frame.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FrameState {
+    /// Position of this frame's origin relative to the reference origin (m), reference axes.
+    pub position: Vector3,
+    /// Velocity: derivative of `position` in the reference frame (m/s), reference axes.
+    pub velocity: Vector3,
+    attitude: LeftQuaternion,
+    t_parent_this: Matrix3,
+    /// Angular velocity of this frame relative to the reference (rad/s), this frame's axes.
+    pub ang_vel: Vector3,
+}
+
+impl Default for FrameState {
+    fn default() -> Self {
+        Self::identity()
+    }
+}
+
+impl FrameState {
+    /// Coincident, aligned, at rest.
+    pub fn identity() -> Self {
+        Self {
+            position: Vector3::zeros(),
+            velocity: Vector3::zeros(),
+            attitude: LeftQuaternion::identity(),
+            t_parent_this: Matrix3::identity(),
+            ang_vel: Vector3::zeros(),
+        }
+    }
+
+    /// A state from its four elements (units and frames as in the field docs). The vectors
+    /// are checked to be finite; `what` names the owner in the error.
+    pub fn new(
+        position: Vector3,
+        velocity: Vector3,
+        attitude: LeftQuaternion,
+        ang_vel: Vector3,
+        what: impl Fn() -> String,
+    ) -> Result<Self> {
+        let mut s = Self::identity();
+        s.set_position(position, &what)?;
+        s.set_velocity(velocity, &what)?;
+        s.set_attitude(attitude);
+        s.set_ang_vel(ang_vel, &what)?;
+        Ok(s)
+    }
+
+    /// The attitude `T_reference_this` as a left quaternion.
+    pub fn attitude(&self) -> &LeftQuaternion {
+        &self.attitude
+    }
+
+    /// The attitude as the transformation matrix `T_reference_this`.
+    pub fn matrix(&self) -> &Matrix3 {
+        &self.t_parent_this
+    }
+
+    /// Sets the position (m, reference axes); rejects NaN or infinity.
+    pub fn set_position(&mut self, position: Vector3, what: impl Fn() -> String) -> Result<()> {
+        Error::check_finite(|| format!("{} position", what()), position.as_slice())?;
+        self.position = position;
+        Ok(())
+    }
+
+    /// Sets the velocity (m/s, reference axes); rejects NaN or infinity.
+    pub fn set_velocity(&mut self, velocity: Vector3, what: impl Fn() -> String) -> Result<()> {
+        Error::check_finite(|| format!("{} velocity", what()), velocity.as_slice())?;
+        self.velocity = velocity;
+        Ok(())
+    }
+
+    /// Sets the attitude; the matrix is recomputed from the quaternion.
+    pub fn set_attitude(&mut self, attitude: LeftQuaternion) {
+        self.attitude = attitude;
+        self.t_parent_this = attitude.matrix();
+    }
+
+    /// Sets the attitude from `T_reference_this`, validated as a rotation.
+    pub fn set_attitude_matrix(&mut self, t: &Matrix3, what: impl Fn() -> String) -> Result<()> {
+        validate_transformation_matrix(t, || format!("{} attitude matrix", what()))?;
+        self.attitude = LeftQuaternion::from_matrix_unchecked(t);
+        self.t_parent_this = self.attitude.matrix();
+        Ok(())
+    }
+
+    /// Sets the angular velocity (rad/s, this frame's axes); rejects NaN or infinity.
+    pub fn set_ang_vel(&mut self, ang_vel: Vector3, what: impl Fn() -> String) -> Result<()> {
+        Error::check_finite(|| format!("{} angular velocity", what()), ang_vel.as_slice())?;
+        self.ang_vel = ang_vel;
+        Ok(())
+    }
+
+    /// Given `b_in_a` (B relative to A) and `c_in_b` (C relative to B), the state of C
+    /// relative to A:
+    /// - `r_AC = r_AB + T_ABᵀ r_BC`
+    /// - `v_AC = v_AB + T_ABᵀ (v_BC + ω_AB × r_BC)`  (ω_AB in B's axes)
+    /// - `T_AC = T_BC T_AB`
+    /// - `ω_AC = T_BC ω_AB + ω_BC`  (C's axes)
+    pub fn compose(b_in_a: &FrameState, c_in_b: &FrameState) -> FrameState {
+        let t_ab = &b_in_a.t_parent_this;
+        let position = b_in_a.position + t_ab.tr_mul(&c_in_b.position);
+        let transport = c_in_b.velocity + b_in_a.ang_vel.cross(&c_in_b.position);
+        let velocity = b_in_a.velocity + t_ab.tr_mul(&transport);
+        let attitude = b_in_a.attitude.then(&c_in_b.attitude);
+        let t_parent_this = c_in_b.t_parent_this * t_ab;
+        let ang_vel = c_in_b.t_parent_this * b_in_a.ang_vel + c_in_b.ang_vel;
+        FrameState { position, velocity, attitude, t_parent_this, ang_vel }
+    }
+
+    /// Given B relative to A (`self`), the state of A relative to B:
+    /// - `r_BA = −T_AB r_AB`
+    /// - `v_BA = −T_AB v_AB − ω_AB × r_BA`  (derivative as seen in B)
+    /// - `T_BA = T_ABᵀ`
+    /// - `ω_BA = −T_ABᵀ ω_AB`  (A's axes)
+    pub fn inverse(&self) -> FrameState {
+        let t = &self.t_parent_this;
+        let position = -(t * self.position);
+        let velocity = -(t * self.velocity) - self.ang_vel.cross(&position);
+        let ang_vel = -t.tr_mul(&self.ang_vel);
+        FrameState {
+            position,
+            velocity,
+            attitude: self.attitude.conjugate(),
+            t_parent_this: t.transpose(),
+            ang_vel,
+        }
+    }
+}

@@ -1,0 +1,108 @@
+//! The simulation clock: exact integer time accumulation.
+
+use hifitime::{Duration, Epoch};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+/// Simulation time: a start epoch and the exact elapsed duration since it.
+///
+/// The elapsed time is a hifitime [`Duration`] (integer centuries + nanoseconds), advanced by
+/// integer addition only, so it never drifts the way a sum of `f64` steps does.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SimClock {
+    start: Epoch,
+    elapsed: Duration,
+}
+
+impl SimClock {
+    /// A clock at `start` with nothing elapsed.
+    pub fn new(start: Epoch) -> Self {
+        Self { start, elapsed: Duration::ZERO }
+    }
+
+    /// The epoch the run started at.
+    pub fn start(&self) -> Epoch {
+        self.start
+    }
+
+    /// Time since the start (exact).
+    pub fn elapsed(&self) -> Duration {
+        self.elapsed
+    }
+
+    /// Time since the start in seconds (for equations; rounded once from the exact value).
+    pub fn elapsed_seconds(&self) -> f64 {
+        self.elapsed.to_seconds()
+    }
+
+    /// The current epoch, `start + elapsed` (exact).
+    pub fn now(&self) -> Epoch {
+        self.start + self.elapsed
+    }
+
+    /// Advances by `step`, which must be positive.
+    pub fn advance(&mut self, step: Duration) -> Result<()> {
+        if step <= Duration::ZERO {
+            return Err(Error::Time {
+                what: format!("clock step {step}"),
+                reason: "a step must be positive".into(),
+            });
+        }
+        self.elapsed += step;
+        Ok(())
+    }
+}
+
+/// Converts a step or duration in seconds to an exact [`Duration`], rounded to the nearest
+/// nanosecond (hifitime's resolution). Rejects NaN, infinity, and values that round to zero
+/// or below; magnitudes beyond ±10¹⁰ s (~317 years) are rejected as certainly unintended.
+pub fn duration_from_seconds(seconds: f64, what: &str) -> Result<Duration> {
+    if !seconds.is_finite() {
+        return Err(Error::NonFinite { what: what.into() });
+    }
+    if seconds.abs() > 1e10 {
+        return Err(Error::Time { what: what.into(), reason: format!("{seconds} s is beyond ±1e10 s") });
+    }
+    let nanoseconds = (seconds * 1e9).round() as i128;
+    if nanoseconds <= 0 {
+        return Err(Error::Time {
+            what: what.into(),
+            reason: format!("{seconds} s is not at least one nanosecond"),
+        });
+    }
+    Ok(Duration::from_total_nanoseconds(nanoseconds))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// 10⁷ steps of 0.1 s are exactly 10⁶ s; the f64 sum of the same steps is not.
+    #[test]
+    fn clock_accumulates_exactly() {
+        let start = Epoch::from_gregorian_utc_hms(2026, 12, 12, 0, 0, 0);
+        let mut clock = SimClock::new(start);
+        let step = duration_from_seconds(0.1, "step").unwrap();
+        let mut float_sum = 0.0_f64;
+        for _ in 0..10_000_000 {
+            clock.advance(step).unwrap();
+            float_sum += 0.1;
+        }
+        assert_eq!(clock.elapsed().total_nanoseconds(), 1_000_000_000_000_000);
+        assert_eq!(clock.elapsed_seconds(), 1e6);
+        assert_ne!(float_sum, 1e6, "the f64 sum drifts, which is why the clock is integer");
+        assert_eq!(clock.now(), start + Duration::from_total_nanoseconds(1_000_000_000_000_000));
+    }
+
+    #[test]
+    fn bad_steps_are_rejected() {
+        assert!(matches!(duration_from_seconds(f64::NAN, "step"), Err(Error::NonFinite { .. })));
+        assert!(matches!(duration_from_seconds(0.0, "step"), Err(Error::Time { .. })));
+        assert!(matches!(duration_from_seconds(-1.0, "step"), Err(Error::Time { .. })));
+        assert!(matches!(duration_from_seconds(1e-10, "step"), Err(Error::Time { .. })));
+        let mut clock = SimClock::new(Epoch::from_tai_seconds(0.0));
+        assert!(clock.advance(Duration::ZERO).is_err());
+        assert_eq!(clock.elapsed(), Duration::ZERO, "a rejected step changes nothing");
+    }
+}
