@@ -37,7 +37,7 @@ test-python:
 
 bench: build
 	cargo bench -p dynbody --bench frames
-	$(PY) -m dynbody bench
+	$(PY) tools/bench_report.py
 
 fmt:
 	cargo fmt --all

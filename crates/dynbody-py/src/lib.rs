@@ -1,1 +1,43 @@
+//! `dynbody._core`: the Python bindings of the dynbody engine.
+//!
+//! Bindings only: every function converts its arguments, calls the engine, and converts the
+//! result (or maps the engine error onto the Python exception hierarchy of [`errors`]).
+//! There is no physics here. The Python package `dynbody` re-exports everything.
+//!
+//! - [`errors`]: exception classes and the engine-error mapping;
+//! - [`convert`]: numpy / sequences ↔ nalgebra with shape checks;
+//! - [`frames`]: `FrameTree`, `FrameState`;
+//! - [`math`]: quaternions, Euler sequences, inertia tensors;
+//! - [`time`]: `Epoch`, `SimClock`.
 
+use pyo3::prelude::*;
+
+mod convert;
+mod errors;
+mod frames;
+mod math;
+mod time;
+
+/// Rust core of dynbody (import ``dynbody`` instead).
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::register(m)?;
+    m.add_class::<frames::PyFrameTree>()?;
+    m.add_class::<frames::PyFrameState>()?;
+    m.add_class::<time::PyEpoch>()?;
+    m.add_class::<time::PySimClock>()?;
+    m.add_function(wrap_pyfunction!(math::left_quaternion_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(math::matrix_from_left_quaternion, m)?)?;
+    m.add_function(wrap_pyfunction!(math::left_quaternion_from_axis_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(math::left_quaternion_derivative, m)?)?;
+    m.add_function(wrap_pyfunction!(math::euler_from_matrix, m)?)?;
+    m.add_function(wrap_pyfunction!(math::matrix_from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(math::euler_sequences, m)?)?;
+    m.add_function(wrap_pyfunction!(math::inertia_principal_moments, m)?)?;
+    m.add_function(wrap_pyfunction!(math::inertia_in_axes, m)?)?;
+    m.add_function(wrap_pyfunction!(math::inertia_shifted_from_center_of_mass, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("UNIT_NORM_TOLERANCE", dynbody::math::UNIT_NORM_TOLERANCE)?;
+    m.add("ORTHONORMAL_TOLERANCE", dynbody::math::ORTHONORMAL_TOLERANCE)?;
+    Ok(())
+}

@@ -11,8 +11,11 @@
 //! second in [−π/2, π/2] for the six Tait–Bryan sequences (three different axes) and in
 //! [0, π] for the six symmetric ones (first axis = third axis). At gimbal lock (second angle
 //! ±π/2, respectively 0 or π) only the sum or difference of the first and third angles is
-//! defined; the extraction then puts the whole rotation into the third angle and returns
-//! the first as 0 (exactly at lock) — the returned angles always reproduce the matrix.
+//! defined; when the cosine (Tait–Bryan) or sine (symmetric) of the second angle is below
+//! 8ε the extraction returns the first angle as 0 and puts the whole rotation into the
+//! third. Near but not at lock the first angle is poorly conditioned, but the third is
+//! computed from the matrix with the first rotation removed, so the returned angles always
+//! reproduce the matrix to round-off.
 //!
 //! Written by hand because no maintained crate offers JEOD's transformation-sequence naming
 //! for all twelve sequences; the extraction follows the standard two-step scheme (first
@@ -24,6 +27,11 @@ use std::str::FromStr;
 
 use super::Matrix3;
 use crate::error::{Error, Result};
+
+/// Below this value of |cos| (Tait–Bryan) or |sin| (symmetric) of the middle angle the
+/// attitude is treated as gimbal-locked and the first angle is set to 0. At 8ε the error this
+/// costs in the reproduced matrix (≤ 8ε) is at round-off level.
+const GIMBAL_LOCK: f64 = 8.0 * f64::EPSILON;
 
 /// One of JEOD's twelve Euler transformation sequences (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -132,13 +140,15 @@ impl EulerSequence {
         let parity = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
         let (a, b) = if k0 != i {
             // Tait–Bryan: R[i][k] = ε sin b, R[j][k] = −ε cos b sin a, R[k][k] = cos a cos b.
-            let a = f64::atan2(-parity * r[(j, k)], r[(k, k)]);
-            let b = f64::atan2(parity * r[(i, k)], r[(i, i)].hypot(r[(i, j)]));
+            let cos_b = r[(i, i)].hypot(r[(i, j)]);
+            let b = f64::atan2(parity * r[(i, k)], cos_b);
+            let a = if cos_b < GIMBAL_LOCK { 0.0 } else { f64::atan2(-parity * r[(j, k)], r[(k, k)]) };
             (a, b)
         } else {
             // Symmetric: R[i][i] = cos b, R[j][i] = sin a sin b, R[k][i] = −ε cos a sin b.
-            let a = f64::atan2(r[(j, i)], -parity * r[(k, i)]);
-            let b = f64::atan2(r[(i, j)].hypot(r[(i, k)]), r[(i, i)]);
+            let sin_b = r[(i, j)].hypot(r[(i, k)]);
+            let b = f64::atan2(sin_b, r[(i, i)]);
+            let a = if sin_b < GIMBAL_LOCK { 0.0 } else { f64::atan2(r[(j, i)], -parity * r[(k, i)]) };
             (a, b)
         };
         // Remove the first rotation: row j of M = R_i(a)ᵀ R equals row j of R_k(c) (Tait–Bryan)

@@ -1,0 +1,221 @@
+//! The Python exception hierarchy and the mapping of every engine error onto it.
+//!
+//! ```text
+//! Exception
+//! └── DynbodyError                         base of everything the engine raises
+//!     ├── NonFiniteError          (+ValueError)   NaN or infinity in an input
+//!     ├── InvalidQuaternionError  (+ValueError)   attitude quaternion not of unit norm
+//!     ├── InvalidMatrixError      (+ValueError)   matrix not orthonormal, or a reflection
+//!     ├── InvalidInertiaError     (+ValueError)   inertia tensor not symmetric / positive / triangle
+//!     ├── InvalidValueError       (+ValueError)   value out of range, bad name, wrong array shape
+//!     ├── UnknownNameError        (+LookupError)  no frame / sequence / time scale of that name
+//!     ├── DuplicateNameError      (+ValueError)   name already taken
+//!     ├── TopologyError                           cycle, frame with children, not connected,
+//!     │                                           inertial-frame rule, stale handle
+//!     └── TimeError               (+ValueError)   unparsable epoch, bad clock step
+//! ```
+//!
+//! The classes need two bases each (a `DynbodyError` *and* the matching built-in), which
+//! `pyo3::create_exception!` cannot express, so they are made once with Python's `type()`
+//! and kept in a [`PyOnceLock`]. The message of every exception is the engine error's
+//! `Display` text, which names the offending object.
+
+use pyo3::exceptions::{PyException, PyLookupError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyTuple, PyType};
+
+/// The exception classes, created once per interpreter.
+pub struct Exceptions {
+    pub base: Py<PyType>,
+    pub non_finite: Py<PyType>,
+    pub invalid_quaternion: Py<PyType>,
+    pub invalid_matrix: Py<PyType>,
+    pub invalid_inertia: Py<PyType>,
+    pub invalid_value: Py<PyType>,
+    pub unknown_name: Py<PyType>,
+    pub duplicate_name: Py<PyType>,
+    pub topology: Py<PyType>,
+    pub time: Py<PyType>,
+}
+
+static EXCEPTIONS: PyOnceLock<Exceptions> = PyOnceLock::new();
+
+/// Which class an error belongs to (kept separate from the `PyErr` construction so the
+/// mapping reads as one table).
+#[derive(Clone, Copy)]
+enum Kind {
+    Base,
+    NonFinite,
+    InvalidQuaternion,
+    InvalidMatrix,
+    InvalidInertia,
+    InvalidValue,
+    UnknownName,
+    DuplicateName,
+    Topology,
+    Time,
+}
+
+fn kind_of(err: &dynbody::Error) -> Kind {
+    use dynbody::Error as E;
+    match err {
+        E::NonFinite { .. } => Kind::NonFinite,
+        E::NotUnitQuaternion { .. } => Kind::InvalidQuaternion,
+        E::NotOrthonormal { .. } | E::NotProperRotation { .. } => Kind::InvalidMatrix,
+        E::InvalidInertia { .. } => Kind::InvalidInertia,
+        E::InvalidValue { .. } | E::InvalidName { .. } => Kind::InvalidValue,
+        E::UnknownName { .. } => Kind::UnknownName,
+        E::DuplicateName { .. } => Kind::DuplicateName,
+        E::Cycle { .. }
+        | E::HasChildren { .. }
+        | E::NotConnected { .. }
+        | E::InertialFrameRule { .. }
+        | E::StaleHandle { .. } => Kind::Topology,
+        E::Time { .. } => Kind::Time,
+        // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
+        _ => Kind::Base,
+    }
+}
+
+fn new_class(py: Python<'_>, name: &str, doc: &str, bases: &[&Bound<'_, PyType>]) -> PyResult<Py<PyType>> {
+    let namespace = PyDict::new(py);
+    // The classes are re-exported as `dynbody.<Name>` (and `dynbody.errors.<Name>`); naming
+    // that module keeps tracebacks short and pickling working.
+    namespace.set_item("__module__", "dynbody")?;
+    namespace.set_item("__doc__", doc)?;
+    let bases = PyTuple::new(py, bases)?;
+    let class = py.get_type::<PyType>().call1((name, bases, namespace))?;
+    Ok(class.cast_into::<PyType>()?.unbind())
+}
+
+fn create(py: Python<'_>) -> PyResult<Exceptions> {
+    let base = new_class(
+        py,
+        "DynbodyError",
+        "Base class of every error raised by the dynbody engine. The message names the \
+         offending object (frame, argument) and the rule it broke.",
+        &[&py.get_type::<PyException>()],
+    )?;
+    let b = base.bind(py);
+    let value_error = py.get_type::<PyValueError>();
+    let lookup_error = py.get_type::<PyLookupError>();
+    let v = |name: &str, doc: &str| new_class(py, name, doc, &[b, &value_error]);
+    Ok(Exceptions {
+        non_finite: v("NonFiniteError", "An input number was NaN or infinite.")?,
+        invalid_quaternion: v(
+            "InvalidQuaternionError",
+            "A quaternion given as an attitude is not of unit norm (tolerance 1e-9).",
+        )?,
+        invalid_matrix: v(
+            "InvalidMatrixError",
+            "A matrix given as a transformation matrix is not orthonormal (tolerance 1e-9) or \
+             is a reflection (determinant -1).",
+        )?,
+        invalid_inertia: v(
+            "InvalidInertiaError",
+            "An inertia tensor is not symmetric, not positive definite, or breaks the triangle \
+             inequality of its principal moments.",
+        )?,
+        invalid_value: v(
+            "InvalidValueError",
+            "A value is outside the range the operation accepts (including an invalid name and \
+             an array of the wrong shape).",
+        )?,
+        unknown_name: new_class(
+            py,
+            "UnknownNameError",
+            "No frame, Euler sequence or time scale has this name.",
+            &[b, &lookup_error],
+        )?,
+        duplicate_name: v("DuplicateNameError", "A frame of this name already exists.")?,
+        topology: new_class(
+            py,
+            "TopologyError",
+            "The operation would break the frame tree: a cycle, removing a frame that has \
+             children, frames in different trees, or an inertial-frame rule.",
+            &[b],
+        )?,
+        time: v(
+            "TimeError",
+            "An epoch could not be parsed, or a clock step is invalid.",
+        )?,
+        base,
+    })
+}
+
+/// The exception classes (created on first use).
+pub fn exceptions(py: Python<'_>) -> PyResult<&'static Exceptions> {
+    EXCEPTIONS.get_or_try_init(py, || create(py))
+}
+
+/// Adds the classes to the extension module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    let e = exceptions(py)?;
+    for class in [
+        &e.base,
+        &e.non_finite,
+        &e.invalid_quaternion,
+        &e.invalid_matrix,
+        &e.invalid_inertia,
+        &e.invalid_value,
+        &e.unknown_name,
+        &e.duplicate_name,
+        &e.topology,
+        &e.time,
+    ] {
+        let class = class.bind(py);
+        m.add(class.name()?, class)?;
+    }
+    Ok(())
+}
+
+/// Converts an engine error into the matching Python exception, its message being the
+/// engine's `Display` text.
+pub fn to_py(err: dynbody::Error) -> PyErr {
+    Python::attach(|py| {
+        let message = err.to_string();
+        match exceptions(py) {
+            Ok(e) => {
+                let class = match kind_of(&err) {
+                    Kind::Base => &e.base,
+                    Kind::NonFinite => &e.non_finite,
+                    Kind::InvalidQuaternion => &e.invalid_quaternion,
+                    Kind::InvalidMatrix => &e.invalid_matrix,
+                    Kind::InvalidInertia => &e.invalid_inertia,
+                    Kind::InvalidValue => &e.invalid_value,
+                    Kind::UnknownName => &e.unknown_name,
+                    Kind::DuplicateName => &e.duplicate_name,
+                    Kind::Topology => &e.topology,
+                    Kind::Time => &e.time,
+                };
+                PyErr::from_type(class.bind(py).clone(), (message,))
+            }
+            // Only reachable if creating the classes failed (e.g. out of memory): report that
+            // failure rather than lose it.
+            Err(creation_failure) => creation_failure,
+        }
+    })
+}
+
+/// `Result<T, dynbody::Error>` → `PyResult<T>`.
+pub trait IntoPyResult<T> {
+    /// Maps the error with [`to_py`].
+    fn py(self) -> PyResult<T>;
+}
+
+impl<T> IntoPyResult<T> for dynbody::Result<T> {
+    fn py(self) -> PyResult<T> {
+        self.map_err(to_py)
+    }
+}
+
+/// An `InvalidValueError` raised by the bindings themselves (argument checks the engine does
+/// not see, such as array shapes), phrased like the engine's own `InvalidValue`.
+pub fn invalid_value(what: String, rule: impl Into<String>) -> PyErr {
+    to_py(dynbody::Error::InvalidValue {
+        what,
+        rule: rule.into(),
+    })
+}

@@ -1,0 +1,98 @@
+"""dynbody: spacecraft rigid-body dynamics — NASA JEOD's Dynamic Body Model rebuilt as a
+Rust engine with this Python API.
+
+Conventions (the same as JEOD's; see ``docs/conventions.md``):
+
+- SI units throughout: m, m/s, rad, rad/s, kg, kg·m², s.
+- A frame's state is relative to its parent: the position and velocity of its origin
+  relative to the parent's origin, in the parent's axes; the attitude; and the angular
+  velocity of the frame relative to the parent, in the frame's *own* axes.
+- Attitude is JEOD's *left transformation quaternion* ``[s, x, y, z]`` (scalar first),
+  parent→this, whose Hamilton rotation matrix is the transformation matrix
+  ``T_parent_this`` (``v_this = T @ v_parent``; its rows are this frame's axes in parent
+  components). A frame rotated by +θ about the unit axis ``u`` has
+  ``Q = [cos θ/2, −sin θ/2·u]``; the *right* quaternion is the conjugate of ``Q``.
+- Euler angles are JEOD *transformation* sequences named like ``"yaw_pitch_roll"``
+  (roll = x, pitch = y, yaw = z): z, then y, then x, ``T = T_x(roll) T_y(pitch) T_z(yaw)``.
+- Time: :class:`Epoch` is exact to the nanosecond in any of UTC, TAI, TT, TDB, ET, GPST…;
+  :class:`SimClock` accumulates steps as integers (no drift).
+
+Errors: everything the engine rejects raises a subclass of :class:`DynbodyError` whose
+message names the offending frame or argument; a call that raises changes nothing.
+"""
+
+from importlib.metadata import PackageNotFoundError, version as _version
+
+from . import _core
+from ._core import (
+    Epoch,
+    FrameState,
+    FrameTree,
+    SimClock,
+    euler_from_matrix,
+    euler_sequences,
+    inertia_in_axes,
+    inertia_principal_moments,
+    inertia_shifted_from_center_of_mass,
+    left_quaternion_derivative,
+    left_quaternion_from_axis_angle,
+    left_quaternion_from_matrix,
+    matrix_from_euler,
+    matrix_from_left_quaternion,
+)
+from .errors import (
+    DuplicateNameError,
+    DynbodyError,
+    InvalidInertiaError,
+    InvalidMatrixError,
+    InvalidQuaternionError,
+    InvalidValueError,
+    NonFiniteError,
+    TimeError,
+    TopologyError,
+    UnknownNameError,
+)
+
+try:
+    __version__ = _version("dynbody")
+except PackageNotFoundError:  # running from a source tree without an installed package
+    __version__ = _core.__version__
+
+#: Largest accepted |‖q‖ − 1| of an attitude quaternion.
+UNIT_NORM_TOLERANCE: float = _core.UNIT_NORM_TOLERANCE
+#: Largest accepted element of |T Tᵀ − I| of a transformation matrix.
+ORTHONORMAL_TOLERANCE: float = _core.ORTHONORMAL_TOLERANCE
+
+__all__ = [
+    # frames
+    "FrameTree",
+    "FrameState",
+    # attitude and inertia
+    "left_quaternion_from_matrix",
+    "matrix_from_left_quaternion",
+    "left_quaternion_from_axis_angle",
+    "left_quaternion_derivative",
+    "euler_from_matrix",
+    "matrix_from_euler",
+    "euler_sequences",
+    "inertia_principal_moments",
+    "inertia_in_axes",
+    "inertia_shifted_from_center_of_mass",
+    "UNIT_NORM_TOLERANCE",
+    "ORTHONORMAL_TOLERANCE",
+    # time
+    "Epoch",
+    "SimClock",
+    # errors
+    "DynbodyError",
+    "NonFiniteError",
+    "InvalidQuaternionError",
+    "InvalidMatrixError",
+    "InvalidInertiaError",
+    "InvalidValueError",
+    "UnknownNameError",
+    "DuplicateNameError",
+    "TopologyError",
+    "TimeError",
+    "__version__",
+]

@@ -1,0 +1,45 @@
+"""The exceptions raised by dynbody (defined in the Rust core, re-exported here).
+
+::
+
+    DynbodyError                          base of everything the engine raises
+    ├── NonFiniteError         ValueError  NaN or infinity in an input
+    ├── InvalidQuaternionError ValueError  attitude quaternion not of unit norm (1e-9)
+    ├── InvalidMatrixError     ValueError  matrix not orthonormal (1e-9), or a reflection
+    ├── InvalidInertiaError    ValueError  inertia not symmetric / positive definite / triangle
+    ├── InvalidValueError      ValueError  value out of range, invalid name, wrong array shape
+    ├── UnknownNameError       LookupError no frame / Euler sequence / time scale of that name
+    ├── DuplicateNameError     ValueError  a frame of that name exists already
+    ├── TopologyError                      cycle, removing a frame with children, frames not
+    │                                      connected, inertial-frame rule
+    └── TimeError              ValueError  unparsable epoch, invalid clock step
+
+Each message is the engine's text and names the offending frame or argument. An argument
+that cannot be converted to a float array at all raises the built-in ``TypeError``.
+"""
+
+from ._core import (
+    DuplicateNameError,
+    DynbodyError,
+    InvalidInertiaError,
+    InvalidMatrixError,
+    InvalidQuaternionError,
+    InvalidValueError,
+    NonFiniteError,
+    TimeError,
+    TopologyError,
+    UnknownNameError,
+)
+
+__all__ = [
+    "DynbodyError",
+    "NonFiniteError",
+    "InvalidQuaternionError",
+    "InvalidMatrixError",
+    "InvalidInertiaError",
+    "InvalidValueError",
+    "UnknownNameError",
+    "DuplicateNameError",
+    "TopologyError",
+    "TimeError",
+]
