@@ -12,7 +12,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent / "target" / "criterion"
 RATIOS = [
     # (group, engine benchmark, baseline benchmark)
     ("relative_state_5_levels", "engine_leaf_to_root", "baseline_leaf_to_root"),
-    ("relative_state_5_levels", "engine_leaf_to_cousin_leaf", "baseline_leaf_to_root"),
+    ("relative_state_5_levels", "engine_leaf_to_cousin_leaf", "baseline_leaf_to_cousin_leaf"),
 ]
 
 

@@ -30,7 +30,7 @@ pub struct PyFrameState {
 }
 
 fn fmt_vec(v: &[f64]) -> String {
-    let parts: Vec<String> = v.iter().map(|x| format!("{x:.9e}")).collect();
+    let parts: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
     format!("[{}]", parts.join(", "))
 }
 

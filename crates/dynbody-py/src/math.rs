@@ -6,7 +6,7 @@ use pyo3::prelude::*;
 use dynbody::math::{finite_vector, EulerSequence, InertiaTensor, LeftQuaternion};
 
 use crate::convert::{arg, array4, matrix3, matrix_to_py, to_array1, vector3};
-use crate::errors::{invalid_value, IntoPyResult};
+use crate::errors::IntoPyResult;
 
 fn sequence(name: &str) -> PyResult<EulerSequence> {
     name.parse::<EulerSequence>().py()
@@ -66,7 +66,7 @@ pub fn left_quaternion_derivative<'py>(
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let q = LeftQuaternion::from_scalar_first(array4(q, &arg("q"))?, arg("q")).py()?;
     let w = vector3(ang_vel, &arg("ang_vel"))?;
-    let w = finite_vector(arg("ang_vel"), [w.x, w.y, w.z]).py()?;
+    let w = finite_vector(arg("ang_vel"), w).py()?;
     Ok(to_array1(py, &q.derivative(&w)))
 }
 
@@ -152,19 +152,9 @@ pub fn inertia_shifted_from_center_of_mass<'py>(
     offset: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let i = InertiaTensor::new(matrix3(m, &arg("m"))?, arg("m")).py()?;
-    // The engine's shifted_from_center_of_mass takes the mass unchecked.
-    if !mass.is_finite() {
-        return Err(crate::errors::to_py(dynbody::Error::NonFinite {
-            what: "argument 'mass'".into(),
-        }));
-    }
-    if mass <= 0.0 {
-        return Err(invalid_value(
-            "argument 'mass'".into(),
-            format!("must be positive (kg), got {mass}"),
-        ));
-    }
     let d = vector3(offset, &arg("offset"))?;
-    let d = finite_vector(arg("offset"), [d.x, d.y, d.z]).py()?;
-    Ok(matrix_to_py(py, i.shifted_from_center_of_mass(mass, &d).matrix()))
+    let shifted = i
+        .shifted_from_center_of_mass(mass, &d, || "argument".into())
+        .py()?;
+    Ok(matrix_to_py(py, shifted.matrix()))
 }

@@ -30,7 +30,9 @@ fn build() -> (FrameTree, FrameId, FrameId, FrameId) {
     let mut leaves = [root, root];
     for (branch, leaf) in leaves.iter_mut().enumerate() {
         for level in 0..LEVELS {
-            let id = tree.add_frame(&format!("b{branch}_l{level}"), Some(*leaf), false).unwrap();
+            let id = tree
+                .add_frame(&format!("b{branch}_l{level}"), Some(*leaf), false)
+                .unwrap();
             tree.set_state(id, link_state(level + branch)).unwrap();
             *leaf = id;
         }
@@ -40,7 +42,9 @@ fn build() -> (FrameTree, FrameId, FrameId, FrameId) {
 
 /// Baseline: the composition written inline over a plain array of (r, v, T, ω).
 #[inline(never)]
-fn baseline_chain(links: &[(Vector3, Vector3, Matrix3, Vector3); LEVELS]) -> (Vector3, Vector3, Matrix3, Vector3) {
+fn baseline_chain(
+    links: &[(Vector3, Vector3, Matrix3, Vector3); LEVELS],
+) -> (Vector3, Vector3, Matrix3, Vector3) {
     let (mut r, mut v, mut t, mut w) = links[LEVELS - 1];
     for (pr, pv, pt, pw) in links[..LEVELS - 1].iter().rev() {
         let pt_tr = pt.transpose();
@@ -52,19 +56,50 @@ fn baseline_chain(links: &[(Vector3, Vector3, Matrix3, Vector3); LEVELS]) -> (Ve
     (r, v, t, w)
 }
 
+/// Baseline for two frames in different branches: both chains, one inverse, one composition.
+#[inline(never)]
+fn baseline_cousins(
+    a: &[(Vector3, Vector3, Matrix3, Vector3); LEVELS],
+    b: &[(Vector3, Vector3, Matrix3, Vector3); LEVELS],
+) -> (Vector3, Vector3, Matrix3, Vector3) {
+    let (ra, va, ta, wa) = baseline_chain(a);
+    let (rb, vb, tb, wb) = baseline_chain(b);
+    // K relative to B (inverse of B relative to K), then compose with A relative to K.
+    let r_inv = -(tb * rb);
+    let v_inv = -(tb * vb) - wb.cross(&r_inv);
+    let t_inv = tb.transpose();
+    let w_inv = -(tb.transpose() * wb);
+    let t_inv_tr = t_inv.transpose();
+    (
+        r_inv + t_inv_tr * ra,
+        v_inv + t_inv_tr * (va + w_inv.cross(&ra)),
+        ta * t_inv,
+        ta * w_inv + wa,
+    )
+}
+
 fn bench(c: &mut Criterion) {
     let (tree, root, leaf_a, leaf_b) = build();
     let links: [(Vector3, Vector3, Matrix3, Vector3); LEVELS] = std::array::from_fn(|level| {
         let s = link_state(level);
         (s.position, s.velocity, *s.matrix(), s.ang_vel)
     });
+    let links_b: [(Vector3, Vector3, Matrix3, Vector3); LEVELS] = std::array::from_fn(|level| {
+        let s = link_state(level + 1);
+        (s.position, s.velocity, *s.matrix(), s.ang_vel)
+    });
     let mut group = c.benchmark_group("relative_state_5_levels");
     group.bench_function("engine_leaf_to_root", |b| {
         b.iter(|| black_box(tree.relative_state(black_box(leaf_a), black_box(root)).unwrap()))
     });
-    group.bench_function("baseline_leaf_to_root", |b| b.iter(|| black_box(baseline_chain(black_box(&links)))));
+    group.bench_function("baseline_leaf_to_root", |b| {
+        b.iter(|| black_box(baseline_chain(black_box(&links))))
+    });
     group.bench_function("engine_leaf_to_cousin_leaf", |b| {
         b.iter(|| black_box(tree.relative_state(black_box(leaf_a), black_box(leaf_b)).unwrap()))
+    });
+    group.bench_function("baseline_leaf_to_cousin_leaf", |b| {
+        b.iter(|| black_box(baseline_cousins(black_box(&links), black_box(&links_b))))
     });
     group.finish();
 }

@@ -122,7 +122,9 @@ pub enum Error {
     },
 
     /// Names must be non-empty and free of surrounding white space.
-    #[error("invalid {kind} name '{name}': names must be non-empty and have no leading or trailing white space")]
+    #[error(
+        "invalid {kind} name '{name}': names must be non-empty and have no leading or trailing white space"
+    )]
     InvalidName {
         /// `"frame"`, ...
         kind: &'static str,
@@ -185,8 +187,8 @@ pub enum Error {
 }
 
 impl Error {
-    /// `Err(NonFinite)` unless every number is finite.
-    pub(crate) fn check_finite(what: impl FnOnce() -> String, values: &[f64]) -> Result<()> {
+    /// `Err(NonFinite)` naming `what` unless every number is finite.
+    pub fn check_finite(what: impl FnOnce() -> String, values: &[f64]) -> Result<()> {
         if values.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {

@@ -10,6 +10,20 @@
 //! - [`frame`]: the reference-frame tree and relative states;
 //! - [`error`]: the one error type.
 //!
+//! ```
+//! use dynbody::frame::FrameTree;
+//! use dynbody::math::{LeftQuaternion, Vector3};
+//!
+//! let mut tree = FrameTree::new();
+//! let earth = tree.add_frame("Earth.inertial", None, true)?;
+//! let body = tree.add_frame("body", Some(earth), false)?;
+//! tree.set_attitude(body, LeftQuaternion::from_axis_angle(Vector3::z(), 0.5, || "body".into())?)?;
+//! tree.set_position(body, Vector3::new(7.0e6, 0.0, 0.0))?;
+//! let state = tree.relative_state(earth, body)?; // Earth's origin as seen from the body
+//! assert!((state.position.norm() - 7.0e6).abs() < 1e-6);
+//! # Ok::<(), dynbody::Error>(())
+//! ```
+//!
 //! The engine does no printing and has no global state. Conventions (units, frames,
 //! quaternions, Euler sequences, time scales): `docs/conventions.md`.
 

@@ -27,7 +27,11 @@ fn independent_matrix(seq: EulerSequence, angles: [f64; 3]) -> Matrix3 {
 
 fn wrap(a: f64) -> f64 {
     let w = (a + PI).rem_euclid(2.0 * PI) - PI;
-    if w <= -PI { w + 2.0 * PI } else { w }
+    if w <= -PI {
+        w + 2.0 * PI
+    } else {
+        w
+    }
 }
 
 /// Matrix products of three rotations carry a few ulps per element: 1e-14 absolute on
@@ -40,7 +44,11 @@ fn sequence_strategy() -> impl Strategy<Value = EulerSequence> {
 
 /// Middle angle for the sequence's range, at least 1e-2 rad from gimbal lock.
 fn away_from_lock(seq: EulerSequence, u: f64) -> f64 {
-    if seq.is_symmetric() { 0.01 + u * (PI - 0.02) } else { -FRAC_PI_2 + 0.01 + u * (PI - 0.02) }
+    if seq.is_symmetric() {
+        0.01 + u * (PI - 0.02)
+    } else {
+        -FRAC_PI_2 + 0.01 + u * (PI - 0.02)
+    }
 }
 
 proptest! {

@@ -41,7 +41,10 @@ fn assert_close(got: &Raw, want: &Raw, scale: [f64; 4], context: &str) -> Result
 }
 
 fn tree_strategy() -> impl Strategy<Value = (Vec<FrameSpec>, [usize; 3])> {
-    (prop::collection::vec(frame_spec_strategy(100.0, 10.0, 0.5), 2..13), prop::array::uniform3(any::<usize>()))
+    (
+        prop::collection::vec(frame_spec_strategy(100.0, 10.0, 0.5), 2..13),
+        prop::array::uniform3(any::<usize>()),
+    )
 }
 
 proptest! {
@@ -126,14 +129,29 @@ fn motion_strategy() -> impl Strategy<Value = Motion> {
         vector_strategy(1.0).prop_filter("axis", |v| v.norm() > 0.1),
         -0.3f64..0.3,
     )
-        .prop_map(|(parent_choice, r0, v0, a, t0, axis, rate)| Motion { parent_choice, r0, v0, a, t0, axis, rate })
+        .prop_map(|(parent_choice, r0, v0, a, t0, axis, rate)| Motion {
+            parent_choice,
+            r0,
+            v0,
+            a,
+            t0,
+            axis,
+            rate,
+        })
 }
 
 /// Five-point centred derivative, f'(t) ≈ (f(−2h) − 8f(−h) + 8f(h) − f(2h)) / 12h, with
 /// truncation error h⁴/30·|f⁽⁵⁾|.
 fn five_point<F: Fn(f64) -> Raw, G: Fn(&Raw) -> Vec<f64>>(f: &F, pick: G, t: f64, h: f64) -> Vec<f64> {
-    let (m2, m1, p1, p2) = (pick(&f(t - 2.0 * h)), pick(&f(t - h)), pick(&f(t + h)), pick(&f(t + 2.0 * h)));
-    (0..m2.len()).map(|k| (m2[k] - 8.0 * m1[k] + 8.0 * p1[k] - p2[k]) / (12.0 * h)).collect()
+    let (m2, m1, p1, p2) = (
+        pick(&f(t - 2.0 * h)),
+        pick(&f(t - h)),
+        pick(&f(t + h)),
+        pick(&f(t + 2.0 * h)),
+    );
+    (0..m2.len())
+        .map(|k| (m2[k] - 8.0 * m1[k] + 8.0 * p1[k] - p2[k]) / (12.0 * h))
+        .collect()
 }
 
 proptest! {
@@ -190,9 +208,9 @@ proptest! {
 
         let now = at(t);
         let dr = five_point(&at, |x| x.r.as_slice().to_vec(), t, h);
-        for k in 0..3 {
-            prop_assert!((dr[k] - now.v[k]).abs() <= tol_v,
-                "velocity[{k}] {} vs finite difference {} (tol {tol_v:e})", now.v[k], dr[k]);
+        for (k, fd) in dr.iter().enumerate() {
+            prop_assert!((fd - now.v[k]).abs() <= tol_v,
+                "velocity[{k}] {} vs finite difference {fd} (tol {tol_v:e})", now.v[k]);
         }
         // Ṫ = −[ω×]·T  ⇒  [ω×] = −Ṫ·Tᵀ.
         let dt = five_point(&at, |x| x.t.as_slice().to_vec(), t, h);

@@ -6,14 +6,27 @@ use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
 use dynbody::Error;
 use std::f64::consts::FRAC_PI_2;
 
+/// One frame as observed: name, parent name, children names, inertial flag, state.
+type FrameRow = (String, Option<String>, Vec<String>, bool, FrameState);
+
 /// Everything observable about a tree, in a comparable form.
-fn snapshot(tree: &FrameTree) -> Vec<(String, Option<String>, Vec<String>, bool, FrameState)> {
+fn snapshot(tree: &FrameTree) -> Vec<FrameRow> {
     let mut rows: Vec<_> = tree
         .iter()
         .map(|(_, f)| {
             let parent = f.parent().map(|p| tree.name(p).unwrap().to_string());
-            let children = f.children().iter().map(|c| tree.name(*c).unwrap().to_string()).collect();
-            (f.name().to_string(), parent, children, f.is_inertial(), *f.state())
+            let children = f
+                .children()
+                .iter()
+                .map(|c| tree.name(*c).unwrap().to_string())
+                .collect();
+            (
+                f.name().to_string(),
+                parent,
+                children,
+                f.is_inertial(),
+                *f.state(),
+            )
         })
         .collect();
     rows.sort_by(|a, b| a.0.cmp(&b.0));
@@ -55,7 +68,11 @@ fn frame_turned_90_degrees_about_z() {
     let p = t.add_frame("P", Some(a), false).unwrap();
     t.set_position(p, Vector3::x()).unwrap();
     let p_in_b = t.relative_state(p, b).unwrap();
-    assert!((p_in_b.position + Vector3::y()).norm() < 1e-15, "{:?}", p_in_b.position);
+    assert!(
+        (p_in_b.position + Vector3::y()).norm() < 1e-15,
+        "{:?}",
+        p_in_b.position
+    );
     // Point C one metre along B's x axis, relative to A: A's +y.
     let cpt = t.add_frame("C", Some(b), false).unwrap();
     t.set_position(cpt, Vector3::x()).unwrap();
@@ -117,12 +134,17 @@ fn re_parenting_preserving_world_state_keeps_relative_states() {
 // ---- bad input: a typed error naming the offender, and the tree unchanged ----
 
 fn assert_unchanged(before: &FrameTree, after: &FrameTree) {
-    assert_eq!(snapshot(before), snapshot(after), "a failed operation changed the tree");
+    assert_eq!(
+        snapshot(before),
+        snapshot(after),
+        "a failed operation changed the tree"
+    );
 }
 
 #[test]
 fn non_unit_quaternion_is_rejected() {
-    let err = LeftQuaternion::from_scalar_first([0.9, 0.0, 0.0, 0.0], || "frame 'body' attitude".into()).unwrap_err();
+    let err = LeftQuaternion::from_scalar_first([0.9, 0.0, 0.0, 0.0], || "frame 'body' attitude".into())
+        .unwrap_err();
     assert!(matches!(err, Error::NotUnitQuaternion { ref what, .. } if what == "frame 'body' attitude"));
     assert!(err.to_string().contains("frame 'body' attitude"));
 }
@@ -135,10 +157,16 @@ fn non_orthonormal_matrix_is_rejected_and_tree_unchanged() {
     let mut m = Matrix3::identity();
     m[(0, 0)] = 1.1;
     let err = t.set_attitude_matrix(body, &m).unwrap_err();
-    assert!(matches!(err, Error::NotOrthonormal { ref what, .. } if what.contains("'body'")), "{err}");
+    assert!(
+        matches!(err, Error::NotOrthonormal { ref what, .. } if what.contains("'body'")),
+        "{err}"
+    );
     let reflection = -Matrix3::identity();
     let err = t.set_attitude_matrix(body, &reflection).unwrap_err();
-    assert!(matches!(err, Error::NotProperRotation { ref what, .. } if what.contains("'body'")), "{err}");
+    assert!(
+        matches!(err, Error::NotProperRotation { ref what, .. } if what.contains("'body'")),
+        "{err}"
+    );
     assert_unchanged(&before, &t);
 }
 
@@ -154,7 +182,10 @@ fn nan_and_infinity_are_rejected_and_tree_unchanged() {
             t.set_velocity(body, v).unwrap_err(),
             t.set_ang_vel(body, v).unwrap_err(),
         ] {
-            assert!(matches!(err, Error::NonFinite { ref what } if what.contains("'body'")), "{err}");
+            assert!(
+                matches!(err, Error::NonFinite { ref what } if what.contains("'body'")),
+                "{err}"
+            );
         }
         // A state whose public fields were written directly is checked too.
         let mut s = FrameState::identity();
@@ -168,7 +199,13 @@ fn nan_and_infinity_are_rejected_and_tree_unchanged() {
 fn unknown_name_is_rejected() {
     let t = sample_tree();
     let err = t.id("Mars.inertial").unwrap_err();
-    assert_eq!(err, Error::UnknownName { kind: "frame", name: "Mars.inertial".into() });
+    assert_eq!(
+        err,
+        Error::UnknownName {
+            kind: "frame",
+            name: "Mars.inertial".into()
+        }
+    );
     assert_eq!(err.to_string(), "unknown frame 'Mars.inertial'");
     assert!(t.relative_state_by_name("body", "nowhere").is_err());
 }
@@ -179,9 +216,18 @@ fn duplicate_and_invalid_names_are_rejected_and_tree_unchanged() {
     let before = t.clone();
     let root = t.id("root").unwrap();
     let err = t.add_frame("body", Some(root), false).unwrap_err();
-    assert_eq!(err, Error::DuplicateName { kind: "frame", name: "body".into() });
+    assert_eq!(
+        err,
+        Error::DuplicateName {
+            kind: "frame",
+            name: "body".into()
+        }
+    );
     for bad in ["", " body2", "body2 "] {
-        assert!(matches!(t.add_frame(bad, Some(root), false), Err(Error::InvalidName { .. })));
+        assert!(matches!(
+            t.add_frame(bad, Some(root), false),
+            Err(Error::InvalidName { .. })
+        ));
     }
     assert_unchanged(&before, &t);
 }
@@ -196,9 +242,16 @@ fn reparenting_into_a_cycle_is_rejected_and_tree_unchanged() {
         let err = t.reparent(body, Some(antenna), mode).unwrap_err();
         assert_eq!(
             err,
-            Error::Cycle { kind: "frame", child: "body".into(), new_parent: "body.antenna".into() }
+            Error::Cycle {
+                kind: "frame",
+                child: "body".into(),
+                new_parent: "body.antenna".into()
+            }
         );
-        assert!(matches!(t.reparent(body, Some(body), mode), Err(Error::Cycle { .. })));
+        assert!(matches!(
+            t.reparent(body, Some(body), mode),
+            Err(Error::Cycle { .. })
+        ));
     }
     assert_unchanged(&before, &t);
 }
@@ -211,7 +264,12 @@ fn removing_a_frame_with_children_is_rejected_and_tree_unchanged() {
     let err = t.remove_frame(body).unwrap_err();
     assert_eq!(
         err,
-        Error::HasChildren { kind: "frame", name: "body".into(), count: 1, first_child: "body.antenna".into() }
+        Error::HasChildren {
+            kind: "frame",
+            name: "body".into(),
+            count: 1,
+            first_child: "body.antenna".into()
+        }
     );
     assert_unchanged(&before, &t);
     // Removing the leaf first, then the parent, works; the old handle is then stale.
@@ -231,7 +289,10 @@ fn inertial_frame_rules_are_enforced_and_tree_unchanged() {
     let earth = t.id("Earth.inertial").unwrap();
     // An inertial frame under a rotating frame.
     let err = t.add_frame("bad.inertial", Some(pfix), true).unwrap_err();
-    assert!(matches!(err, Error::InertialFrameRule { ref frame, .. } if frame == "bad.inertial"), "{err}");
+    assert!(
+        matches!(err, Error::InertialFrameRule { ref frame, .. } if frame == "bad.inertial"),
+        "{err}"
+    );
     // An inertial frame that rotates.
     let err = t.set_ang_vel(earth, Vector3::new(0.0, 0.0, 1e-9)).unwrap_err();
     assert!(matches!(err, Error::InertialFrameRule { ref frame, .. } if frame == "Earth.inertial"));
@@ -242,7 +303,10 @@ fn inertial_frame_rules_are_enforced_and_tree_unchanged() {
     ));
     // A root's state is the identity.
     let root = t.id("root").unwrap();
-    assert!(matches!(t.set_position(root, Vector3::x()), Err(Error::InvalidValue { .. })));
+    assert!(matches!(
+        t.set_position(root, Vector3::x()),
+        Err(Error::InvalidValue { .. })
+    ));
     assert_unchanged(&before, &t);
 }
 
@@ -251,10 +315,19 @@ fn frames_in_different_trees_have_no_relative_state() {
     let mut t = sample_tree();
     let other = t.add_frame("other_root", None, true).unwrap();
     let err = t.relative_state(other, t.id("body").unwrap()).unwrap_err();
-    assert_eq!(err, Error::NotConnected { a: "other_root".into(), b: "body".into() });
+    assert_eq!(
+        err,
+        Error::NotConnected {
+            a: "other_root".into(),
+            b: "body".into()
+        }
+    );
     // Preserving world state across trees is impossible: an error, tree unchanged.
     let before = t.clone();
     let body = t.id("body").unwrap();
-    assert!(matches!(t.reparent(body, Some(other), Reparent::PreserveWorldState), Err(Error::NotConnected { .. })));
+    assert!(matches!(
+        t.reparent(body, Some(other), Reparent::PreserveWorldState),
+        Err(Error::NotConnected { .. })
+    ));
     assert_unchanged(&before, &t);
 }

@@ -111,20 +111,16 @@ impl FrameState {
     }
 
     /// Given `b_in_a` (B relative to A) and `c_in_b` (C relative to B), the state of C
-    /// relative to A:
-    /// - `r_AC = r_AB + T_ABᵀ r_BC`
-    /// - `v_AC = v_AB + T_ABᵀ (v_BC + ω_AB × r_BC)`  (ω_AB in B's axes)
-    /// - `T_AC = T_BC T_AB`
-    /// - `ω_AC = T_BC ω_AB + ω_BC`  (C's axes)
+    /// relative to A (formulas at [`Kinematics::compose`]).
     pub fn compose(b_in_a: &FrameState, c_in_b: &FrameState) -> FrameState {
-        let t_ab = &b_in_a.t_parent_this;
-        let position = b_in_a.position + t_ab.tr_mul(&c_in_b.position);
-        let transport = c_in_b.velocity + b_in_a.ang_vel.cross(&c_in_b.position);
-        let velocity = b_in_a.velocity + t_ab.tr_mul(&transport);
-        let attitude = b_in_a.attitude.then(&c_in_b.attitude);
-        let t_parent_this = c_in_b.t_parent_this * t_ab;
-        let ang_vel = c_in_b.t_parent_this * b_in_a.ang_vel + c_in_b.ang_vel;
-        FrameState { position, velocity, attitude, t_parent_this, ang_vel }
+        let k = Kinematics::of(b_in_a).compose(&Kinematics::of(c_in_b));
+        FrameState {
+            position: k.position,
+            velocity: k.velocity,
+            attitude: b_in_a.attitude.then(&c_in_b.attitude),
+            t_parent_this: k.t_parent_this,
+            ang_vel: k.ang_vel,
+        }
     }
 
     /// Given B relative to A (`self`), the state of A relative to B:
@@ -133,16 +129,88 @@ impl FrameState {
     /// - `T_BA = T_ABᵀ`
     /// - `ω_BA = −T_ABᵀ ω_AB`  (A's axes)
     pub fn inverse(&self) -> FrameState {
+        let k = Kinematics::of(self).inverse();
+        FrameState {
+            position: k.position,
+            velocity: k.velocity,
+            attitude: self.attitude.conjugate(),
+            t_parent_this: k.t_parent_this,
+            ang_vel: k.ang_vel,
+        }
+    }
+}
+
+/// A relative state carried as matrix and vectors only, for chains of compositions: the
+/// quaternion is extracted once at the end ([`Kinematics::into_state`]) instead of being
+/// multiplied along at every link.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Kinematics {
+    pub position: Vector3,
+    pub velocity: Vector3,
+    pub t_parent_this: Matrix3,
+    pub ang_vel: Vector3,
+}
+
+impl Kinematics {
+    #[inline]
+    pub fn of(s: &FrameState) -> Self {
+        Self {
+            position: s.position,
+            velocity: s.velocity,
+            t_parent_this: s.t_parent_this,
+            ang_vel: s.ang_vel,
+        }
+    }
+
+    /// `self` = B relative to A, `c_in_b` = C relative to B; returns C relative to A
+    /// (formulas at [`Kinematics::prepend`]).
+    #[inline]
+    pub fn compose(&self, c_in_b: &Kinematics) -> Kinematics {
+        let mut out = *c_in_b;
+        out.prepend(&self.position, &self.velocity, &self.t_parent_this, &self.ang_vel);
+        out
+    }
+
+    /// In place, `self` ← (B relative to A) ∘ `self`, where `self` is C relative to B and
+    /// the arguments are B's state relative to A (r_AB, v_AB in A; T_AB; ω_AB in B):
+    /// - `r_AC = r_AB + T_ABᵀ r_BC`
+    /// - `v_AC = v_AB + T_ABᵀ (v_BC + ω_AB × r_BC)`
+    /// - `T_AC = T_BC T_AB`
+    /// - `ω_AC = T_BC ω_AB + ω_BC`  (C's axes)
+    ///
+    /// In place so that chains of compositions copy nothing (a returned 120-byte struct cost
+    /// a `memcpy` per link in the relative-state benchmark).
+    #[inline(always)]
+    pub fn prepend(&mut self, r_ab: &Vector3, v_ab: &Vector3, t_ab: &Matrix3, w_ab: &Vector3) {
+        let transport = self.velocity + w_ab.cross(&self.position);
+        self.velocity = v_ab + t_ab.tr_mul(&transport);
+        self.position = r_ab + t_ab.tr_mul(&self.position);
+        self.ang_vel += self.t_parent_this * w_ab;
+        self.t_parent_this *= t_ab;
+    }
+
+    /// `self` = B relative to A; returns A relative to B (formulas at [`FrameState::inverse`]).
+    #[inline]
+    pub fn inverse(&self) -> Kinematics {
         let t = &self.t_parent_this;
         let position = -(t * self.position);
-        let velocity = -(t * self.velocity) - self.ang_vel.cross(&position);
-        let ang_vel = -t.tr_mul(&self.ang_vel);
-        FrameState {
+        Kinematics {
+            velocity: -(t * self.velocity) - self.ang_vel.cross(&position),
             position,
-            velocity,
-            attitude: self.attitude.conjugate(),
             t_parent_this: t.transpose(),
-            ang_vel,
+            ang_vel: -t.tr_mul(&self.ang_vel),
+        }
+    }
+
+    #[inline]
+    pub fn into_state(self) -> FrameState {
+        let attitude = LeftQuaternion::from_matrix_unchecked(&self.t_parent_this);
+        FrameState {
+            position: self.position,
+            velocity: self.velocity,
+            t_parent_this: attitude.matrix(),
+            attitude,
+            ang_vel: self.ang_vel,
         }
     }
 }

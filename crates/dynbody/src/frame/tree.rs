@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use serde::{Deserialize, Serialize};
 use slotmap::{new_key_type, SlotMap};
 
+use super::state::Kinematics;
 use super::FrameState;
 use crate::error::{Error, Result};
 use crate::math::{LeftQuaternion, Matrix3, Vector3};
@@ -106,7 +107,10 @@ impl FrameTree {
     pub fn add_frame(&mut self, name: &str, parent: Option<FrameId>, inertial: bool) -> Result<FrameId> {
         check_name(name)?;
         if self.by_name.contains_key(name) {
-            return Err(Error::DuplicateName { kind: KIND, name: name.into() });
+            return Err(Error::DuplicateName {
+                kind: KIND,
+                name: name.into(),
+            });
         }
         let depth = match parent {
             Some(p) => {
@@ -178,7 +182,10 @@ impl FrameTree {
                 if frame.inertial && !parent_frame.inertial {
                     return Err(Error::InertialFrameRule {
                         frame: frame.name.clone(),
-                        rule: format!("cannot move it under the non-inertial frame '{}'", parent_frame.name),
+                        rule: format!(
+                            "cannot move it under the non-inertial frame '{}'",
+                            parent_frame.name
+                        ),
                     });
                 }
                 match mode {
@@ -212,22 +219,29 @@ impl FrameTree {
         }
         let f = &mut self.frames[id];
         f.parent = new_parent;
-        f.state = if new_parent.is_some() { new_state } else { FrameState::identity() };
+        f.state = if new_parent.is_some() {
+            new_state
+        } else {
+            FrameState::identity()
+        };
         self.update_depths(id);
         Ok(())
     }
 
     /// The handle of the frame named `name`.
     pub fn id(&self, name: &str) -> Result<FrameId> {
-        self.by_name
-            .get(name)
-            .copied()
-            .ok_or_else(|| Error::UnknownName { kind: KIND, name: name.into() })
+        self.by_name.get(name).copied().ok_or_else(|| Error::UnknownName {
+            kind: KIND,
+            name: name.into(),
+        })
     }
 
     /// The frame behind a handle.
     pub fn get(&self, id: FrameId) -> Result<&Frame> {
-        self.frames.get(id).ok_or_else(|| Error::StaleHandle { kind: KIND, handle: format!("{id:?}") })
+        self.frames.get(id).ok_or_else(|| Error::StaleHandle {
+            kind: KIND,
+            handle: format!("{id:?}"),
+        })
     }
 
     /// The frame's name.
@@ -340,39 +354,46 @@ impl FrameTree {
         Ok(ia)
     }
 
-    /// State of `id` relative to `ancestor`, in `ancestor`'s axes, composed along the path
-    /// (no allocation). `ancestor` must be on `id`'s path to the root; callers check that.
-    fn state_in_ancestor(&self, id: FrameId, ancestor: FrameId) -> FrameState {
-        if id == ancestor {
-            return FrameState::identity();
-        }
-        let frame = &self.frames[id];
-        let mut acc = frame.state;
-        let mut cursor = frame.parent;
-        while let Some(c) = cursor {
-            if c == ancestor {
-                break;
-            }
-            let f = &self.frames[c];
-            acc = FrameState::compose(&f.state, &acc);
-            cursor = f.parent;
-        }
-        acc
-    }
-
     /// The state of `subject` relative to `reference`, as JEOD's relative states: position
     /// and velocity of `subject`'s origin relative to `reference`'s origin, in `reference`'s
     /// axes, the velocity being the derivative seen in `reference` (with the ω×r transport
     /// terms); attitude `T_reference_subject`; angular velocity of `subject` relative to
-    /// `reference` in `subject`'s axes. Computed through the frames' common ancestor.
+    /// `reference` in `subject`'s axes.
+    ///
+    /// Computed through the frames' deepest common ancestor, never through a distant root,
+    /// which would cost precision (two vehicles 1 AU from the root differ by ~1e-5 m in
+    /// round-off alone), in one allocation-free pass up both paths.
     pub fn relative_state(&self, subject: FrameId, reference: FrameId) -> Result<FrameState> {
-        let ancestor = self.common_ancestor(subject, reference)?;
-        let subject_in_ancestor = self.state_in_ancestor(subject, ancestor);
-        if ancestor == reference {
-            return Ok(subject_in_ancestor);
+        let mut s = Climber::new(self.get(subject)?, subject);
+        let mut r = Climber::new(self.get(reference)?, reference);
+        while s.frame.depth > r.frame.depth {
+            s.climb(self);
         }
-        let reference_in_ancestor = self.state_in_ancestor(reference, ancestor);
-        Ok(FrameState::compose(&reference_in_ancestor.inverse(), &subject_in_ancestor))
+        while r.frame.depth > s.frame.depth {
+            r.climb(self);
+        }
+        while s.cursor != r.cursor {
+            if !(s.climb(self) && r.climb(self)) {
+                return Err(Error::NotConnected {
+                    a: self.frames[subject].name.clone(),
+                    b: self.frames[reference].name.clone(),
+                });
+            }
+        }
+        // Now s.chain = subject relative to the common ancestor K, r.chain = reference relative to K.
+        let result = match (r.climbed, s.climbed) {
+            (false, false) => return Ok(FrameState::identity()),
+            (false, true) => s.chain,
+            (true, climbed) => {
+                let k_in_reference = r.chain.inverse();
+                if climbed {
+                    k_in_reference.compose(&s.chain)
+                } else {
+                    k_in_reference
+                }
+            }
+        };
+        Ok(result.into_state())
     }
 
     /// [`Self::relative_state`] by names.
@@ -396,7 +417,49 @@ impl FrameTree {
 
 fn check_name(name: &str) -> Result<()> {
     if name.is_empty() || name.trim() != name {
-        return Err(Error::InvalidName { kind: KIND, name: name.into() });
+        return Err(Error::InvalidName {
+            kind: KIND,
+            name: name.into(),
+        });
     }
     Ok(())
+}
+
+/// Walks from a frame towards its root, composing the links passed: `chain` is the start
+/// frame's state relative to `cursor` (meaningful once `climbed`).
+struct Climber<'a> {
+    cursor: FrameId,
+    frame: &'a Frame,
+    chain: Kinematics,
+    climbed: bool,
+}
+
+impl<'a> Climber<'a> {
+    #[inline(always)]
+    fn new(frame: &'a Frame, start: FrameId) -> Self {
+        Self {
+            cursor: start,
+            frame,
+            chain: Kinematics::of(&frame.state),
+            climbed: false,
+        }
+    }
+
+    /// One link up; false at a root. Every parent link refers to a live frame (a frame with
+    /// children cannot be removed), so indexing by it cannot fail.
+    #[inline(always)]
+    fn climb(&mut self, tree: &'a FrameTree) -> bool {
+        let Some(parent) = self.frame.parent else {
+            return false;
+        };
+        if self.climbed {
+            let link = &self.frame.state;
+            self.chain
+                .prepend(&link.position, &link.velocity, link.matrix(), &link.ang_vel);
+        }
+        self.climbed = true;
+        self.cursor = parent;
+        self.frame = &tree.frames[parent];
+        true
+    }
 }

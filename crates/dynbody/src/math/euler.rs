@@ -142,13 +142,21 @@ impl EulerSequence {
             // Tait–Bryan: R[i][k] = ε sin b, R[j][k] = −ε cos b sin a, R[k][k] = cos a cos b.
             let cos_b = r[(i, i)].hypot(r[(i, j)]);
             let b = f64::atan2(parity * r[(i, k)], cos_b);
-            let a = if cos_b < GIMBAL_LOCK { 0.0 } else { f64::atan2(-parity * r[(j, k)], r[(k, k)]) };
+            let a = if cos_b < GIMBAL_LOCK {
+                0.0
+            } else {
+                f64::atan2(-parity * r[(j, k)], r[(k, k)])
+            };
             (a, b)
         } else {
             // Symmetric: R[i][i] = cos b, R[j][i] = sin a sin b, R[k][i] = −ε cos a sin b.
             let sin_b = r[(i, j)].hypot(r[(i, k)]);
             let b = f64::atan2(sin_b, r[(i, i)]);
-            let a = if sin_b < GIMBAL_LOCK { 0.0 } else { f64::atan2(r[(j, i)], -parity * r[(k, i)]) };
+            let a = if sin_b < GIMBAL_LOCK {
+                0.0
+            } else {
+                f64::atan2(r[(j, i)], -parity * r[(k, i)])
+            };
             (a, b)
         };
         // Remove the first rotation: row j of M = R_i(a)ᵀ R equals row j of R_k(c) (Tait–Bryan)
@@ -179,10 +187,13 @@ impl FromStr for EulerSequence {
     /// Parses JEOD's names (`"yaw_pitch_roll"`, case-insensitive).
     fn from_str(s: &str) -> Result<Self> {
         let lower = s.trim().to_ascii_lowercase();
-        Self::ALL.into_iter().find(|q| q.name() == lower).ok_or_else(|| Error::UnknownName {
-            kind: "Euler sequence",
-            name: s.to_string(),
-        })
+        Self::ALL
+            .into_iter()
+            .find(|q| q.name() == lower)
+            .ok_or_else(|| Error::UnknownName {
+                kind: "Euler sequence",
+                name: s.to_string(),
+            })
     }
 }
 
@@ -208,7 +219,10 @@ mod tests {
         }
         assert!(matches!(
             "yaw_yaw_yaw".parse::<EulerSequence>(),
-            Err(Error::UnknownName { kind: "Euler sequence", .. })
+            Err(Error::UnknownName {
+                kind: "Euler sequence",
+                ..
+            })
         ));
     }
 

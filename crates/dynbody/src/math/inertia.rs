@@ -30,12 +30,18 @@ impl InertiaTensor {
         let scale = matrix.abs().max();
         let asymmetry = (matrix - matrix.transpose()).abs().max();
         if asymmetry > INERTIA_RELATIVE_TOLERANCE * scale {
-            return Err(Error::InvalidInertia { what: what(), rule: InertiaRule::Symmetric });
+            return Err(Error::InvalidInertia {
+                what: what(),
+                rule: InertiaRule::Symmetric,
+            });
         }
         let symmetric = (matrix + matrix.transpose()) * 0.5;
         let moments = SymmetricEigen::new(symmetric).eigenvalues;
-        if !(moments.min() > 0.0) {
-            return Err(Error::InvalidInertia { what: what(), rule: InertiaRule::PositiveDefinite });
+        if moments.min() <= 0.0 {
+            return Err(Error::InvalidInertia {
+                what: what(),
+                rule: InertiaRule::PositiveDefinite,
+            });
         }
         let trace = moments.sum();
         for n in 0..3 {
@@ -96,11 +102,17 @@ impl InertiaTensor {
     }
 
     /// Parallel-axis theorem, away from the centre of mass: `self` is about the CoM of a body
-    /// of `mass` (kg); `offset` (m, same axes) is the vector between the CoM and a point P (its
-    /// sign does not matter). Returns the inertia about P:
+    /// of `mass` (kg, finite and > 0); `offset` (m, same axes, finite) is the vector between
+    /// the CoM and a point P (its sign does not matter). Returns the inertia about P:
     /// `I_P = I_cm + m·(|d|²·E − d·dᵀ)`.
-    pub fn shifted_from_center_of_mass(&self, mass: f64, offset: &Vector3) -> Self {
-        Self(self.0 + parallel_axis_term(mass, offset))
+    pub fn shifted_from_center_of_mass(
+        &self,
+        mass: f64,
+        offset: &Vector3,
+        what: impl Fn() -> String,
+    ) -> Result<Self> {
+        check_shift_inputs(mass, offset, &what)?;
+        Ok(Self(self.0 + parallel_axis_term(mass, offset)))
     }
 
     /// Parallel-axis theorem, towards the centre of mass: `self` is about a point P; the CoM
@@ -112,8 +124,21 @@ impl InertiaTensor {
         offset: &Vector3,
         what: impl Fn() -> String,
     ) -> Result<Self> {
+        check_shift_inputs(mass, offset, &what)?;
         Self::new(self.0 - parallel_axis_term(mass, offset), what)
     }
+}
+
+fn check_shift_inputs(mass: f64, offset: &Vector3, what: impl Fn() -> String) -> Result<()> {
+    Error::check_finite(|| format!("{} mass", what()), &[mass])?;
+    Error::check_finite(|| format!("{} offset", what()), offset.as_slice())?;
+    if mass <= 0.0 {
+        return Err(Error::InvalidValue {
+            what: format!("{} mass", what()),
+            rule: format!("must be positive (kg), got {mass}"),
+        });
+    }
+    Ok(())
 }
 
 /// `m·(|d|²·E − d·dᵀ)`: the inertia (kg·m²) of a point mass `m` at `d` about the origin.
@@ -134,17 +159,26 @@ mod tests {
         let asym = Matrix3::new(2.0, 0.1, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 2.0);
         assert_eq!(
             InertiaTensor::new(asym, w),
-            Err(Error::InvalidInertia { what: "test body".into(), rule: InertiaRule::Symmetric })
+            Err(Error::InvalidInertia {
+                what: "test body".into(),
+                rule: InertiaRule::Symmetric
+            })
         );
         let indefinite = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -0.5));
         assert!(matches!(
             InertiaTensor::new(indefinite, w),
-            Err(Error::InvalidInertia { rule: InertiaRule::PositiveDefinite, .. })
+            Err(Error::InvalidInertia {
+                rule: InertiaRule::PositiveDefinite,
+                ..
+            })
         ));
         let triangle = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 3.0));
         assert!(matches!(
             InertiaTensor::new(triangle, w),
-            Err(Error::InvalidInertia { rule: InertiaRule::TriangleInequality, .. })
+            Err(Error::InvalidInertia {
+                rule: InertiaRule::TriangleInequality,
+                ..
+            })
         ));
         // A thin plate lies exactly on the triangle-inequality boundary and is accepted.
         assert!(InertiaTensor::new(Matrix3::from_diagonal(&Vector3::new(1.0, 2.0, 3.0)), w).is_ok());
@@ -175,7 +209,19 @@ mod tests {
     fn shift_round_trip_and_rotation_keep_principal_moments() {
         let i = InertiaTensor::from_moments_and_products([3.0, 4.0, 5.0], [0.1, 0.2, 0.3], w).unwrap();
         let d = Vector3::new(0.5, -1.0, 2.0);
-        let back = i.shifted_from_center_of_mass(7.0, &d).shifted_to_center_of_mass(7.0, &d, w).unwrap();
+        let back = i
+            .shifted_from_center_of_mass(7.0, &d, w)
+            .unwrap()
+            .shifted_to_center_of_mass(7.0, &d, w)
+            .unwrap();
+        assert!(matches!(
+            i.shifted_from_center_of_mass(0.0, &d, w),
+            Err(Error::InvalidValue { .. })
+        ));
+        assert!(matches!(
+            i.shifted_from_center_of_mass(f64::NAN, &d, w),
+            Err(Error::NonFinite { .. })
+        ));
         assert!((back.matrix() - i.matrix()).abs().max() < 1e-13);
         let t = crate::math::EulerSequence::YawPitchRoll.to_matrix([0.4, 0.9, -2.0]);
         let (a, b) = (i.principal_moments(), i.in_axes(&t).principal_moments());

@@ -24,9 +24,9 @@ pub type Matrix3 = nalgebra::Matrix3<f64>;
 use crate::error::{Error, Result};
 
 /// `Ok(v)` if all three components are finite, else [`Error::NonFinite`] naming `what`.
-pub fn finite_vector(what: impl FnOnce() -> String, v: [f64; 3]) -> Result<Vector3> {
-    Error::check_finite(what, &v)?;
-    Ok(Vector3::from(v))
+pub fn finite_vector(what: impl FnOnce() -> String, v: Vector3) -> Result<Vector3> {
+    Error::check_finite(what, v.as_slice())?;
+    Ok(v)
 }
 
 /// The skew-symmetric cross-product matrix `[a×]`, so that `[a×] b = a × b`.

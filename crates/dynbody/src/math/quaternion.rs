@@ -66,7 +66,7 @@ impl LeftQuaternion {
         Error::check_finite(&what, &q)?;
         let raw = Quaternion::new(q[0], q[1], q[2], q[3]);
         let norm = raw.norm();
-        if !(norm > f64::MIN_POSITIVE) {
+        if norm <= f64::MIN_POSITIVE {
             return Err(Error::InvalidValue {
                 what: what(),
                 rule: "a quaternion of zero norm has no attitude".into(),
@@ -185,7 +185,10 @@ pub fn validate_transformation_matrix(t: &Matrix3, what: impl Fn() -> String) ->
     }
     let determinant = t.determinant();
     if determinant < 0.0 {
-        return Err(Error::NotProperRotation { what: what(), determinant });
+        return Err(Error::NotProperRotation {
+            what: what(),
+            determinant,
+        });
     }
     Ok(())
 }
@@ -262,7 +265,10 @@ mod tests {
     fn non_orthonormal_and_reflection_matrices_are_rejected() {
         let mut m = Matrix3::identity();
         m[(0, 1)] = 1e-6;
-        assert!(matches!(LeftQuaternion::from_matrix(&m, w), Err(Error::NotOrthonormal { .. })));
+        assert!(matches!(
+            LeftQuaternion::from_matrix(&m, w),
+            Err(Error::NotOrthonormal { .. })
+        ));
         let reflection = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0));
         assert!(matches!(
             LeftQuaternion::from_matrix(&reflection, w),
@@ -270,7 +276,10 @@ mod tests {
         ));
         let mut inf = Matrix3::identity();
         inf[(2, 2)] = f64::INFINITY;
-        assert!(matches!(LeftQuaternion::from_matrix(&inf, w), Err(Error::NonFinite { .. })));
+        assert!(matches!(
+            LeftQuaternion::from_matrix(&inf, w),
+            Err(Error::NonFinite { .. })
+        ));
     }
 
     /// The derivative formula against a centred finite difference along a constant-rate
@@ -290,7 +299,11 @@ mod tests {
         let analytic = at(t).derivative(&omega);
         for k in 0..4 {
             let fd = (qp[k] - qm[k]) / (2.0 * h);
-            assert!((fd - analytic[k]).abs() < 4e-10, "component {k}: {fd} vs {}", analytic[k]);
+            assert!(
+                (fd - analytic[k]).abs() < 4e-10,
+                "component {k}: {fd} vs {}",
+                analytic[k]
+            );
         }
     }
 }

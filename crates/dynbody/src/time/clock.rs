@@ -8,7 +8,10 @@ use crate::error::{Error, Result};
 /// Simulation time: a start epoch and the exact elapsed duration since it.
 ///
 /// The elapsed time is a hifitime [`Duration`] (integer centuries + nanoseconds), advanced by
-/// integer addition only, so it never drifts the way a sum of `f64` steps does.
+/// integer addition only, so it never drifts the way a sum of `f64` steps does. It counts SI
+/// seconds of Terrestrial Time (TT): the start epoch is converted to TT whatever scale it was
+/// given in, so a day of simulation is 86 400 TT seconds (TT − TAI is constant; TT − TDB
+/// varies by ~1.7 ms over a year, so counting in TDB would not be SI seconds on the geoid).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SimClock {
     start: Epoch,
@@ -18,10 +21,13 @@ pub struct SimClock {
 impl SimClock {
     /// A clock at `start` with nothing elapsed.
     pub fn new(start: Epoch) -> Self {
-        Self { start, elapsed: Duration::ZERO }
+        Self {
+            start: start.to_time_scale(hifitime::TimeScale::TT),
+            elapsed: Duration::ZERO,
+        }
     }
 
-    /// The epoch the run started at.
+    /// The epoch the run started at (in TT).
     pub fn start(&self) -> Epoch {
         self.start
     }
@@ -36,7 +42,7 @@ impl SimClock {
         self.elapsed.to_seconds()
     }
 
-    /// The current epoch, `start + elapsed` (exact).
+    /// The current epoch, `start + elapsed` (exact, in TT; convert with `to_time_scale`).
     pub fn now(&self) -> Epoch {
         self.start + self.elapsed
     }
@@ -62,7 +68,10 @@ pub fn duration_from_seconds(seconds: f64, what: &str) -> Result<Duration> {
         return Err(Error::NonFinite { what: what.into() });
     }
     if seconds.abs() > 1e10 {
-        return Err(Error::Time { what: what.into(), reason: format!("{seconds} s is beyond ±1e10 s") });
+        return Err(Error::Time {
+            what: what.into(),
+            reason: format!("{seconds} s is beyond ±1e10 s"),
+        });
     }
     let nanoseconds = (seconds * 1e9).round() as i128;
     if nanoseconds <= 0 {
@@ -91,16 +100,47 @@ mod tests {
         }
         assert_eq!(clock.elapsed().total_nanoseconds(), 1_000_000_000_000_000);
         assert_eq!(clock.elapsed_seconds(), 1e6);
-        assert_ne!(float_sum, 1e6, "the f64 sum drifts, which is why the clock is integer");
-        assert_eq!(clock.now(), start + Duration::from_total_nanoseconds(1_000_000_000_000_000));
+        assert_ne!(
+            float_sum, 1e6,
+            "the f64 sum drifts, which is why the clock is integer"
+        );
+        assert_eq!(
+            clock.now(),
+            start + Duration::from_total_nanoseconds(1_000_000_000_000_000)
+        );
+        // The clock counts TT seconds whatever scale the start was given in: a start in TDB
+        // still advances by SI (TT) seconds, and `now` is the same instant either way.
+        let tdb_start = start.to_time_scale(hifitime::TimeScale::TDB);
+        let mut tdb_clock = SimClock::new(tdb_start);
+        tdb_clock
+            .advance(Duration::from_total_nanoseconds(5_400_000_000_000))
+            .unwrap();
+        let mut utc_clock = SimClock::new(start);
+        utc_clock
+            .advance(Duration::from_total_nanoseconds(5_400_000_000_000))
+            .unwrap();
+        let gap = (tdb_clock.now() - utc_clock.now()).total_nanoseconds().abs();
+        assert!(gap <= 1, "clocks started at the same instant differ by {gap} ns");
     }
 
     #[test]
     fn bad_steps_are_rejected() {
-        assert!(matches!(duration_from_seconds(f64::NAN, "step"), Err(Error::NonFinite { .. })));
-        assert!(matches!(duration_from_seconds(0.0, "step"), Err(Error::Time { .. })));
-        assert!(matches!(duration_from_seconds(-1.0, "step"), Err(Error::Time { .. })));
-        assert!(matches!(duration_from_seconds(1e-10, "step"), Err(Error::Time { .. })));
+        assert!(matches!(
+            duration_from_seconds(f64::NAN, "step"),
+            Err(Error::NonFinite { .. })
+        ));
+        assert!(matches!(
+            duration_from_seconds(0.0, "step"),
+            Err(Error::Time { .. })
+        ));
+        assert!(matches!(
+            duration_from_seconds(-1.0, "step"),
+            Err(Error::Time { .. })
+        ));
+        assert!(matches!(
+            duration_from_seconds(1e-10, "step"),
+            Err(Error::Time { .. })
+        ));
         let mut clock = SimClock::new(Epoch::from_tai_seconds(0.0));
         assert!(clock.advance(Duration::ZERO).is_err());
         assert_eq!(clock.elapsed(), Duration::ZERO, "a rejected step changes nothing");

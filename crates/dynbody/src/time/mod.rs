@@ -19,7 +19,10 @@ use crate::error::{Error, Result};
 pub fn parse_epoch(text: &str) -> Result<Epoch> {
     let trimmed = text.trim();
     let parsed = Epoch::from_gregorian_str(trimmed).or_else(|_| trimmed.parse::<Epoch>());
-    parsed.map_err(|e| Error::Time { what: format!("epoch '{text}'"), reason: e.to_string() })
+    parsed.map_err(|e| Error::Time {
+        what: format!("epoch '{text}'"),
+        reason: e.to_string(),
+    })
 }
 
 /// Parses a time-scale name: UTC, TAI, TT, TDB, ET (JPL's ET = TDB to hifitime's model),
@@ -36,7 +39,12 @@ pub fn parse_time_scale(name: &str) -> Result<TimeScale> {
         "GST" => TimeScale::GST,
         "BDT" => TimeScale::BDT,
         "QZSST" => TimeScale::QZSST,
-        _ => return Err(Error::UnknownName { kind: "time scale", name: name.into() }),
+        _ => {
+            return Err(Error::UnknownName {
+                kind: "time scale",
+                name: name.into(),
+            })
+        }
     };
     Ok(scale)
 }
@@ -52,13 +60,19 @@ mod tests {
         let utc = parse_epoch("2026-12-12T05:00:00 UTC").unwrap();
         // Exact (integer nanosecond) comparisons through the Gregorian representation.
         assert_eq!(utc.to_gregorian_str(TimeScale::TAI), "2026-12-12T05:00:37 TAI");
-        assert_eq!(utc.to_gregorian_str(TimeScale::TT), "2026-12-12T05:01:09.184000000 TT");
+        assert_eq!(
+            utc.to_gregorian_str(TimeScale::TT),
+            "2026-12-12T05:01:09.184000000 TT"
+        );
         let seconds_field = |scale| -> f64 {
             let text = utc.to_gregorian_str(scale);
             text[17..text.len() - 4].parse().unwrap()
         };
         let tdb_minus_tt = seconds_field(TimeScale::TDB) - seconds_field(TimeScale::TT);
-        assert!(tdb_minus_tt.abs() < 2e-3 && tdb_minus_tt != 0.0, "TDB-TT = {tdb_minus_tt}");
+        assert!(
+            tdb_minus_tt.abs() < 2e-3 && tdb_minus_tt != 0.0,
+            "TDB-TT = {tdb_minus_tt}"
+        );
         // The same instant written in another scale parses to the same epoch.
         let as_tai = parse_epoch("2026-12-12T05:00:37 TAI").unwrap();
         assert_eq!(as_tai, utc);
@@ -71,7 +85,13 @@ mod tests {
     fn bad_epoch_and_scale_names_are_errors() {
         let err = parse_epoch("yesterday at noon").unwrap_err();
         assert!(matches!(err, Error::Time { ref what, .. } if what.contains("yesterday")));
-        assert!(matches!(parse_time_scale("GMT"), Err(Error::UnknownName { kind: "time scale", .. })));
+        assert!(matches!(
+            parse_time_scale("GMT"),
+            Err(Error::UnknownName {
+                kind: "time scale",
+                ..
+            })
+        ));
         assert_eq!(parse_time_scale("tdb").unwrap(), TimeScale::TDB);
     }
 }

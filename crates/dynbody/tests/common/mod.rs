@@ -17,10 +17,20 @@ pub struct Raw {
 
 impl Raw {
     pub fn of(s: &FrameState) -> Raw {
-        Raw { r: s.position, v: s.velocity, t: *s.matrix(), w: s.ang_vel }
+        Raw {
+            r: s.position,
+            v: s.velocity,
+            t: *s.matrix(),
+            w: s.ang_vel,
+        }
     }
     pub fn identity() -> Raw {
-        Raw { r: Vector3::zeros(), v: Vector3::zeros(), t: Matrix3::identity(), w: Vector3::zeros() }
+        Raw {
+            r: Vector3::zeros(),
+            v: Vector3::zeros(),
+            t: Matrix3::identity(),
+            w: Vector3::zeros(),
+        }
     }
 }
 
@@ -39,20 +49,32 @@ pub fn compose(ab: &Raw, bc: &Raw) -> Raw {
 /// A relative to B from B relative to A: r_BA = −T r_AB; differentiate in B.
 pub fn inverse(ab: &Raw) -> Raw {
     let r = -(ab.t * ab.r);
-    Raw { r, v: -(ab.t * ab.v) - ab.w.cross(&r), t: ab.t.transpose(), w: -(ab.t.transpose() * ab.w) }
+    Raw {
+        r,
+        v: -(ab.t * ab.v) - ab.w.cross(&r),
+        t: ab.t.transpose(),
+        w: -(ab.t.transpose() * ab.w),
+    }
 }
 
 /// Largest difference between two raw states, each component group scaled by `scale`:
 /// returns (position, velocity, matrix, angular-velocity) maximum absolute differences.
 pub fn diff(a: &Raw, b: &Raw) -> [f64; 4] {
-    [(a.r - b.r).amax(), (a.v - b.v).amax(), (a.t - b.t).amax(), (a.w - b.w).amax()]
+    [
+        (a.r - b.r).amax(),
+        (a.v - b.v).amax(),
+        (a.t - b.t).amax(),
+        (a.w - b.w).amax(),
+    ]
 }
 
 /// A random unit quaternion as an attitude (uniform on SO(3) is not needed; broad coverage is).
 pub fn attitude_strategy() -> impl Strategy<Value = LeftQuaternion> {
     (prop::array::uniform4(-1.0f64..1.0)).prop_filter_map("zero norm", |q| {
         let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
-        (n > 1e-3).then(|| LeftQuaternion::from_unnormalized(q, || "random".into()).ok()).flatten()
+        (n > 1e-3)
+            .then(|| LeftQuaternion::from_unnormalized(q, || "random".into()).ok())
+            .flatten()
     })
 }
 
@@ -71,14 +93,22 @@ pub struct FrameSpec {
 }
 
 pub fn frame_spec_strategy(r: f64, v: f64, w: f64) -> impl Strategy<Value = FrameSpec> {
-    (any::<usize>(), vector_strategy(r), vector_strategy(v), attitude_strategy(), vector_strategy(w))
-        .prop_map(|(parent_choice, position, velocity, attitude, ang_vel)| FrameSpec {
-            parent_choice,
-            position,
-            velocity,
-            attitude,
-            ang_vel,
-        })
+    (
+        any::<usize>(),
+        vector_strategy(r),
+        vector_strategy(v),
+        attitude_strategy(),
+        vector_strategy(w),
+    )
+        .prop_map(
+            |(parent_choice, position, velocity, attitude, ang_vel)| FrameSpec {
+                parent_choice,
+                position,
+                velocity,
+                attitude,
+                ang_vel,
+            },
+        )
 }
 
 /// Builds a tree: frame 0 is the (inertial) root named "f0"; frame i > 0 hangs under frame
@@ -90,7 +120,8 @@ pub fn build_tree(specs: &[FrameSpec]) -> (FrameTree, Vec<FrameId>, Vec<Option<u
     for (i, s) in specs.iter().enumerate().skip(1) {
         let p = s.parent_choice % i;
         let id = tree.add_frame(&format!("f{i}"), Some(ids[p]), false).unwrap();
-        let state = FrameState::new(s.position, s.velocity, s.attitude, s.ang_vel, || format!("f{i}")).unwrap();
+        let state =
+            FrameState::new(s.position, s.velocity, s.attitude, s.ang_vel, || format!("f{i}")).unwrap();
         tree.set_state(id, state).unwrap();
         ids.push(id);
         parents.push(Some(p));
@@ -102,6 +133,9 @@ pub fn build_tree(specs: &[FrameSpec]) -> (FrameTree, Vec<FrameId>, Vec<Option<u
 pub fn raw_in_root(tree: &FrameTree, ids: &[FrameId], parents: &[Option<usize>], i: usize) -> Raw {
     match parents[i] {
         None => Raw::identity(),
-        Some(p) => compose(&raw_in_root(tree, ids, parents, p), &Raw::of(tree.get(ids[i]).unwrap().state())),
+        Some(p) => compose(
+            &raw_in_root(tree, ids, parents, p),
+            &Raw::of(tree.get(ids[i]).unwrap().state()),
+        ),
     }
 }

@@ -1,0 +1,49 @@
+"""The command line: ``python -m dynbody demo`` and its error handling."""
+
+import subprocess
+import sys
+
+import dynbody
+from dynbody import cli
+
+
+def run(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "dynbody", *args], capture_output=True, text=True, timeout=120
+    )
+
+
+def test_demo_runs_and_its_self_check_passes():
+    result = run("demo")
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert len(lines) <= 40
+    check = [line for line in lines if "relative error" in line]
+    assert len(check) == 1 and check[0].rstrip().endswith("PASS"), lines[-3:]
+    assert any("self-check" in line for line in lines)
+    # The epoch in four scales, with the 37 s leap-second offset and TT = TAI + 32.184 s.
+    assert "2026-12-12T00:00:37 TAI" in result.stdout
+    assert "2026-12-12T00:01:09.184000000 TT" in result.stdout
+    # Euler angles back from the quaternion are the ones the station was given.
+    assert "[+30.000000000, -10.000000000, +5.000000000] deg" in result.stdout
+    assert result.stderr == ""
+
+
+def test_demo_at_another_epoch():
+    result = run("demo", "--epoch", "2030-03-20T12:00:00 TDB")
+    assert result.returncode == 0, result.stderr
+    assert "PASS" in result.stdout
+
+
+def test_engine_error_is_one_line_and_exit_code_2():
+    result = run("demo", "--epoch", "garbage")
+    assert result.returncode == 2
+    assert result.stderr.startswith("dynbody: error: time: epoch 'garbage'")
+    assert "Traceback" not in result.stderr and len(result.stderr.splitlines()) == 1
+
+
+def test_main_returns_exit_codes(capsys):
+    assert cli.main([]) == 2  # a subcommand is required
+    assert cli.main(["--version"]) == 0
+    assert dynbody.__version__ in capsys.readouterr().out
+    assert cli.main(["frobnicate"]) == 2
