@@ -36,7 +36,7 @@ test-python:
 	$(PY) -m pytest -q tests/python
 
 bench: build
-	cargo bench -p dynbody --bench frames
+	cargo bench -p dynbody
 	$(PY) tools/bench_report.py
 
 fmt:

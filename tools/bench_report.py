@@ -13,6 +13,8 @@ RATIOS = [
     # (group, engine benchmark, baseline benchmark)
     ("relative_state_5_levels", "engine_leaf_to_root", "baseline_leaf_to_root"),
     ("relative_state_5_levels", "engine_leaf_to_cousin_leaf", "baseline_leaf_to_cousin_leaf"),
+    ("mass_composite_100_nodes", "engine_leaf_mass_change_ternary", "baseline_direct_sum_all_nodes"),
+    ("mass_composite_100_nodes", "engine_leaf_mass_change_chain", "baseline_direct_sum_all_nodes"),
 ]
 
 
@@ -23,7 +25,7 @@ def median_ns(group, bench):
 
 def main():
     status = 0
-    print(f"{'group':28} {'engine':28} {'engine ns':>10} {'baseline ns':>12} {'ratio':>7}")
+    print(f"{'group':28} {'engine':34} {'engine ns':>10} {'baseline ns':>12} {'ratio':>7}")
     for group, engine, baseline in RATIOS:
         try:
             e, b = median_ns(group, engine), median_ns(group, baseline)
@@ -31,7 +33,7 @@ def main():
             print(f"{group}/{engine}: no estimate ({err}); run `cargo bench` first")
             status = 1
             continue
-        print(f"{group:28} {engine:28} {e:10.1f} {b:12.1f} {e / b:7.2f}")
+        print(f"{group:28} {engine:34} {e:10.1f} {b:12.1f} {e / b:7.2f}")
     return status
 
 

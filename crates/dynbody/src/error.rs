@@ -157,6 +157,49 @@ pub enum Error {
         first_child: String,
     },
 
+    /// A body has no mass point of this name.
+    #[error("{kind} '{body}' has no mass point '{point}'")]
+    UnknownPoint {
+        /// `"mass body"`, ...
+        kind: &'static str,
+        /// The body.
+        body: String,
+        /// The point asked for.
+        point: String,
+    },
+
+    /// The child is already attached to a parent (a node has at most one parent).
+    #[error("cannot attach {kind} '{child}' to '{new_parent}': it is already attached to '{parent}' (detach it first)")]
+    AlreadyAttached {
+        /// `"mass body"`, ...
+        kind: &'static str,
+        /// The child.
+        child: String,
+        /// Its current parent.
+        parent: String,
+        /// The parent asked for.
+        new_parent: String,
+    },
+
+    /// The object is not attached to anything, so it cannot be detached.
+    #[error("cannot detach {kind} '{name}': it is not attached to a parent")]
+    NotAttached {
+        /// `"mass body"`, ...
+        kind: &'static str,
+        /// The object.
+        name: String,
+    },
+
+    /// A DynBody's mass may not become a subcomponent of a pure mass body (spec §3.1.1,
+    /// §3.4.5: "a DynBody may not attach as a child to a MassBody parent").
+    #[error("cannot attach mass body '{child}' (owned by a DynBody) under the pure mass body '{parent}': a DynBody may not be a subcomponent of a MassBody (spec §3.4.5)")]
+    DynBodyUnderMassBody {
+        /// The DynBody-owned child.
+        child: String,
+        /// The pure mass parent.
+        parent: String,
+    },
+
     /// Two frames are in different trees, so no relative state exists.
     #[error("frames '{a}' and '{b}' are not connected: they have no common ancestor")]
     NotConnected {

@@ -8,6 +8,8 @@
 //!   inertia tensors;
 //! - [`time`]: epochs and time scales (hifitime), the exact simulation clock;
 //! - [`frame`]: the reference-frame tree and relative states;
+//! - [`mass`]: mass properties, mass points, mass trees, composite properties, attach/detach;
+//! - [`handles`]: the typed handles of the arenas;
 //! - [`error`]: the one error type.
 //!
 //! ```
@@ -31,6 +33,8 @@
 
 pub mod error;
 pub mod frame;
+pub mod handles;
+pub mod mass;
 pub mod math;
 pub mod time;
 

@@ -3,18 +3,14 @@
 use std::collections::HashMap;
 
 use serde::{Deserialize, Serialize};
-use slotmap::{new_key_type, SlotMap};
+use slotmap::SlotMap;
 
 use super::state::Kinematics;
 use super::FrameState;
 use crate::error::{Error, Result};
 use crate::math::{LeftQuaternion, Matrix3, Vector3};
 
-new_key_type! {
-    /// Handle of a frame in a [`FrameTree`]. Cheap to copy; a handle of a removed frame is
-    /// detected ([`Error::StaleHandle`]) rather than aliasing a new frame.
-    pub struct FrameId;
-}
+pub use crate::handles::FrameId;
 
 /// Whether re-parenting keeps the frame where it is in the world or keeps its numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -82,6 +82,21 @@ impl InertiaTensor {
         Self::new(m, what)
     }
 
+    /// The inverse tensor (1/(kg·m²)), by nalgebra's closed-form 3×3 inverse (cofactors over
+    /// the determinant; a Cholesky inverse cost 4× more in the composite benchmark). The
+    /// tensor is positive definite by construction, so the determinant is positive; the
+    /// zero fallback is unreachable and only keeps this function panic-free.
+    pub fn inverse(&self) -> Matrix3 {
+        let inverse = self.0.try_inverse().unwrap_or_else(Matrix3::zeros);
+        (inverse + inverse.transpose()) * 0.5
+    }
+
+    /// A tensor known to be valid because it was built from valid tensors by rotations and
+    /// parallel-axis additions (composite properties); symmetrized, not re-checked.
+    pub(crate) fn from_valid_sum(matrix: Matrix3) -> Self {
+        Self((matrix + matrix.transpose()) * 0.5)
+    }
+
     /// The tensor (kg·m², tensor form).
     pub fn matrix(&self) -> &Matrix3 {
         &self.0
@@ -185,6 +200,19 @@ mod tests {
         let mut nan = Matrix3::identity();
         nan[(1, 2)] = f64::NAN;
         assert!(matches!(InertiaTensor::new(nan, w), Err(Error::NonFinite { .. })));
+    }
+
+    /// The inverse is the inverse, and symmetric, even for an ill-conditioned tensor.
+    #[test]
+    fn inverse_is_consistent() {
+        let t = crate::math::EulerSequence::YawPitchRoll.to_matrix([0.3, 0.2, 0.1]);
+        for moments in [[3.0, 4.0, 5.0], [1e-3, 1e4, 1e4]] {
+            let i = InertiaTensor::from_principal(moments, &t, w).unwrap();
+            let inv = i.inverse();
+            assert_eq!(inv, inv.transpose());
+            // Relative residual ~ condition number (1e7) × ε ≈ 2e-9 in the worst case.
+            assert!((i.matrix() * inv - Matrix3::identity()).amax() < 1e-8);
+        }
     }
 
     #[test]

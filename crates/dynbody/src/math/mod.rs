@@ -8,10 +8,12 @@
 
 mod euler;
 mod inertia;
+mod pose;
 mod quaternion;
 
 pub use euler::EulerSequence;
 pub use inertia::InertiaTensor;
+pub use pose::Pose;
 pub use quaternion::{
     validate_transformation_matrix, LeftQuaternion, ORTHONORMAL_TOLERANCE, UNIT_NORM_TOLERANCE,
 };
