@@ -14,11 +14,17 @@ Conventions (the same as JEOD's; see ``docs/conventions.md``):
   ``Q = [cos θ/2, −sin θ/2·u]``; the *right* quaternion is the conjugate of ``Q``.
 - Euler angles are JEOD *transformation* sequences named like ``"yaw_pitch_roll"``
   (roll = x, pitch = y, yaw = z): z, then y, then x, ``T = T_x(roll) T_y(pitch) T_z(yaw)``.
+- Mass (:class:`MassTree`, :class:`MassProperties`): the centre of mass is given in the
+  body's *structural* frame; the inertia is about the centre of mass in *body* axes, in
+  tensor form (off-diagonal elements are the *negated* products of inertia); ``T_struct_body``
+  maps structural to body components. Mass points have a position in the structural frame
+  and an orientation ``T_struct_point``. Euler angles passed as ``(sequence_name, angles)``
+  are in radians.
 - Time: :class:`Epoch` is exact to the nanosecond in any of UTC, TAI, TT, TDB, ET, GPST…;
   :class:`SimClock` accumulates steps as integers (no drift).
 
 Errors: everything the engine rejects raises a subclass of :class:`DynbodyError` whose
-message names the offending frame or argument; a call that raises changes nothing.
+message names the offending frame, body, point or argument; a call that raises changes nothing.
 """
 
 from importlib.metadata import PackageNotFoundError, version as _version
@@ -28,6 +34,8 @@ from ._core import (
     Epoch,
     FrameState,
     FrameTree,
+    MassProperties,
+    MassTree,
     SimClock,
     euler_from_matrix,
     euler_sequences,
@@ -67,6 +75,9 @@ __all__ = [
     # frames
     "FrameTree",
     "FrameState",
+    # mass bodies
+    "MassTree",
+    "MassProperties",
     # attitude and inertia
     "left_quaternion_from_matrix",
     "matrix_from_left_quaternion",

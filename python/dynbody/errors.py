@@ -8,10 +8,12 @@
     ├── InvalidMatrixError     ValueError  matrix not orthonormal (1e-9), or a reflection
     ├── InvalidInertiaError    ValueError  inertia not symmetric / positive definite / triangle
     ├── InvalidValueError      ValueError  value out of range, invalid name, wrong array shape
-    ├── UnknownNameError       LookupError no frame / Euler sequence / time scale of that name
-    ├── DuplicateNameError     ValueError  a frame of that name exists already
-    ├── TopologyError                      cycle, removing a frame with children, frames not
-    │                                      connected, inertial-frame rule
+    ├── UnknownNameError       LookupError no frame / mass body / mass point / body / Euler
+    │                                      sequence / time scale of that name
+    ├── DuplicateNameError     ValueError  a frame / body / point of that name exists already
+    ├── TopologyError                      cycle, second parent, removing or detaching what
+    │                                      cannot be, frames not connected, inertial-frame
+    │                                      rule, a DynBody's mass under a pure mass body
     └── TimeError              ValueError  unparsable epoch, invalid clock step
 
 Each message is the engine's text and names the offending frame or argument. An argument

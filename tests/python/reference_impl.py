@@ -111,3 +111,25 @@ def inverse(b_in_a: State) -> State:
     t = b_in_a.t
     r = -t @ b_in_a.r
     return State(r, -t @ b_in_a.v - np.cross(b_in_a.w, r), t.T, -t.T @ b_in_a.w)
+
+
+# --- mass properties (written from the textbook definitions, not from the engine) ---------
+
+
+def point_mass_inertia(mass: float, d) -> np.ndarray:
+    """Tensor-form inertia of a point mass at d about the origin: m(|d|²E − d dᵀ)
+    (diagonal m(y²+z²)…, off-diagonal −m·x·y…: the negated products of inertia)."""
+    d = np.asarray(d, dtype=float)
+    return mass * (d @ d * np.eye(3) - np.outer(d, d))
+
+
+def random_rotation(rng: np.random.Generator) -> np.ndarray:
+    """A random transformation matrix (the Hamilton matrix of a random unit quaternion)."""
+    return hamilton_matrix(random_unit_quaternion(rng))
+
+
+def random_principal_moments(rng: np.random.Generator, scale: float = 1.0) -> np.ndarray:
+    """Principal moments [a+b, b+c, a+c] with a, b, c > 0: every such triple satisfies the
+    triangle inequality (and every valid triple is of this form)."""
+    a, b, c = rng.uniform(0.05, 1.0, 3) * scale
+    return np.array([a + b, b + c, a + c])

@@ -120,3 +120,9 @@ pub fn matrix_to_py<'py>(py: Python<'py>, m: &Matrix3) -> Bound<'py, PyArray2<f6
     let a = Array2::from_shape_fn((3, 3), |(i, j)| m[(i, j)]);
     PyArray2::from_owned_array(py, a)
 }
+
+/// `[x, y, z]` with each number in Rust's round-trip (`{:?}`) form, for `__repr__`.
+pub fn fmt_vec(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
+    format!("[{}]", parts.join(", "))
+}

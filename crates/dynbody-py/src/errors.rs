@@ -8,10 +8,13 @@
 //!     ├── InvalidMatrixError      (+ValueError)   matrix not orthonormal, or a reflection
 //!     ├── InvalidInertiaError     (+ValueError)   inertia tensor not symmetric / positive / triangle
 //!     ├── InvalidValueError       (+ValueError)   value out of range, bad name, wrong array shape
-//!     ├── UnknownNameError        (+LookupError)  no frame / sequence / time scale of that name
+//!     ├── UnknownNameError        (+LookupError)  no frame / mass body / mass point /
+//!     │                                           sequence / time scale of that name
 //!     ├── DuplicateNameError      (+ValueError)   name already taken
-//!     ├── TopologyError                           cycle, frame with children, not connected,
-//!     │                                           inertial-frame rule, stale handle
+//!     ├── TopologyError                           cycle, frame or body with children, not
+//!     │                                           connected, inertial-frame rule, stale
+//!     │                                           handle, already attached, not attached,
+//!     │                                           DynBody mass under a pure mass body
 //!     └── TimeError               (+ValueError)   unparsable epoch, bad clock step
 //! ```
 //!
@@ -65,13 +68,18 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         E::NotOrthonormal { .. } | E::NotProperRotation { .. } => Kind::InvalidMatrix,
         E::InvalidInertia { .. } => Kind::InvalidInertia,
         E::InvalidValue { .. } | E::InvalidName { .. } => Kind::InvalidValue,
-        E::UnknownName { .. } => Kind::UnknownName,
+        E::UnknownName { .. } | E::UnknownPoint { .. } => Kind::UnknownName,
         E::DuplicateName { .. } => Kind::DuplicateName,
         E::Cycle { .. }
         | E::HasChildren { .. }
         | E::NotConnected { .. }
         | E::InertialFrameRule { .. }
-        | E::StaleHandle { .. } => Kind::Topology,
+        | E::StaleHandle { .. }
+        | E::AlreadyAttached { .. }
+        | E::NotAttached { .. }
+        | E::StillAttached { .. }
+        | E::FrameNotOfBody { .. }
+        | E::DynBodyUnderMassBody { .. } => Kind::Topology,
         E::Time { .. } => Kind::Time,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,
@@ -125,15 +133,20 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
         unknown_name: new_class(
             py,
             "UnknownNameError",
-            "No frame, Euler sequence or time scale has this name.",
+            "No frame, mass body, mass point, Euler sequence or time scale has this name.",
             &[b, &lookup_error],
         )?,
-        duplicate_name: v("DuplicateNameError", "A frame of this name already exists.")?,
+        duplicate_name: v(
+            "DuplicateNameError",
+            "A frame, mass body or mass point (within its body) of this name already exists.",
+        )?,
         topology: new_class(
             py,
             "TopologyError",
-            "The operation would break the frame tree: a cycle, removing a frame that has \
-             children, frames in different trees, or an inertial-frame rule.",
+            "The operation would break a frame or mass tree: a cycle, removing a frame or body \
+             that has children (or a parent), frames in different trees, an inertial-frame \
+             rule, attaching a body that is already attached, detaching one that is not, or \
+             a DynBody's mass under a pure mass body.",
             &[b],
         )?,
         time: v(

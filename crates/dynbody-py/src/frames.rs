@@ -8,7 +8,7 @@ use pyo3::types::PyString;
 use dynbody::frame::{FrameId, FrameState, FrameTree, Reparent};
 use dynbody::math::LeftQuaternion;
 
-use crate::convert::{array4, matrix3, matrix_to_py, to_array1, vector3, vector_to_py};
+use crate::convert::{array4, fmt_vec, matrix3, matrix_to_py, to_array1, vector3, vector_to_py};
 use crate::errors::{invalid_value, IntoPyResult};
 
 /// The state of one frame relative to another (read-only).
@@ -27,11 +27,6 @@ use crate::errors::{invalid_value, IntoPyResult};
 #[pyclass(name = "FrameState", module = "dynbody", frozen)]
 pub struct PyFrameState {
     inner: FrameState,
-}
-
-fn fmt_vec(v: &[f64]) -> String {
-    let parts: Vec<String> = v.iter().map(|x| format!("{x:?}")).collect();
-    format!("[{}]", parts.join(", "))
 }
 
 #[pymethods]

@@ -7,6 +7,7 @@
 //! - [`errors`]: exception classes and the engine-error mapping;
 //! - [`convert`]: numpy / sequences ↔ nalgebra with shape checks;
 //! - [`frames`]: `FrameTree`, `FrameState`;
+//! - [`mass`]: `MassTree`, `MassProperties`;
 //! - [`math`]: quaternions, Euler sequences, inertia tensors;
 //! - [`time`]: `Epoch`, `SimClock`.
 
@@ -15,6 +16,7 @@ use pyo3::prelude::*;
 mod convert;
 mod errors;
 mod frames;
+mod mass;
 mod math;
 mod time;
 
@@ -24,6 +26,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<frames::PyFrameTree>()?;
     m.add_class::<frames::PyFrameState>()?;
+    m.add_class::<mass::PyMassTree>()?;
+    m.add_class::<mass::PyMassProperties>()?;
     m.add_class::<time::PyEpoch>()?;
     m.add_class::<time::PySimClock>()?;
     m.add_function(wrap_pyfunction!(math::left_quaternion_from_matrix, m)?)?;

@@ -181,6 +181,17 @@ pub enum Error {
         new_parent: String,
     },
 
+    /// An attached object cannot be removed; detach it first.
+    #[error("cannot remove {kind} '{name}': it is attached to '{parent}' (detach it first)")]
+    StillAttached {
+        /// `"mass body"`, ...
+        kind: &'static str,
+        /// The object.
+        name: String,
+        /// Its parent.
+        parent: String,
+    },
+
     /// The object is not attached to anything, so it cannot be detached.
     #[error("cannot detach {kind} '{name}': it is not attached to a parent")]
     NotAttached {
@@ -198,6 +209,32 @@ pub enum Error {
         child: String,
         /// The pure mass parent.
         parent: String,
+    },
+
+    /// A frame passed to a body's setter is not one of the frames of that body's tree.
+    #[error("frame '{frame}' cannot be used to set the state of body '{body}': {reason}")]
+    FrameNotOfBody {
+        /// The frame.
+        frame: String,
+        /// The body.
+        body: String,
+        /// Why not (not a body frame, or a frame of an unattached body).
+        reason: String,
+    },
+
+    /// An operation needs state items that are not initialized yet.
+    #[error("body '{body}': {operation} needs {missing} initialized at '{frame}', which is not (initialized: {initialized})")]
+    IncompleteState {
+        /// The (root) body.
+        body: String,
+        /// What was asked.
+        operation: String,
+        /// The frame that lacks them.
+        frame: String,
+        /// The missing items.
+        missing: String,
+        /// The items that are initialized.
+        initialized: String,
     },
 
     /// Two frames are in different trees, so no relative state exists.

@@ -5,9 +5,9 @@
 //! the structure poses (p_c, T_Nc):
 //! - M = m₀ + Σ m_c;
 //! - CoM in N's structure: R = (m₀ r₀ + Σ m_c (p_c + T_Ncᵀ r_c)) / M;
-//! - inertia about R in N's structural axes: I_s = T_sbᵀ I₀ T_sb + m₀ P(r₀ − R)
-//!   + Σ [ (T_c T_Nc)ᵀ I_c (T_c T_Nc) + m_c P(p_c + T_Ncᵀ r_c − R) ], with the parallel-axis
-//!   term P(d) = |d|² E − d dᵀ;
+//! - inertia about R in N's structural axes, with the parallel-axis term
+//!   P(d) = |d|² E − d dᵀ: I_s = T_sbᵀ I₀ T_sb + m₀ P(r₀ − R)
+//!   + Σ [ (T_c T_Nc)ᵀ I_c (T_c T_Nc) + m_c P(p_c + T_Ncᵀ r_c − R) ];
 //! - composite body axes = core body axes: I = T_sb I_s T_sbᵀ.
 
 use super::tree::MassTree;

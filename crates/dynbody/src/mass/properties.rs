@@ -45,7 +45,7 @@ impl MassProperties {
         inertia: Matrix3,
         what: impl Fn() -> String,
     ) -> Result<Self> {
-        let inertia = InertiaTensor::new(inertia, || format!("{}", what()))?;
+        let inertia = InertiaTensor::new(inertia, &what)?;
         Self::new(mass, center_of_mass, Matrix3::identity(), inertia, what)
     }
 

@@ -212,7 +212,16 @@ fn detaching_a_root_and_removing_attached_bodies_are_rejected() {
         })
     );
     assert!(matches!(t.remove_body(a), Err(Error::HasChildren { .. })));
-    assert!(matches!(t.remove_body(b), Err(Error::AlreadyAttached { .. })));
+    assert_eq!(
+        t.remove_body(b),
+        Err(Error::StillAttached {
+            kind: "mass body",
+            name: "b".into(),
+            parent: "a".into()
+        })
+    );
+    let r = t.structure_pose_in(a, b);
+    assert!(matches!(r, Err(Error::InvalidValue { .. })), "{r:?}");
     assert_eq!(snapshot(&t), before);
     t.detach(b).unwrap();
     t.remove_body(b).unwrap();

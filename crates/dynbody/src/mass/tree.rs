@@ -160,11 +160,10 @@ impl MassTree {
             });
         }
         if let Some(parent) = node.parent {
-            return Err(Error::AlreadyAttached {
+            return Err(Error::StillAttached {
                 kind: KIND,
-                child: node.name.clone(),
+                name: node.name.clone(),
                 parent: self.nodes[parent].name.clone(),
-                new_parent: "(removal)".into(),
             });
         }
         let name = node.name.clone();
@@ -243,9 +242,15 @@ impl MassTree {
         self.get(ancestor)?;
         while cursor != ancestor {
             let Some(parent) = node.parent else {
-                return Err(Error::NotConnected {
-                    a: self.nodes[id].name.clone(),
-                    b: self.nodes[ancestor].name.clone(),
+                return Err(Error::InvalidValue {
+                    what: format!(
+                        "structure pose of mass body '{}' in '{}'",
+                        self.nodes[id].name, self.nodes[ancestor].name
+                    ),
+                    rule: format!(
+                        "'{}' is not an ancestor of '{}'",
+                        self.nodes[ancestor].name, self.nodes[id].name
+                    ),
                 });
             };
             pose = node.structure_pose.then(&pose);
