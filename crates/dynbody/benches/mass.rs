@@ -68,7 +68,8 @@ fn baseline_direct_sum(parts: &[(f64, Vector3, Matrix3)]) -> (f64, Vector3, Matr
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("mass_composite_100_nodes");
-    let shapes: [(&str, fn(usize) -> usize); 2] = [("ternary", |i| (i - 1) / 3), ("chain", |i| i - 1)];
+    type ParentOf = fn(usize) -> usize;
+    let shapes: [(&str, ParentOf); 2] = [("ternary", |i| (i - 1) / 3), ("chain", |i| i - 1)];
     for (shape, parent) in shapes {
         let (mut tree, ids) = build(parent);
         let leaf = ids[NODES - 1];

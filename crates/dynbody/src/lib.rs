@@ -10,6 +10,9 @@
 //! - [`frame`]: the reference-frame tree and relative states;
 //! - [`mass`]: mass properties, mass points, mass trees, composite properties, attach/detach;
 //! - [`handles`]: the typed handles of the arenas;
+//! - [`body`]: DynBody: body frames, vehicle points, staged state setting and
+//!   propagation, the integration frame and its switch, initialization-time attachment;
+//! - [`sim`]: the World that owns frames, mass bodies and DynBodies;
 //! - [`error`]: the one error type.
 //!
 //! ```
@@ -31,11 +34,13 @@
 
 #![warn(missing_docs)]
 
+pub mod body;
 pub mod error;
 pub mod frame;
 pub mod handles;
 pub mod mass;
 pub mod math;
+pub mod sim;
 pub mod time;
 
 pub use error::{Error, Result};

@@ -15,7 +15,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::math::{validate_transformation_matrix, LeftQuaternion, Matrix3, Vector3};
+use crate::math::{validate_transformation_matrix, LeftQuaternion, Matrix3, Pose, Vector3};
 
 /// Translational and rotational state of a frame relative to a reference frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -120,6 +120,39 @@ impl FrameState {
             attitude: b_in_a.attitude.then(&c_in_b.attitude),
             t_parent_this: k.t_parent_this,
             ang_vel: k.ang_vel,
+        }
+    }
+
+    /// The state of a frame C fixed in this frame B at `c_in_b` (no relative motion), given
+    /// `self` = B relative to A: C relative to A by [`Self::compose`] with `v_BC = ω_BC = 0`,
+    /// which is spec eqs. 3.20–3.23 (forward propagation; a reverse propagation, eqs.
+    /// 3.24–3.27, is this with the inverted pose).
+    pub fn offset_by(&self, c_in_b: &Pose) -> FrameState {
+        let mut k = Kinematics {
+            position: *c_in_b.position(),
+            velocity: Vector3::zeros(),
+            t_parent_this: *c_in_b.matrix(),
+            ang_vel: Vector3::zeros(),
+        };
+        k.prepend(&self.position, &self.velocity, &self.t_parent_this, &self.ang_vel);
+        k.into_state()
+    }
+
+    /// Copies the given items from `other` (the rest of `self` is unchanged).
+    pub(crate) fn copy_items(&mut self, other: &FrameState, items: crate::body::StateItems) {
+        use crate::body::StateItems;
+        if items.contains(StateItems::POSITION) {
+            self.position = other.position;
+        }
+        if items.contains(StateItems::VELOCITY) {
+            self.velocity = other.velocity;
+        }
+        if items.contains(StateItems::ATTITUDE) {
+            self.attitude = other.attitude;
+            self.t_parent_this = other.t_parent_this;
+        }
+        if items.contains(StateItems::RATE) {
+            self.ang_vel = other.ang_vel;
         }
     }
 

@@ -307,6 +307,12 @@ impl FrameTree {
         self.set_state(id, s)
     }
 
+    /// Mutable access to a frame's state for the engine's own propagation (the values it
+    /// writes are computed from validated inputs).
+    pub(crate) fn state_mut(&mut self, id: FrameId) -> Option<&mut FrameState> {
+        self.frames.get_mut(id).map(|f| &mut f.state)
+    }
+
     /// True when `ancestor` is `id` or lies on the path from `id` to its root.
     pub fn is_ancestor_or_self(&self, ancestor: FrameId, id: FrameId) -> bool {
         let mut cursor = Some(id);

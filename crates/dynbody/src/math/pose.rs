@@ -65,6 +65,15 @@ impl Pose {
         }
     }
 
+    /// From parts already known to be valid (a validated position and an exact rotation
+    /// held by another validated object); neither checked nor re-orthonormalized.
+    pub(crate) fn from_trusted(position: Vector3, t_parent_this: Matrix3) -> Self {
+        Self {
+            position,
+            t_parent_this,
+        }
+    }
+
     /// Position of this frame's origin in the parent's axes (m).
     pub fn position(&self) -> &Vector3 {
         &self.position

@@ -1,0 +1,103 @@
+//! Initialization-time attachment of DynBodies (spec §3.4.5: "Neither the parent nor child
+//! state has been initialized ... Only the MassBody properties are updated in this case").
+//! Momentum-conserving attachment of bodies in flight is a later layer.
+
+use super::StateItems;
+use crate::error::{Error, Result};
+use crate::handles::BodyId;
+use crate::math::Pose;
+use crate::sim::world::BODY;
+use crate::sim::World;
+
+/// Where a child attaches.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AttachGeometry<'a> {
+    /// The child's structural frame at this pose in the parent's structural frame.
+    Pose(Pose),
+    /// The child's point mated to the parent's point (180° about the point z axis).
+    Points {
+        /// The child's mass point.
+        child_point: &'a str,
+        /// The parent's mass point.
+        parent_point: &'a str,
+    },
+}
+
+impl World {
+    /// Attaches `child` (a root body) under `parent` before either tree has any state: the
+    /// mass trees join (composites update), the child's frames move under the parent's
+    /// integration frame, and from then on the root's integrated frame carries the state of
+    /// the whole rigid tree.
+    ///
+    /// Rules, checked before anything changes: both bodies exist and differ; the child is
+    /// a root; neither tree has any initialized state item (attaching bodies in flight
+    /// conserves momentum and is a separate operation); the mass-tree rules (no cycle);
+    /// mated points exist.
+    pub fn attach_at_initialization(
+        &mut self,
+        child: BodyId,
+        parent: BodyId,
+        geometry: AttachGeometry,
+    ) -> Result<()> {
+        let c = self.body(child)?;
+        let p = self.body(parent)?;
+        if let Some(current) = c.parent {
+            return Err(Error::AlreadyAttached {
+                kind: BODY,
+                child: c.name.clone(),
+                parent: self.bodies[current].name.clone(),
+                new_parent: p.name.clone(),
+            });
+        }
+        let (child_mass, parent_mass) = (c.mass, p.mass);
+        self.mass.validate_attach(child_mass, parent_mass)?;
+        for tree_member in [child, parent] {
+            let root = self.root_body(tree_member)?;
+            for &b in &self.bodies[root].tree {
+                for f in &self.bodies[b].frames {
+                    if f.items != StateItems::NONE {
+                        return Err(Error::InvalidValue {
+                            what: format!("initialization-time attachment of '{}' to '{}'", self.bodies[child].name, self.bodies[parent].name),
+                            rule: format!(
+                                "{} already has initialized state ({}); bodies with states attach with momentum conservation instead",
+                                self.frame_label(f.frame),
+                                f.items
+                            ),
+                        });
+                    }
+                }
+            }
+        }
+        let pose = match geometry {
+            AttachGeometry::Pose(pose) => pose,
+            AttachGeometry::Points {
+                child_point,
+                parent_point,
+            } => self
+                .mass
+                .mated_points_pose(child_mass, child_point, parent_mass, parent_point)?,
+        };
+        // All checks passed.
+        self.mass.attach(child_mass, parent_mass, pose)?;
+        self.bodies[child].parent = Some(parent);
+        self.bodies[parent].children.push(child);
+        self.bodies[child].tree.clear();
+        self.bodies[child].sources = [None; 4];
+        let root = self.root_body(parent)?;
+        let integration_frame = self.bodies[root].integration_frame;
+        self.rebuild_tree(root);
+        self.set_integration_frame_without_preserving_state(root, integration_frame)?;
+        Ok(())
+    }
+
+    /// Recomputes the pre-order member list of a root's tree.
+    pub(crate) fn rebuild_tree(&mut self, root: BodyId) {
+        let mut order = Vec::with_capacity(self.bodies[root].tree.len() + 1);
+        let mut stack = vec![root];
+        while let Some(b) = stack.pop() {
+            order.push(b);
+            stack.extend(self.bodies[b].children.iter().rev());
+        }
+        self.bodies[root].tree = order;
+    }
+}
