@@ -12,6 +12,9 @@
 //! - [`handles`]: the typed handles of the arenas;
 //! - [`body`]: DynBody: body frames, vehicle points, staged state setting and
 //!   propagation, the integration frame and its switch, initialization-time attachment;
+//! - [`loads`]: forces, torques and wrenches in three categories, collected across a tree;
+//! - [`dynamics`]: equations of motion (composite- or structure-integrated), gravity hook,
+//!   vehicle-point accelerations;
 //! - [`sim`]: the World that owns frames, mass bodies and DynBodies;
 //! - [`error`]: the one error type.
 //!
@@ -35,9 +38,11 @@
 #![warn(missing_docs)]
 
 pub mod body;
+pub mod dynamics;
 pub mod error;
 pub mod frame;
 pub mod handles;
+pub mod loads;
 pub mod mass;
 pub mod math;
 pub mod sim;

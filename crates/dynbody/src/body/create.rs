@@ -62,6 +62,8 @@ impl World {
             children: Vec::new(),
             tree: Vec::new(),
             sources: [None; 4],
+            loads: Default::default(),
+            collected: Default::default(),
         });
         let mass = self.mass.add_owned_body(name, core, id)?;
         let kinds = [

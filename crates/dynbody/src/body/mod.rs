@@ -32,6 +32,7 @@ pub use items::{StateItem, StateItems};
 use serde::{Deserialize, Serialize};
 
 use crate::handles::{BodyId, FrameId, MassId};
+use crate::loads::{BodyLoads, CollectedLoads};
 
 /// Which body frame the integrator integrates (spec §3.4.14–3.4.15).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -108,6 +109,11 @@ pub struct DynBody {
     /// For a root: the frame that is the definitive source of each item (indexed by
     /// [`StateItem::index`]).
     pub(crate) sources: [Option<FrameId>; 4],
+    /// The body's own loads (structural frame).
+    pub(crate) loads: BodyLoads,
+    /// The last collection of its loads and its children's (structural frame, about the
+    /// composite CoM).
+    pub(crate) collected: CollectedLoads,
 }
 
 /// Index of the structure frame in [`DynBody::frames`].
@@ -164,5 +170,9 @@ impl DynBody {
     /// The attached child bodies.
     pub fn children(&self) -> &[BodyId] {
         &self.children
+    }
+    /// The last collected loads (per category, structural frame, about the composite CoM).
+    pub fn collected(&self) -> &CollectedLoads {
+        &self.collected
     }
 }
