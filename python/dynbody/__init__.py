@@ -20,6 +20,12 @@ Conventions (the same as JEOD's; see ``docs/conventions.md``):
   maps structural to body components. Mass points have a position in the structural frame
   and an orientation ``T_struct_point``. Euler angles passed as ``(sequence_name, angles)``
   are in radians.
+- Dynamic bodies (:class:`World`): each body has body frames ``<body>.structure``,
+  ``<body>.core_body``, ``<body>.composite_body`` and ``<body>.<point>`` (vehicle points),
+  all children of the body's inertial *integration frame*, with states relative to it.
+  States are set staged on any body frame of a body tree (which becomes the source of
+  those items) and carried everywhere by ``propagate_state`` — attitude first; rate and
+  position need the attitude; velocity needs attitude and rate.
 - Time: :class:`Epoch` is exact to the nanosecond in any of UTC, TAI, TT, TDB, ET, GPST…;
   :class:`SimClock` accumulates steps as integers (no drift).
 
@@ -37,6 +43,7 @@ from ._core import (
     MassProperties,
     MassTree,
     SimClock,
+    World,
     euler_from_matrix,
     euler_sequences,
     inertia_in_axes,
@@ -51,6 +58,7 @@ from ._core import (
 from .errors import (
     DuplicateNameError,
     DynbodyError,
+    IncompleteStateError,
     InvalidInertiaError,
     InvalidMatrixError,
     InvalidQuaternionError,
@@ -78,6 +86,8 @@ __all__ = [
     # mass bodies
     "MassTree",
     "MassProperties",
+    # dynamic bodies
+    "World",
     # attitude and inertia
     "left_quaternion_from_matrix",
     "matrix_from_left_quaternion",
@@ -104,6 +114,7 @@ __all__ = [
     "UnknownNameError",
     "DuplicateNameError",
     "TopologyError",
+    "IncompleteStateError",
     "TimeError",
     "__version__",
 ]

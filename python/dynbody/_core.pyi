@@ -1,12 +1,14 @@
 # Type stubs of the Rust extension dynbody._core (crates/dynbody-py). Docstrings live in the
 # extension itself (help(dynbody.FrameTree) etc.); keep this file in step with it.
-from typing import final
+from typing import Iterable, Literal, final
 
 import numpy as np
 import numpy.typing as npt
 
 ArrayLike = npt.ArrayLike
 Vec = npt.NDArray[np.float64]
+StateItemName = Literal["position", "velocity", "attitude", "rate"]
+StateItems = str | Iterable[str]
 
 __version__: str
 UNIT_NORM_TOLERANCE: float
@@ -21,6 +23,7 @@ class InvalidValueError(DynbodyError, ValueError): ...
 class UnknownNameError(DynbodyError, LookupError): ...
 class DuplicateNameError(DynbodyError, ValueError): ...
 class TopologyError(DynbodyError): ...
+class IncompleteStateError(DynbodyError): ...
 class TimeError(DynbodyError, ValueError): ...
 
 @final
@@ -143,6 +146,119 @@ class MassTree:
     def names(self) -> list[str]: ...
     def __len__(self) -> int: ...
     def __contains__(self, name: object) -> bool: ...
+
+@final
+class World:
+    def __init__(self) -> None: ...
+    def add_frame(self, name: str, parent: str | None = None, inertial: bool = False) -> None: ...
+    def set_frame_state(
+        self,
+        name: str,
+        *,
+        position: ArrayLike | None = None,
+        velocity: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        matrix: ArrayLike | None = None,
+        right_quaternion: ArrayLike | None = None,
+        ang_vel: ArrayLike | None = None,
+    ) -> None: ...
+    def add_body(
+        self,
+        name: str,
+        *,
+        integration_frame: str,
+        mass: float,
+        center_of_mass: ArrayLike,
+        inertia: ArrayLike | None = None,
+        principal_moments: ArrayLike | None = None,
+        principal_axes: ArrayLike | None = None,
+        inertia_about_structure_origin: ArrayLike | None = None,
+        t_struct_body: ArrayLike | None = None,
+        body_euler: tuple[str, ArrayLike] | None = None,
+        integrated: Literal["composite_body", "structure"] = "composite_body",
+        translational_dynamics: bool = True,
+        rotational_dynamics: bool = True,
+        compute_point_derivatives: bool = False,
+    ) -> None: ...
+    def add_mass_point(
+        self,
+        body: str,
+        name: str,
+        *,
+        position: ArrayLike,
+        matrix: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        euler: tuple[str, ArrayLike] | None = None,
+    ) -> None: ...
+    def register_vehicle_point(self, body: str, point: str) -> str: ...
+    def set_core_properties(
+        self,
+        body: str,
+        *,
+        mass: float,
+        center_of_mass: ArrayLike,
+        inertia: ArrayLike | None = None,
+        principal_moments: ArrayLike | None = None,
+        principal_axes: ArrayLike | None = None,
+        inertia_about_structure_origin: ArrayLike | None = None,
+        t_struct_body: ArrayLike | None = None,
+        body_euler: tuple[str, ArrayLike] | None = None,
+    ) -> None: ...
+    def attach_at_initialization(
+        self,
+        child: str,
+        parent: str,
+        *,
+        position: ArrayLike | None = None,
+        matrix: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        child_point: str | None = None,
+        parent_point: str | None = None,
+    ) -> None: ...
+    def set_position(self, body: str, frame: str, position: ArrayLike) -> None: ...
+    def set_velocity(self, body: str, frame: str, velocity: ArrayLike) -> None: ...
+    def set_attitude(
+        self,
+        body: str,
+        frame: str,
+        *,
+        quaternion: ArrayLike | None = None,
+        matrix: ArrayLike | None = None,
+        right_quaternion: ArrayLike | None = None,
+    ) -> None: ...
+    def set_attitude_rate(self, body: str, frame: str, ang_vel: ArrayLike) -> None: ...
+    def set_state(
+        self,
+        body: str,
+        frame: str,
+        items: StateItems,
+        *,
+        position: ArrayLike | None = None,
+        velocity: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        matrix: ArrayLike | None = None,
+        right_quaternion: ArrayLike | None = None,
+        ang_vel: ArrayLike | None = None,
+    ) -> None: ...
+    def set_state_source(self, body: str, frame: str, items: StateItems) -> None: ...
+    def propagate_state(self, body: str) -> list[StateItemName]: ...
+    def propagate_full_state(self, body: str) -> None: ...
+    def initialized_items(self, frame: str) -> list[StateItemName]: ...
+    def switch_integration_frame(self, body: str, frame: str) -> None: ...
+    def state(self, frame: str) -> FrameState: ...
+    def relative_state(self, subject: str, reference: str) -> FrameState: ...
+    def body_frames(self, body: str) -> list[str]: ...
+    def integration_frame(self, body: str) -> str: ...
+    def integrated_frame(self, body: str) -> str: ...
+    def body_options(self, body: str) -> dict[str, str | bool]: ...
+    def parent_body(self, body: str) -> str | None: ...
+    def child_bodies(self, body: str) -> list[str]: ...
+    def root_body(self, body: str) -> str: ...
+    def core(self, body: str) -> MassProperties: ...
+    def composite(self, body: str) -> MassProperties: ...
+    def bodies(self) -> list[str]: ...
+    def frame_names(self) -> list[str]: ...
+    def frame_parent(self, frame: str) -> str | None: ...
 
 @final
 class Epoch:

@@ -13,7 +13,10 @@
     ├── DuplicateNameError     ValueError  a frame / body / point of that name exists already
     ├── TopologyError                      cycle, second parent, removing or detaching what
     │                                      cannot be, frames not connected, inertial-frame
-    │                                      rule, a DynBody's mass under a pure mass body
+    │                                      rule, a DynBody's mass under a pure mass body, a
+    │                                      frame that is not a body frame of the body's tree
+    ├── IncompleteStateError               an operation needs state items (position,
+    │                                      velocity, attitude, rate) not yet initialized
     └── TimeError              ValueError  unparsable epoch, invalid clock step
 
 Each message is the engine's text and names the offending frame or argument. An argument
@@ -23,6 +26,7 @@ that cannot be converted to a float array at all raises the built-in ``TypeError
 from ._core import (
     DuplicateNameError,
     DynbodyError,
+    IncompleteStateError,
     InvalidInertiaError,
     InvalidMatrixError,
     InvalidQuaternionError,
@@ -43,5 +47,6 @@ __all__ = [
     "UnknownNameError",
     "DuplicateNameError",
     "TopologyError",
+    "IncompleteStateError",
     "TimeError",
 ]

@@ -133,3 +133,56 @@ def random_principal_moments(rng: np.random.Generator, scale: float = 1.0) -> np
     triangle inequality (and every valid triple is of this form)."""
     a, b, c = rng.uniform(0.05, 1.0, 3) * scale
     return np.array([a + b, b + c, a + c])
+
+
+# --- rigid bodies: poses and rigid offsets (for the World tests) ------------------------------
+
+
+class Pose:
+    """A fixed placement of a frame F in a frame S: the position d of F's origin in S's axes
+    and T_S_F (v_F = T_S_F v_S)."""
+
+    def __init__(self, d, t):
+        self.d = np.asarray(d, dtype=float)
+        self.t = np.asarray(t, dtype=float)
+
+    @classmethod
+    def identity(cls) -> "Pose":
+        return cls(np.zeros(3), np.eye(3))
+
+    def then(self, c_in_b: "Pose") -> "Pose":
+        """`self` = B in A; returns C in A: d_AC = d_AB + T_ABᵀ d_BC, T_AC = T_BC T_AB."""
+        return Pose(self.d + self.t.T @ c_in_b.d, c_in_b.t @ self.t)
+
+    def inverse(self) -> "Pose":
+        """A in B: d_BA = −T_AB d_AB, T_BA = T_ABᵀ."""
+        return Pose(-self.t @ self.d, self.t.T)
+
+
+def mated_structure_pose(parent_point: Pose, child_point: Pose) -> Pose:
+    """The child's structure in the parent's structure when the child's point is placed on
+    the parent's point with the child point frame equal to the parent point frame turned
+    180° about the point z axis: T_Pp_Pc = T_z(π) = diag(−1, −1, 1), so
+    T_parent_Pc = T_z(π) T_parent_Pp = T_child_Pc T_parent_child, i.e.
+    T_parent_child = T_child_Pcᵀ T_z(π) T_parent_Pp; and the point's origin coincides:
+    d_Pp = d_child + T_parent_childᵀ d_Pc."""
+    t_pc_in_parent = np.diag([-1.0, -1.0, 1.0]) @ parent_point.t
+    t_parent_child = child_point.t.T @ t_pc_in_parent
+    return Pose(parent_point.d - t_parent_child.T @ child_point.d, t_parent_child)
+
+
+def rigid_offset(s: State, f_in_s: Pose) -> State:
+    """State of a frame F fixed in S at `f_in_s` = (d, T_SF), given S's state (all relative
+    to one reference frame): r_F = r_S + T_Sᵀ d, v_F = v_S + T_Sᵀ (ω_S × d),
+    T_F = T_SF T_S, ω_F = T_SF ω_S."""
+    d, t_sf = f_in_s.d, f_in_s.t
+    return State(s.r + s.t.T @ d, s.v + s.t.T @ np.cross(s.w, d), t_sf @ s.t, t_sf @ s.w)
+
+
+def rigid_offset_inverse(f: State, f_in_s: Pose) -> State:
+    """The inverse of `rigid_offset`: S's state from F's, solving the four equations for S:
+    T_S = T_SFᵀ T_F, ω_S = T_SFᵀ ω_F, r_S = r_F − T_Sᵀ d, v_S = v_F − T_Sᵀ (ω_S × d)."""
+    d, t_sf = f_in_s.d, f_in_s.t
+    t_s = t_sf.T @ f.t
+    w_s = t_sf.T @ f.w
+    return State(f.r - t_s.T @ d, f.v - t_s.T @ np.cross(w_s, d), t_s, w_s)

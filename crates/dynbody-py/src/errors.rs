@@ -8,13 +8,17 @@
 //!     ├── InvalidMatrixError      (+ValueError)   matrix not orthonormal, or a reflection
 //!     ├── InvalidInertiaError     (+ValueError)   inertia tensor not symmetric / positive / triangle
 //!     ├── InvalidValueError       (+ValueError)   value out of range, bad name, wrong array shape
-//!     ├── UnknownNameError        (+LookupError)  no frame / mass body / mass point /
+//!     ├── UnknownNameError        (+LookupError)  no frame / body / mass body / mass point /
 //!     │                                           sequence / time scale of that name
 //!     ├── DuplicateNameError      (+ValueError)   name already taken
 //!     ├── TopologyError                           cycle, frame or body with children, not
 //!     │                                           connected, inertial-frame rule, stale
 //!     │                                           handle, already attached, not attached,
-//!     │                                           DynBody mass under a pure mass body
+//!     │                                           DynBody mass under a pure mass body, a
+//!     │                                           frame that is not a body frame of the
+//!     │                                           body's tree
+//!     ├── IncompleteStateError                    an operation needs state items (position,
+//!     │                                           velocity, attitude, rate) not initialized
 //!     └── TimeError               (+ValueError)   unparsable epoch, bad clock step
 //! ```
 //!
@@ -39,6 +43,7 @@ pub struct Exceptions {
     pub unknown_name: Py<PyType>,
     pub duplicate_name: Py<PyType>,
     pub topology: Py<PyType>,
+    pub incomplete_state: Py<PyType>,
     pub time: Py<PyType>,
 }
 
@@ -57,6 +62,7 @@ enum Kind {
     UnknownName,
     DuplicateName,
     Topology,
+    IncompleteState,
     Time,
 }
 
@@ -79,7 +85,9 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         | E::NotAttached { .. }
         | E::StillAttached { .. }
         | E::FrameNotOfBody { .. }
+        | E::NotInertial { .. }
         | E::DynBodyUnderMassBody { .. } => Kind::Topology,
+        E::IncompleteState { .. } => Kind::IncompleteState,
         E::Time { .. } => Kind::Time,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,
@@ -133,7 +141,7 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
         unknown_name: new_class(
             py,
             "UnknownNameError",
-            "No frame, mass body, mass point, Euler sequence or time scale has this name.",
+            "No frame, body, mass body, mass point, Euler sequence or time scale has this name.",
             &[b, &lookup_error],
         )?,
         duplicate_name: v(
@@ -145,8 +153,18 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
             "TopologyError",
             "The operation would break a frame or mass tree: a cycle, removing a frame or body \
              that has children (or a parent), frames in different trees, an inertial-frame \
-             rule, attaching a body that is already attached, detaching one that is not, or \
-             a DynBody's mass under a pure mass body.",
+             rule, attaching a body that is already attached, detaching one that is not, \
+             a DynBody's mass under a pure mass body, or a frame passed to a body's setter \
+             that is not a body frame of that body's tree.",
+            &[b],
+        )?,
+        incomplete_state: new_class(
+            py,
+            "IncompleteStateError",
+            "An operation needs state items (position, velocity, attitude, rate) that are not \
+             initialized yet, e.g. a full state propagation or an integration-frame switch of \
+             a body whose state is only partly set. Not a ValueError: the arguments are \
+             valid, the body is not ready.",
             &[b],
         )?,
         time: v(
@@ -176,6 +194,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         &e.unknown_name,
         &e.duplicate_name,
         &e.topology,
+        &e.incomplete_state,
         &e.time,
     ] {
         let class = class.bind(py);
@@ -201,6 +220,7 @@ pub fn to_py(err: dynbody::Error) -> PyErr {
                     Kind::UnknownName => &e.unknown_name,
                     Kind::DuplicateName => &e.duplicate_name,
                     Kind::Topology => &e.topology,
+                    Kind::IncompleteState => &e.incomplete_state,
                     Kind::Time => &e.time,
                 };
                 PyErr::from_type(class.bind(py).clone(), (message,))

@@ -6,10 +6,10 @@ use pyo3::prelude::*;
 use pyo3::types::PyString;
 
 use dynbody::frame::{FrameId, FrameState, FrameTree, Reparent};
-use dynbody::math::LeftQuaternion;
 
-use crate::convert::{array4, fmt_vec, matrix3, matrix_to_py, to_array1, vector3, vector_to_py};
-use crate::errors::{invalid_value, IntoPyResult};
+use crate::convert::{fmt_vec, matrix_to_py, to_array1, vector_to_py};
+use crate::errors::IntoPyResult;
+use crate::forms::{self, AttitudeArgs};
 
 /// The state of one frame relative to another (read-only).
 ///
@@ -83,6 +83,25 @@ impl From<FrameState> for PyFrameState {
     fn from(inner: FrameState) -> Self {
         Self { inner }
     }
+}
+
+/// All frame names of `tree`, depth first (every parent before its children): roots in
+/// alphabetical order, children in the order they were attached.
+pub fn depth_first_names(tree: &FrameTree) -> PyResult<Vec<String>> {
+    let mut roots: Vec<(&str, FrameId)> = tree
+        .iter()
+        .filter(|(_, f)| f.parent().is_none())
+        .map(|(id, f)| (f.name(), id))
+        .collect();
+    roots.sort_by(|a, b| a.0.cmp(b.0));
+    let mut stack: Vec<FrameId> = roots.into_iter().rev().map(|(_, id)| id).collect();
+    let mut out = Vec::with_capacity(tree.len());
+    while let Some(id) = stack.pop() {
+        let frame = tree.get(id).py()?;
+        out.push(frame.name().to_owned());
+        stack.extend(frame.children().iter().rev());
+    }
+    Ok(out)
 }
 
 /// A tree (or forest) of reference frames with unique names.
@@ -195,43 +214,12 @@ impl PyFrameTree {
     ) -> PyResult<()> {
         let id = self.id(name)?;
         let current = *self.tree.get(id).py()?.state();
-        let given = [quaternion.is_some(), matrix.is_some(), right_quaternion.is_some()];
-        if given.iter().filter(|g| **g).count() > 1 {
-            return Err(invalid_value(
-                format!("attitude of frame '{name}'"),
-                "give at most one of quaternion, matrix, right_quaternion",
-            ));
-        }
-        let what = |field: &'static str| move || format!("frame '{name}' {field}");
-        let position = match position {
-            Some(p) => vector3(p, &what("position"))?,
-            None => current.position,
+        let attitude = AttitudeArgs {
+            quaternion,
+            matrix,
+            right_quaternion,
         };
-        let velocity = match velocity {
-            Some(v) => vector3(v, &what("velocity"))?,
-            None => current.velocity,
-        };
-        let attitude = if let Some(q) = quaternion {
-            LeftQuaternion::from_scalar_first(array4(q, &what("quaternion"))?, what("quaternion")).py()?
-        } else if let Some(q) = right_quaternion {
-            LeftQuaternion::from_right_scalar_first(
-                array4(q, &what("right_quaternion"))?,
-                what("right_quaternion"),
-            )
-            .py()?
-        } else if let Some(m) = matrix {
-            LeftQuaternion::from_matrix(&matrix3(m, &what("matrix"))?, what("matrix")).py()?
-        } else {
-            *current.attitude()
-        };
-        let ang_vel = match ang_vel {
-            Some(w) => vector3(w, &what("ang_vel"))?,
-            None => current.ang_vel,
-        };
-        let state = FrameState::new(position, velocity, attitude, ang_vel, || {
-            format!("frame '{name}'")
-        })
-        .py()?;
+        let state = forms::frame_state(name, &current, position, velocity, attitude, ang_vel)?;
         self.tree.set_state(id, state).py()
     }
 
@@ -255,21 +243,7 @@ impl PyFrameTree {
     /// All frame names, depth first (every parent before its children): roots in
     /// alphabetical order, children in the order they were attached.
     fn names(&self) -> PyResult<Vec<String>> {
-        let mut roots: Vec<(&str, FrameId)> = self
-            .tree
-            .iter()
-            .filter(|(_, f)| f.parent().is_none())
-            .map(|(id, f)| (f.name(), id))
-            .collect();
-        roots.sort_by(|a, b| a.0.cmp(b.0));
-        let mut stack: Vec<FrameId> = roots.into_iter().rev().map(|(_, id)| id).collect();
-        let mut out = Vec::with_capacity(self.tree.len());
-        while let Some(id) = stack.pop() {
-            let frame = self.tree.get(id).py()?;
-            out.push(frame.name().to_owned());
-            stack.extend(frame.children().iter().rev());
-        }
-        Ok(out)
+        depth_first_names(&self.tree)
     }
 
     /// The parent's name, None for a root.

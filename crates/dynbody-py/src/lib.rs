@@ -6,8 +6,11 @@
 //!
 //! - [`errors`]: exception classes and the engine-error mapping;
 //! - [`convert`]: numpy / sequences ↔ nalgebra with shape checks;
+//! - [`forms`]: the keyword-argument forms shared by several classes (inertia and body
+//!   axes, mass points, poses, attitudes, frame states);
 //! - [`frames`]: `FrameTree`, `FrameState`;
 //! - [`mass`]: `MassTree`, `MassProperties`;
+//! - [`world`]: `World` (frames, DynBodies, staged states, propagation);
 //! - [`math`]: quaternions, Euler sequences, inertia tensors;
 //! - [`time`]: `Epoch`, `SimClock`.
 
@@ -15,10 +18,12 @@ use pyo3::prelude::*;
 
 mod convert;
 mod errors;
+mod forms;
 mod frames;
 mod mass;
 mod math;
 mod time;
+mod world;
 
 /// Rust core of dynbody (import ``dynbody`` instead).
 #[pymodule]
@@ -28,6 +33,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<frames::PyFrameState>()?;
     m.add_class::<mass::PyMassTree>()?;
     m.add_class::<mass::PyMassProperties>()?;
+    m.add_class::<world::PyWorld>()?;
     m.add_class::<time::PyEpoch>()?;
     m.add_class::<time::PySimClock>()?;
     m.add_function(wrap_pyfunction!(math::left_quaternion_from_matrix, m)?)?;

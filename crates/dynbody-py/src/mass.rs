@@ -2,161 +2,21 @@
 //! name.
 
 use numpy::{PyArray1, PyArray2};
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PySequence, PyString};
+use pyo3::types::PyString;
 
-use dynbody::mass::{MassId, MassPoint, MassProperties, MassTree};
-use dynbody::math::{
-    finite_vector, validate_transformation_matrix, EulerSequence, InertiaTensor, LeftQuaternion, Matrix3,
-    Pose,
-};
+use dynbody::mass::{MassId, MassProperties, MassTree};
+use dynbody::math::Pose;
 
-use crate::convert::{array4, fmt_vec, matrix3, matrix_to_py, to_array1, vector3, vector_to_py};
-use crate::errors::{invalid_value, IntoPyResult};
+use crate::convert::{fmt_vec, matrix_to_py, to_array1, vector_to_py};
+use crate::errors::IntoPyResult;
+use crate::forms::{self, PropertiesArgs};
 
 /// A position (3,) and a transformation matrix (3, 3), as returned by the pose queries.
 type PosePair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
 
 fn pose_to_py<'py>(py: Python<'py>, pose: &Pose) -> PosePair<'py> {
     (vector_to_py(py, pose.position()), matrix_to_py(py, pose.matrix()))
-}
-
-/// `(sequence_name, angles_rad)` → the transformation matrix of the JEOD Euler sequence.
-/// Any sequence of two items is accepted (a tuple or a list).
-fn euler_arg(obj: &Bound<'_, PyAny>, what: &dyn Fn() -> String) -> PyResult<Matrix3> {
-    let expected = || {
-        format!(
-            "{} must be a pair (sequence_name, angles_rad), e.g. (\"yaw_pitch_roll\", [0.0, 0.0, 0.0])",
-            what()
-        )
-    };
-    if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
-        return Err(PyTypeError::new_err(expected()));
-    }
-    let pair = obj
-        .cast::<PySequence>()
-        .map_err(|_| PyTypeError::new_err(expected()))?;
-    if pair.len()? != 2 {
-        return Err(PyTypeError::new_err(expected()));
-    }
-    let name = pair.get_item(0)?;
-    let name = name
-        .cast::<PyString>()
-        .map_err(|_| PyTypeError::new_err(expected()))?;
-    let sequence = name.to_str()?.parse::<EulerSequence>().py()?;
-    let angles_what = || format!("{} angles", what());
-    let angles = vector3(&pair.get_item(1)?, &angles_what)?;
-    sequence
-        .try_to_matrix([angles.x, angles.y, angles.z], angles_what)
-        .py()
-}
-
-/// The keyword arguments that describe a body's core mass properties (shared by
-/// `add_body` and `set_core_properties`).
-struct PropertiesArgs<'a, 'py> {
-    mass: f64,
-    center_of_mass: &'a Bound<'py, PyAny>,
-    inertia: Option<&'a Bound<'py, PyAny>>,
-    principal_moments: Option<&'a Bound<'py, PyAny>>,
-    principal_axes: Option<&'a Bound<'py, PyAny>>,
-    inertia_about_structure_origin: Option<&'a Bound<'py, PyAny>>,
-    t_struct_body: Option<&'a Bound<'py, PyAny>>,
-    body_euler: Option<&'a Bound<'py, PyAny>>,
-}
-
-impl PropertiesArgs<'_, '_> {
-    /// Converts and validates everything (the engine checks mass, CoM, axes and inertia) and
-    /// returns the core properties of the body `body`; nothing is changed anywhere.
-    fn build(&self, body: &str) -> PyResult<MassProperties> {
-        let label = || format!("mass body '{body}'");
-        let field = |f: &'static str| move || format!("mass body '{body}' {f}");
-        let form = match (
-            self.inertia,
-            self.principal_moments,
-            self.inertia_about_structure_origin,
-        ) {
-            (Some(i), None, None) => InertiaForm::Tensor(i),
-            (None, Some(m), None) => InertiaForm::Principal(m),
-            (None, None, Some(o)) => InertiaForm::AboutStructureOrigin(o),
-            (i, m, o) => {
-                let given: Vec<&str> = [
-                    ("inertia", i.is_some()),
-                    ("principal_moments", m.is_some()),
-                    ("inertia_about_structure_origin", o.is_some()),
-                ]
-                .into_iter()
-                .filter_map(|(name, given)| given.then_some(name))
-                .collect();
-                let got = if given.is_empty() {
-                    "none was given".to_owned()
-                } else {
-                    format!("got {}", given.join(" and "))
-                };
-                return Err(invalid_value(
-                    format!("inertia of {}", label()),
-                    format!("give exactly one of inertia, principal_moments, inertia_about_structure_origin ({got})"),
-                ));
-            }
-        };
-        if self.principal_axes.is_some() && self.principal_moments.is_none() {
-            return Err(invalid_value(
-                field("principal_axes")(),
-                "it is only used together with principal_moments",
-            ));
-        }
-        if self.t_struct_body.is_some() && self.body_euler.is_some() {
-            return Err(invalid_value(
-                format!("body axes of {}", label()),
-                "give at most one of t_struct_body, body_euler",
-            ));
-        }
-        let center_of_mass = vector3(self.center_of_mass, &field("center_of_mass"))?;
-        let t_struct_body = match (self.t_struct_body, self.body_euler) {
-            // Validated as a rotation by the engine ("... T_struct_body").
-            (Some(t), _) => matrix3(t, &field("t_struct_body"))?,
-            (None, Some(e)) => euler_arg(e, &field("body_euler"))?,
-            (None, None) => Matrix3::identity(),
-        };
-        let inertia = match form {
-            InertiaForm::Tensor(i) => InertiaTensor::new(matrix3(i, &field("inertia"))?, label).py()?,
-            InertiaForm::Principal(moments) => {
-                let moments = vector3(moments, &field("principal_moments"))?;
-                let moments = finite_vector(field("principal_moments"), moments).py()?;
-                let axes = match self.principal_axes {
-                    Some(a) => {
-                        let a = matrix3(a, &field("principal_axes"))?;
-                        validate_transformation_matrix(&a, field("principal_axes")).py()?;
-                        a
-                    }
-                    None => Matrix3::identity(),
-                };
-                InertiaTensor::from_principal([moments.x, moments.y, moments.z], &axes, label).py()?
-            }
-            InertiaForm::AboutStructureOrigin(origin) => {
-                let i_origin = matrix3(origin, &field("inertia_about_structure_origin"))?;
-                return MassProperties::from_inertia_about_structure_origin(
-                    self.mass,
-                    center_of_mass,
-                    t_struct_body,
-                    i_origin,
-                    label,
-                )
-                .py();
-            }
-        };
-        MassProperties::new(self.mass, center_of_mass, t_struct_body, inertia, label).py()
-    }
-}
-
-/// The one inertia form given to `add_body` / `set_core_properties`.
-enum InertiaForm<'a, 'py> {
-    /// About the CoM in body axes.
-    Tensor(&'a Bound<'py, PyAny>),
-    /// Principal moments (with `principal_axes`, default identity).
-    Principal(&'a Bound<'py, PyAny>),
-    /// About the structural origin in structural axes.
-    AboutStructureOrigin(&'a Bound<'py, PyAny>),
 }
 
 /// Mass properties of a body alone (core) or of a body with everything attached below it
@@ -400,33 +260,7 @@ impl PyMassTree {
         euler: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let id = self.id(body)?;
-        let what = |f: &'static str| move || format!("mass point '{body}.{name}' {f}");
-        let given = [matrix.is_some(), quaternion.is_some(), euler.is_some()];
-        if given.iter().filter(|g| **g).count() > 1 {
-            return Err(invalid_value(
-                format!("orientation of mass point '{body}.{name}'"),
-                "give at most one of matrix, quaternion, euler",
-            ));
-        }
-        let position = vector3(position, &what("position"))?;
-        let position = finite_vector(what("position"), position).py()?;
-        let point = if let Some(q) = quaternion {
-            let q = LeftQuaternion::from_scalar_first(array4(q, &what("quaternion"))?, what("quaternion"))
-                .py()?;
-            MassPoint::from_quaternion(name, position, &q)
-        } else {
-            let t = if let Some(m) = matrix {
-                let t = matrix3(m, &what("matrix"))?;
-                validate_transformation_matrix(&t, what("matrix")).py()?;
-                t
-            } else if let Some(e) = euler {
-                euler_arg(e, &what("euler"))?
-            } else {
-                Matrix3::identity()
-            };
-            MassPoint::new(name, position, t)
-        }
-        .py()?;
+        let point = forms::mass_point(body, name, position, matrix, quaternion, euler)?;
         self.tree.add_point(id, point).py()
     }
 
@@ -453,26 +287,7 @@ impl PyMassTree {
         // The attach rules first: an impossible attachment is reported as such, whatever the pose.
         self.tree.validate_attach(c, p).py()?;
         let pose_what = || format!("pose of mass body '{child}' in '{parent}'");
-        let field = |f: &'static str| move || format!("pose of mass body '{child}' in '{parent}' {f}");
-        if matrix.is_some() && quaternion.is_some() {
-            return Err(invalid_value(
-                pose_what(),
-                "give at most one of matrix, quaternion",
-            ));
-        }
-        let position = vector3(position, &field("position"))?;
-        let pose = if let Some(q) = quaternion {
-            let q = LeftQuaternion::from_scalar_first(array4(q, &field("quaternion"))?, field("quaternion"))
-                .py()?;
-            Pose::from_quaternion(position, &q, pose_what)
-        } else {
-            let t = match matrix {
-                Some(m) => matrix3(m, &field("matrix"))?,
-                None => Matrix3::identity(),
-            };
-            Pose::new(position, t, pose_what)
-        }
-        .py()?;
+        let pose = forms::pose(&pose_what, position, matrix, quaternion)?;
         self.tree.attach(c, p, pose).py()
     }
 

@@ -246,6 +246,15 @@ pub enum Error {
         b: String,
     },
 
+    /// A frame that must be inertial (an integration frame) is not.
+    #[error("frame '{frame}' is not inertial: it cannot be {purpose}")]
+    NotInertial {
+        /// The frame.
+        frame: String,
+        /// What it was meant to be.
+        purpose: String,
+    },
+
     /// An inertial frame must hang under an inertial frame (or be a root) and must not rotate
     /// (spec §3.1.1.3).
     #[error("inertial frame '{frame}': {rule}")]
@@ -254,6 +263,20 @@ pub enum Error {
         frame: String,
         /// The rule broken, in words.
         rule: String,
+    },
+
+    /// A scenario file is malformed (unknown key, wrong type, missing field) or names
+    /// something that does not exist.
+    #[error("{file}:{line}:{column}: {message}")]
+    Scenario {
+        /// The file.
+        file: String,
+        /// 1-based line (0 when unknown).
+        line: usize,
+        /// 1-based column (0 when unknown).
+        column: usize,
+        /// What is wrong.
+        message: String,
     },
 
     /// An epoch string could not be parsed, or a time computation overflowed.

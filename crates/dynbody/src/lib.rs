@@ -15,6 +15,7 @@
 //! - [`loads`]: forces, torques and wrenches in three categories, collected across a tree;
 //! - [`dynamics`]: equations of motion (composite- or structure-integrated), gravity hook,
 //!   vehicle-point accelerations;
+//! - [`integ`]: fixed-step integrators of a body's translational and rotational state;
 //! - [`sim`]: the World that owns frames, mass bodies and DynBodies;
 //! - [`error`]: the one error type.
 //!
@@ -42,6 +43,7 @@ pub mod dynamics;
 pub mod error;
 pub mod frame;
 pub mod handles;
+pub mod integ;
 pub mod loads;
 pub mod mass;
 pub mod math;

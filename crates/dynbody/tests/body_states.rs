@@ -490,11 +490,15 @@ fn non_inertial_integration_frame_is_rejected() {
         .add_body("c", core, spinning, BodyOptions::default())
         .unwrap_err();
     assert!(
-        matches!(err, Error::InertialFrameRule { ref frame, .. } if frame == "Earth.pfix"),
+        matches!(err, Error::NotInertial { ref frame, .. } if frame == "Earth.pfix"),
         "{err}"
     );
+    assert_eq!(
+        err.to_string(),
+        "frame 'Earth.pfix' is not inertial: it cannot be the integration frame of body 'c' (an integration frame must be inertial, spec §3.1.1.4)"
+    );
     let err = w.switch_integration_frame(a, spinning).unwrap_err();
-    assert!(matches!(err, Error::InertialFrameRule { .. }), "{err}");
+    assert!(matches!(err, Error::NotInertial { .. }), "{err}");
     // A body frame is not an integration frame either.
     let b_structure = w.frame_id("b.structure").unwrap();
     assert!(w
@@ -557,7 +561,7 @@ fn a_frame_of_another_unattached_body_is_rejected() {
     let c_structure = w.body(c).unwrap().structure();
     let err = w.set_position(a, c_structure, Vector3::x()).unwrap_err();
     assert!(
-        matches!(err, Error::FrameNotOfBody { ref frame, ref body, ref reason } if frame == "frame 'c.structure'" && body == "a" && reason.contains("'c'")),
+        matches!(err, Error::FrameNotOfBody { ref frame, ref body, ref reason } if frame == "c.structure" && body == "a" && reason.contains("'c'")),
         "{err}"
     );
     // A frame that is not a body frame at all.
@@ -565,7 +569,7 @@ fn a_frame_of_another_unattached_body_is_rejected() {
     assert!(matches!(err, Error::FrameNotOfBody { .. }), "{err}");
     assert!(matches!(
         w.initialized_items(root),
-        Err(Error::FrameNotOfBody { .. })
+        Err(Error::InvalidValue { .. })
     ));
     // Setting a body frame's state behind the body's back is refused.
     assert!(w.set_frame_state(c_structure, FrameState::identity()).is_err());
@@ -654,6 +658,41 @@ fn attaching_after_states_exist_or_twice_is_rejected() {
         "{err}"
     );
     assert_eq!(snapshot(&w), before);
+}
+
+/// Items set but not yet propagated survive a mass change (they are propagated first).
+#[test]
+fn mass_change_keeps_pending_items() {
+    let (mut w, _, a, _) = two_body_world();
+    let comp = w.body(a).unwrap().composite_body();
+    let core_body = w.body(a).unwrap().core_body();
+    let state = FrameState::new(
+        Vector3::zeros(),
+        Vector3::zeros(),
+        LeftQuaternion::identity(),
+        Vector3::zeros(),
+        || "s".into(),
+    )
+    .unwrap();
+    w.set_state(a, StateItems::ALL, &state, comp).unwrap();
+    w.propagate_full_state(a).unwrap();
+    w.set_position(a, core_body, Vector3::new(50.0, 0.0, 0.0))
+        .unwrap();
+    let heavier = MassProperties::aligned(
+        400.0,
+        Vector3::new(-2.0, 0.0, 0.0),
+        Matrix3::from_diagonal_element(4000.0),
+        || "a".into(),
+    )
+    .unwrap();
+    w.set_core_properties(a, heavier).unwrap();
+    // a's core CoM moved from (1, 0.5, 0) to (−2, 0, 0) in its structure; the structure kept
+    // the place the pending core-body position gave it.
+    let structure = w.body(a).unwrap().structure();
+    let p = w.frames().get(structure).unwrap().state().position;
+    assert!((p - Vector3::new(49.0, -0.5, 0.0)).norm() < 1e-12, "{p:?}");
+    let c = w.frames().get(core_body).unwrap().state().position;
+    assert!((c - Vector3::new(47.0, -0.5, 0.0)).norm() < 1e-12, "{c:?}");
 }
 
 /// Registering a vehicle point after the state exists gives it the propagated state;

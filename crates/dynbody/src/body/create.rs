@@ -143,6 +143,11 @@ impl World {
     pub fn set_core_properties(&mut self, body: BodyId, core: MassProperties) -> Result<()> {
         let mass = self.body(body)?.mass;
         let root = self.root_body(body)?;
+        // Items set but not yet propagated are propagated first, so the mass change does not
+        // drop them.
+        if self.bodies[root].sources.iter().any(Option::is_some) {
+            self.propagate_state(root)?;
+        }
         let known = self.integrated_items(root);
         self.mass.set_core_properties(mass, core)?;
         if !known.is_empty() {
@@ -158,9 +163,9 @@ impl World {
     pub(crate) fn check_integration_frame(&self, body: &str, frame: FrameId) -> Result<()> {
         let f = self.frames.get(frame)?;
         if !f.is_inertial() {
-            return Err(Error::InertialFrameRule {
+            return Err(Error::NotInertial {
                 frame: f.name().into(),
-                rule: format!("it cannot be the integration frame of body '{body}': an integration frame must be inertial (spec §3.1.1.4)"),
+                purpose: format!("the integration frame of body '{body}' (an integration frame must be inertial, spec §3.1.1.4)"),
             });
         }
         if self.body_frame_owner.contains_key(frame) {

@@ -31,7 +31,7 @@ impl World {
             return Err(Error::IncompleteState {
                 body: name,
                 operation: "an integration-frame switch".into(),
-                frame: self.frame_label(integrated),
+                frame: self.frame_name(integrated),
                 missing: StateItems::ALL.without(known).to_string(),
                 initialized: known.to_string(),
             });

@@ -66,7 +66,7 @@ impl World {
             return Err(Error::IncompleteState {
                 body: self.bodies[root].name.clone(),
                 operation: "a full state propagation".into(),
-                frame: self.frame_label(integrated),
+                frame: self.frame_name(integrated),
                 missing: StateItems::ALL.without(known).to_string(),
                 initialized: known.to_string(),
             });

@@ -92,7 +92,7 @@ impl World {
             return Err(Error::IncompleteState {
                 body: self.bodies[root].name.clone(),
                 operation: "set_state_source".into(),
-                frame: self.frame_label(frame),
+                frame: self.frame_name(frame),
                 missing: items.without(have).to_string(),
                 initialized: have.to_string(),
             });
@@ -103,15 +103,14 @@ impl World {
         Ok(())
     }
 
-    /// Which state items of a body frame are initialized (DynBody_5.3); `NONE` for a frame
-    /// that is not a body frame... which is an error instead, to catch a wrong name early.
+    /// Which state items of a body frame are initialized (DynBody_5.3). A frame that is not
+    /// a body frame is an error (it has no such record), to catch a wrong name early.
     pub fn initialized_items(&self, frame: FrameId) -> Result<StateItems> {
         match self.body_frame_owner.get(frame) {
             Some(&(body, index)) => Ok(self.bodies[body].frames[index].items),
-            None => Err(Error::FrameNotOfBody {
-                frame: self.frame_label(frame),
-                body: "(any)".into(),
-                reason: "it is not a body frame, so it has no initialized-items record".into(),
+            None => Err(Error::InvalidValue {
+                what: self.frame_label(frame),
+                rule: "it is not a body frame, so it has no initialized-items record".into(),
             }),
         }
     }
@@ -122,7 +121,7 @@ impl World {
         self.frames.get(frame)?;
         let Some(&(owner, index)) = self.body_frame_owner.get(frame) else {
             return Err(Error::FrameNotOfBody {
-                frame: self.frame_label(frame),
+                frame: self.frame_name(frame),
                 body: b.name.clone(),
                 reason: "it is not a body frame".into(),
             });
@@ -130,7 +129,7 @@ impl World {
         let root = self.root_body(body)?;
         if self.root_body(owner)? != root {
             return Err(Error::FrameNotOfBody {
-                frame: self.frame_label(frame),
+                frame: self.frame_name(frame),
                 body: b.name.clone(),
                 reason: format!(
                     "it belongs to body '{}', which is not attached to '{}'",
@@ -141,6 +140,15 @@ impl World {
         Ok((owner, index, root))
     }
 
+    /// The frame's bare name (for messages that quote it themselves).
+    pub(crate) fn frame_name(&self, frame: FrameId) -> String {
+        match self.frames.name(frame) {
+            Ok(name) => name.to_string(),
+            Err(_) => format!("{frame:?}"),
+        }
+    }
+
+    /// `frame '<name>'`, for messages that do not quote the frame.
     pub(crate) fn frame_label(&self, frame: FrameId) -> String {
         match self.frames.name(frame) {
             Ok(name) => format!("frame '{name}'"),

@@ -165,7 +165,10 @@ mod tests {
 
     #[test]
     fn multistep_kinds_are_exactly_abm4_and_beeman() {
-        let multistep: Vec<_> = IntegratorKind::ALL.into_iter().filter(|k| k.is_multistep()).collect();
+        let multistep: Vec<_> = IntegratorKind::ALL
+            .into_iter()
+            .filter(|k| k.is_multistep())
+            .collect();
         assert_eq!(multistep, [IntegratorKind::Abm4, IntegratorKind::Beeman]);
     }
 }

@@ -73,14 +73,28 @@ pub(crate) const RKF45: Tableau = Tableau {
         &[439.0 / 216.0, -8.0, 3680.0 / 513.0, -845.0 / 4104.0],
         &[-8.0 / 27.0, 2.0, -3544.0 / 2565.0, 1859.0 / 4104.0, -11.0 / 40.0],
     ],
-    b: &[16.0 / 135.0, 0.0, 6656.0 / 12825.0, 28561.0 / 56430.0, -9.0 / 50.0, 2.0 / 55.0],
+    b: &[
+        16.0 / 135.0,
+        0.0,
+        6656.0 / 12825.0,
+        28561.0 / 56430.0,
+        -9.0 / 50.0,
+        2.0 / 55.0,
+    ],
     c: &[0.0, 1.0 / 4.0, 3.0 / 8.0, 12.0 / 13.0, 1.0, 1.0 / 2.0],
 };
 
 /// The embedded fourth-order weights of Fehlberg's 4(5) pair (NASA TR R-315), not
 /// propagated; kept to check the pair's order conditions.
 #[cfg(test)]
-pub(crate) const RKF45_B4: &[f64] = &[25.0 / 216.0, 0.0, 1408.0 / 2565.0, 2197.0 / 4104.0, -1.0 / 5.0, 0.0];
+pub(crate) const RKF45_B4: &[f64] = &[
+    25.0 / 216.0,
+    0.0,
+    1408.0 / 2565.0,
+    2197.0 / 4104.0,
+    -1.0 / 5.0,
+    0.0,
+];
 
 /// Fehlberg's RK7(8) pair, E. Fehlberg, "Classical fifth-, sixth-, seventh-, and
 /// eighth-order Runge–Kutta formulas with stepsize control", NASA TR R-287 (1968)
@@ -96,8 +110,25 @@ pub(crate) const RKF78: Tableau = Tableau {
         &[5.0 / 12.0, 0.0, -25.0 / 16.0, 25.0 / 16.0],
         &[1.0 / 20.0, 0.0, 0.0, 1.0 / 4.0, 1.0 / 5.0],
         &[-25.0 / 108.0, 0.0, 0.0, 125.0 / 108.0, -65.0 / 27.0, 125.0 / 54.0],
-        &[31.0 / 300.0, 0.0, 0.0, 0.0, 61.0 / 225.0, -2.0 / 9.0, 13.0 / 900.0],
-        &[2.0, 0.0, 0.0, -53.0 / 6.0, 704.0 / 45.0, -107.0 / 9.0, 67.0 / 90.0, 3.0],
+        &[
+            31.0 / 300.0,
+            0.0,
+            0.0,
+            0.0,
+            61.0 / 225.0,
+            -2.0 / 9.0,
+            13.0 / 900.0,
+        ],
+        &[
+            2.0,
+            0.0,
+            0.0,
+            -53.0 / 6.0,
+            704.0 / 45.0,
+            -107.0 / 9.0,
+            67.0 / 90.0,
+            3.0,
+        ],
         &[
             -91.0 / 108.0,
             0.0,
@@ -121,7 +152,19 @@ pub(crate) const RKF78: Tableau = Tableau {
             45.0 / 164.0,
             18.0 / 41.0,
         ],
-        &[3.0 / 205.0, 0.0, 0.0, 0.0, 0.0, -6.0 / 41.0, -3.0 / 205.0, -3.0 / 41.0, 3.0 / 41.0, 6.0 / 41.0, 0.0],
+        &[
+            3.0 / 205.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            -6.0 / 41.0,
+            -3.0 / 205.0,
+            -3.0 / 41.0,
+            3.0 / 41.0,
+            6.0 / 41.0,
+            0.0,
+        ],
         &[
             -1777.0 / 4100.0,
             0.0,
@@ -227,7 +270,13 @@ mod tests {
     /// root with a multiset of smaller trees of total order n − 1, chosen in non-increasing
     /// index order so that each multiset appears once.
     fn trees_up_to(max_order: usize) -> Vec<Tree> {
-        fn choose(pool: &[Tree], remaining: usize, max_index: usize, current: &mut Vec<Tree>, out: &mut Vec<Tree>) {
+        fn choose(
+            pool: &[Tree],
+            remaining: usize,
+            max_index: usize,
+            current: &mut Vec<Tree>,
+            out: &mut Vec<Tree>,
+        ) {
             if remaining == 0 {
                 out.push(Tree {
                     children: current.clone(),
@@ -282,7 +331,11 @@ mod tests {
         for (i, row) in tab.a.iter().enumerate() {
             assert_eq!(row.len(), i, "{name}: row {i} of A");
             let sum: f64 = row.iter().sum();
-            assert!((sum - tab.c[i]).abs() < TOL, "{name}: row {i} sums to {sum}, c = {}", tab.c[i]);
+            assert!(
+                (sum - tab.c[i]).abs() < TOL,
+                "{name}: row {i} sums to {sum}, c = {}",
+                tab.c[i]
+            );
         }
         let trees = trees_up_to(order + 1);
         for n in 1..=order {
@@ -290,14 +343,20 @@ mod tests {
             assert!(r < TOL, "{name}: order-{n} condition residual {r:e}");
         }
         let r = worst_residual(tab, b, &trees, order + 1);
-        assert!(r > 1e-6, "{name}: unexpectedly satisfies the order-{} conditions ({r:e})", order + 1);
+        assert!(
+            r > 1e-6,
+            "{name}: unexpectedly satisfies the order-{} conditions ({r:e})",
+            order + 1
+        );
     }
 
     /// The number of rooted trees of each order is OEIS A000081: 1, 1, 2, 4, 9, 20, 48, 115, 286.
     #[test]
     fn tree_generator_counts_match_a000081() {
         let trees = trees_up_to(9);
-        let counts: Vec<usize> = (1..=9).map(|n| trees.iter().filter(|t| t.order() == n).count()).collect();
+        let counts: Vec<usize> = (1..=9)
+            .map(|n| trees.iter().filter(|t| t.order() == n).count())
+            .collect();
         assert_eq!(counts, [1, 1, 2, 4, 9, 20, 48, 115, 286]);
     }
 

@@ -1,0 +1,748 @@
+//! `World`: the frames, mass bodies and DynBodies of `dynbody::sim::World`, addressed by
+//! frame and body name.
+
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyDict, PyString};
+
+use dynbody::body::{AttachGeometry, BodyOptions, DynBody, IntegratedFrame, StateItems};
+use dynbody::frame::{FrameId, FrameState};
+use dynbody::handles::BodyId;
+use dynbody::math::LeftQuaternion;
+use dynbody::sim::World;
+
+use crate::convert::{array4, matrix3, vector3};
+use crate::errors::{invalid_value, IntoPyResult};
+use crate::forms::{self, AttitudeArgs, PropertiesArgs};
+use crate::frames::{depth_first_names, PyFrameState};
+use crate::mass::PyMassProperties;
+
+/// The names `items` arguments accept.
+const ITEM_NAMES: &str = "position, velocity, attitude, rate, translational, rotational, all";
+
+/// `items`: one state-item name or an iterable of names (their union), each one of
+/// [`ITEM_NAMES`] (case and surrounding white space ignored, as the engine parses them).
+/// TypeError for anything else; InvalidValueError for an unknown name or no name at all.
+fn items_arg(obj: &Bound<'_, PyAny>) -> PyResult<StateItems> {
+    let type_error = |got: &Bound<'_, PyAny>| -> PyResult<PyErr> {
+        Ok(PyTypeError::new_err(format!(
+            "argument 'items' must be a state item name or a list of names ({ITEM_NAMES}), not {}",
+            got.get_type().name()?
+        )))
+    };
+    let mut names: Vec<String> = Vec::new();
+    if let Ok(s) = obj.cast::<PyString>() {
+        names.push(s.to_str()?.to_owned());
+    } else if obj.is_instance_of::<PyBytes>() {
+        return Err(type_error(obj)?);
+    } else {
+        let Ok(iter) = obj.try_iter() else {
+            return Err(type_error(obj)?);
+        };
+        for element in iter {
+            let element = element?;
+            match element.cast::<PyString>() {
+                Ok(s) => names.push(s.to_str()?.to_owned()),
+                Err(_) => return Err(type_error(&element)?),
+            }
+        }
+    }
+    if names.is_empty() {
+        return Err(invalid_value(
+            "argument 'items'".into(),
+            format!("it names no state item (give one or more of {ITEM_NAMES})"),
+        ));
+    }
+    let mut items = StateItems::NONE;
+    for name in &names {
+        let item = StateItems::from_name(name).ok_or_else(|| {
+            invalid_value(
+                "argument 'items'".into(),
+                format!("'{name}' is not a state item (expected one of {ITEM_NAMES})"),
+            )
+        })?;
+        items = items.with(item);
+    }
+    Ok(items)
+}
+
+/// The names of `items`, in the order position, velocity, attitude, rate.
+fn item_names(items: StateItems) -> Vec<&'static str> {
+    items.iter().map(|i| i.name()).collect()
+}
+
+/// `"composite_body"` / `"structure"` → the integrated frame.
+fn integrated_arg(name: &str) -> PyResult<IntegratedFrame> {
+    match name {
+        "composite_body" => Ok(IntegratedFrame::CompositeBody),
+        "structure" => Ok(IntegratedFrame::Structure),
+        _ => Err(invalid_value(
+            "argument 'integrated'".into(),
+            format!("it must be \"composite_body\" or \"structure\", got '{name}'"),
+        )),
+    }
+}
+
+fn integrated_name(i: IntegratedFrame) -> &'static str {
+    match i {
+        IntegratedFrame::CompositeBody => "composite_body",
+        IntegratedFrame::Structure => "structure",
+    }
+}
+
+/// The frames, mass bodies and dynamic bodies of a simulation (JEOD's dynamics manager and
+/// ``DynBody``), addressed by name. Every method validates before it changes anything: when
+/// it raises, the world is unchanged (one documented exception: ``propagate_full_state``).
+///
+/// **Frames.** ``add_frame`` / ``set_frame_state`` build the non-body frames (planet frames,
+/// reference points), exactly as :class:`FrameTree` does: each frame's state is relative to
+/// its parent (position and velocity of its origin in the parent's axes, attitude
+/// T_parent_this as a JEOD left transformation quaternion [s, x, y, z], angular velocity in
+/// the frame's own axes; SI units, radians).
+///
+/// **Bodies.** ``add_body`` creates a DynBody with its mass body (same name, same keyword
+/// forms as :meth:`MassTree.add_body`) and three *body frames*: ``<body>.structure`` (the
+/// structural origin and axes), ``<body>.core_body`` (the body's own centre of mass and body
+/// axes) and ``<body>.composite_body`` (the centre of mass of the body and everything attached
+/// below it, body axes). ``register_vehicle_point`` adds ``<body>.<point>`` for a mass point.
+/// Every body frame is a child of the body's *integration frame*, which must be inertial, and
+/// its state is relative to it.
+///
+/// **States.** The setters (``set_position``, ``set_velocity``, ``set_attitude``,
+/// ``set_attitude_rate``, ``set_state``) write items of one body frame of a body's tree —
+/// the body, the bodies attached to it, the one it is attached to — and make that frame the
+/// *source* of those items. ``propagate_state`` carries every item whose prerequisites are
+/// known (attitude: none; rate and position: attitude; velocity: attitude and rate) from its
+/// source to the tree root's integrated frame and from there to every body frame; an item
+/// set before its prerequisites stays at its source until they are known. State item names:
+/// ``"position"``, ``"velocity"``, ``"attitude"``, ``"rate"`` (also ``"translational"``,
+/// ``"rotational"``, ``"all"`` where a set of items is asked for).
+#[pyclass(name = "World", module = "dynbody")]
+pub struct PyWorld {
+    world: World,
+}
+
+impl PyWorld {
+    fn frame_id(&self, name: &str) -> PyResult<FrameId> {
+        self.world.frame_id(name).py()
+    }
+
+    fn body_id(&self, name: &str) -> PyResult<BodyId> {
+        self.world.body_id(name).py()
+    }
+
+    fn body(&self, name: &str) -> PyResult<&DynBody> {
+        self.world.body(self.body_id(name)?).py()
+    }
+
+    fn frame_name(&self, id: FrameId) -> PyResult<String> {
+        Ok(self.world.frames().name(id).py()?.to_owned())
+    }
+
+    fn body_name(&self, id: BodyId) -> PyResult<String> {
+        Ok(self.world.body(id).py()?.name().to_owned())
+    }
+
+    /// `(body, frame)` handles of a setter's arguments.
+    fn target(&self, body: &str, frame: &str) -> PyResult<(BodyId, FrameId)> {
+        Ok((self.body_id(body)?, self.frame_id(frame)?))
+    }
+}
+
+#[pymethods]
+impl PyWorld {
+    /// An empty world.
+    #[new]
+    fn new() -> Self {
+        Self { world: World::new() }
+    }
+
+    // --- frames --------------------------------------------------------------------------
+
+    /// Adds the frame ``name`` (not a body frame) under ``parent`` (a frame name; None: a
+    /// new root) at the identity state relative to it. Same rules and errors as
+    /// :meth:`FrameTree.add_frame`.
+    #[pyo3(signature = (name, parent=None, inertial=false))]
+    fn add_frame(&mut self, name: &str, parent: Option<&str>, inertial: bool) -> PyResult<()> {
+        let parent = parent.map(|p| self.frame_id(p)).transpose()?;
+        self.world.add_frame(name, parent, inertial).py()?;
+        Ok(())
+    }
+
+    /// Sets parts of the state of the frame ``name`` relative to its parent; what is not
+    /// given keeps its current value. Same keyword forms, units and errors as
+    /// :meth:`FrameTree.set_state` (at most one of ``quaternion``, ``matrix``,
+    /// ``right_quaternion``). A body frame is refused (InvalidValueError): its state is set
+    /// through the body setters.
+    #[pyo3(signature = (
+        name, *, position=None, velocity=None, quaternion=None, matrix=None,
+        right_quaternion=None, ang_vel=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn set_frame_state(
+        &mut self,
+        name: &str,
+        position: Option<&Bound<'_, PyAny>>,
+        velocity: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        right_quaternion: Option<&Bound<'_, PyAny>>,
+        ang_vel: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.frame_id(name)?;
+        let current = *self.world.frames().get(id).py()?.state();
+        let attitude = AttitudeArgs {
+            quaternion,
+            matrix,
+            right_quaternion,
+        };
+        let state = forms::frame_state(name, &current, position, velocity, attitude, ang_vel)?;
+        self.world.set_frame_state(id, state).py()
+    }
+
+    // --- bodies --------------------------------------------------------------------------
+
+    /// Adds the DynBody ``name`` integrating in ``integration_frame`` (a frame name; the
+    /// frame must be inertial and not a body frame), with its mass body ``name`` and the
+    /// frames ``<name>.structure``, ``<name>.core_body`` and ``<name>.composite_body`` under
+    /// the integration frame. No state item is initialized yet.
+    ///
+    /// The core mass properties take the keyword forms of :meth:`MassTree.add_body`
+    /// (``mass``, ``center_of_mass``, exactly one of ``inertia`` / ``principal_moments``
+    /// [+ ``principal_axes``] / ``inertia_about_structure_origin``, at most one of
+    /// ``t_struct_body`` / ``body_euler``). Options: ``integrated`` = ``"composite_body"``
+    /// (JEOD's default) or ``"structure"`` (the frame the integrator integrates);
+    /// ``translational_dynamics``, ``rotational_dynamics``, ``compute_point_derivatives``.
+    ///
+    /// Raises UnknownNameError (integration frame, Euler sequence), TopologyError
+    /// (integration frame not inertial), DuplicateNameError (body, mass body or one of the
+    /// frame names taken), InvalidValueError, NonFiniteError, InvalidInertiaError,
+    /// InvalidMatrixError as :meth:`MassTree.add_body`.
+    #[pyo3(signature = (
+        name, *, integration_frame, mass, center_of_mass, inertia=None, principal_moments=None,
+        principal_axes=None, inertia_about_structure_origin=None, t_struct_body=None, body_euler=None,
+        integrated="composite_body", translational_dynamics=true, rotational_dynamics=true,
+        compute_point_derivatives=false
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn add_body(
+        &mut self,
+        name: &str,
+        integration_frame: &str,
+        mass: f64,
+        center_of_mass: &Bound<'_, PyAny>,
+        inertia: Option<&Bound<'_, PyAny>>,
+        principal_moments: Option<&Bound<'_, PyAny>>,
+        principal_axes: Option<&Bound<'_, PyAny>>,
+        inertia_about_structure_origin: Option<&Bound<'_, PyAny>>,
+        t_struct_body: Option<&Bound<'_, PyAny>>,
+        body_euler: Option<&Bound<'_, PyAny>>,
+        integrated: &str,
+        translational_dynamics: bool,
+        rotational_dynamics: bool,
+        compute_point_derivatives: bool,
+    ) -> PyResult<()> {
+        let frame = self.frame_id(integration_frame)?;
+        let options = BodyOptions {
+            integrated: integrated_arg(integrated)?,
+            translational_dynamics,
+            rotational_dynamics,
+            compute_point_derivatives,
+        };
+        let core = PropertiesArgs {
+            mass,
+            center_of_mass,
+            inertia,
+            principal_moments,
+            principal_axes,
+            inertia_about_structure_origin,
+            t_struct_body,
+            body_euler,
+        }
+        .build(name)?;
+        self.world.add_body(name, core, frame, options).py()?;
+        Ok(())
+    }
+
+    /// Adds the mass point ``name`` to the mass of ``body``: ``position`` (m, structural
+    /// frame) and T_struct_point in at most one of ``matrix``, ``quaternion``, ``euler``
+    /// (default identity) — the forms and errors of :meth:`MassTree.add_point`. It becomes a
+    /// frame only when registered with ``register_vehicle_point``.
+    #[pyo3(signature = (body, name, *, position, matrix=None, quaternion=None, euler=None))]
+    fn add_mass_point(
+        &mut self,
+        body: &str,
+        name: &str,
+        position: &Bound<'_, PyAny>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        euler: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        let point = forms::mass_point(body, name, position, matrix, quaternion, euler)?;
+        self.world.add_mass_point(id, point).py()
+    }
+
+    /// Registers the mass point ``point`` of ``body`` as a vehicle point: a new body frame
+    /// ``<body>.<point>`` (returned) at the point's pose. If the body's tree already has
+    /// initialized state, the new frame receives every item the integrated frame knows.
+    ///
+    /// Raises UnknownNameError (body, point), DuplicateNameError (already registered, or a
+    /// frame of that name exists).
+    fn register_vehicle_point(&mut self, body: &str, point: &str) -> PyResult<String> {
+        let id = self.body_id(body)?;
+        let frame = self.world.register_vehicle_point(id, point).py()?;
+        self.frame_name(frame)
+    }
+
+    /// Replaces the core mass properties of ``body`` (a run-time mass change; keyword forms
+    /// and errors of :meth:`MassTree.set_core_properties`). Composites update; if the tree
+    /// has initialized state, the root's structural frame keeps its state and every other
+    /// body frame is propagated from it.
+    #[pyo3(signature = (
+        body, *, mass, center_of_mass, inertia=None, principal_moments=None, principal_axes=None,
+        inertia_about_structure_origin=None, t_struct_body=None, body_euler=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn set_core_properties(
+        &mut self,
+        body: &str,
+        mass: f64,
+        center_of_mass: &Bound<'_, PyAny>,
+        inertia: Option<&Bound<'_, PyAny>>,
+        principal_moments: Option<&Bound<'_, PyAny>>,
+        principal_axes: Option<&Bound<'_, PyAny>>,
+        inertia_about_structure_origin: Option<&Bound<'_, PyAny>>,
+        t_struct_body: Option<&Bound<'_, PyAny>>,
+        body_euler: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        let core = PropertiesArgs {
+            mass,
+            center_of_mass,
+            inertia,
+            principal_moments,
+            principal_axes,
+            inertia_about_structure_origin,
+            t_struct_body,
+            body_euler,
+        }
+        .build(body)?;
+        self.world.set_core_properties(id, core).py()
+    }
+
+    /// Attaches ``child`` (a root body) under ``parent`` before either tree has any state
+    /// (initialization-time attachment: only the mass properties change; the child's frames
+    /// move under the parent tree's integration frame). The geometry is either
+    ///
+    /// - an explicit pose of the child's structural frame in the parent's: ``position`` (m,
+    ///   parent structural axes; required) and T_parent_child in at most one of ``matrix``,
+    ///   ``quaternion`` (left; default identity); or
+    /// - mated points: ``child_point`` and ``parent_point`` (both), the child point placed on
+    ///   the parent point with its frame turned 180° about the point z axis.
+    ///
+    /// Raises TopologyError (``child`` already attached, or ``parent`` is ``child`` or one of
+    /// its descendants: checked first, whatever the geometry), InvalidValueError (a mixed or
+    /// incomplete geometry; either tree already has an initialized state item), UnknownNameError
+    /// (body, point), InvalidMatrixError, InvalidQuaternionError, NonFiniteError.
+    #[pyo3(signature = (
+        child, parent, *, position=None, matrix=None, quaternion=None, child_point=None,
+        parent_point=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn attach_at_initialization(
+        &mut self,
+        child: &str,
+        parent: &str,
+        position: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        child_point: Option<&str>,
+        parent_point: Option<&str>,
+    ) -> PyResult<()> {
+        let c = self.body_id(child)?;
+        let p = self.body_id(parent)?;
+        // The attach rules first: an impossible attachment is reported as such, whatever the
+        // geometry.
+        let (child_mass, parent_mass) = (self.world.body(c).py()?.mass(), self.world.body(p).py()?.mass());
+        self.world.mass().validate_attach(child_mass, parent_mass).py()?;
+        let geometry_what = || format!("geometry of the attachment of body '{child}' to '{parent}'");
+        let explicit = position.is_some() || matrix.is_some() || quaternion.is_some();
+        match (explicit, position, child_point, parent_point) {
+            (false, _, Some(child_point), Some(parent_point)) => self
+                .world
+                .attach_at_initialization(
+                    c,
+                    p,
+                    AttachGeometry::Points {
+                        child_point,
+                        parent_point,
+                    },
+                )
+                .py(),
+            (true, Some(position), None, None) => {
+                let pose_what = || format!("pose of body '{child}' in '{parent}'");
+                let pose = forms::pose(&pose_what, position, matrix, quaternion)?;
+                self.world
+                    .attach_at_initialization(c, p, AttachGeometry::Pose(pose))
+                    .py()
+            }
+            (true, None, None, None) => Err(invalid_value(
+                geometry_what(),
+                "a matrix or quaternion needs the position of the child's structural origin too",
+            )),
+            _ => Err(invalid_value(
+                geometry_what(),
+                "give either position (with at most one of matrix, quaternion) or both child_point \
+                 and parent_point",
+            )),
+        }
+    }
+
+    // --- staged state setting ------------------------------------------------------------
+
+    /// Sets the position (m, integration-frame axes) of the body frame ``frame`` relative to
+    /// the integration frame, and makes ``frame`` the source of the position of ``body``'s
+    /// tree. ``frame`` must be a body frame of that tree (else TopologyError). Raises
+    /// NonFiniteError, InvalidValueError (shape), UnknownNameError.
+    fn set_position(&mut self, body: &str, frame: &str, position: &Bound<'_, PyAny>) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        let position = vector3(position, &|| format!("frame '{frame}' position"))?;
+        self.world.set_position(b, f, position).py()
+    }
+
+    /// Sets the velocity (m/s, integration-frame axes; the derivative of the position as
+    /// seen in the integration frame) of the body frame ``frame``; as ``set_position``.
+    fn set_velocity(&mut self, body: &str, frame: &str, velocity: &Bound<'_, PyAny>) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        let velocity = vector3(velocity, &|| format!("frame '{frame}' velocity"))?;
+        self.world.set_velocity(b, f, velocity).py()
+    }
+
+    /// Sets the attitude T_integration_frame of the body frame ``frame`` in exactly one
+    /// form: ``quaternion`` (left, [s, x, y, z]), ``matrix`` (shape (3, 3)) or
+    /// ``right_quaternion`` (the conjugate of the left one); as ``set_position``. Raises
+    /// InvalidQuaternionError (norm not 1 within 1e-9), InvalidMatrixError (not a rotation
+    /// within 1e-9), InvalidValueError (no form or more than one, shape), NonFiniteError.
+    #[pyo3(signature = (body, frame, *, quaternion=None, matrix=None, right_quaternion=None))]
+    fn set_attitude(
+        &mut self,
+        body: &str,
+        frame: &str,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        right_quaternion: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        let attitude = AttitudeArgs {
+            quaternion,
+            matrix,
+            right_quaternion,
+        };
+        let given = attitude.given();
+        if given.len() != 1 {
+            let got = if given.is_empty() {
+                "none was given".to_owned()
+            } else {
+                format!("got {}", given.join(" and "))
+            };
+            return Err(invalid_value(
+                format!("attitude of frame '{frame}'"),
+                format!("give exactly one of quaternion, matrix, right_quaternion ({got})"),
+            ));
+        }
+        let what = |field: &'static str| move || format!("frame '{frame}' {field}");
+        if let Some(q) = quaternion {
+            let q = LeftQuaternion::from_scalar_first(array4(q, &what("quaternion"))?, what("quaternion"))
+                .py()?;
+            self.world.set_attitude(b, f, q).py()
+        } else if let Some(m) = matrix {
+            let m = matrix3(m, &what("matrix"))?;
+            self.world.set_attitude_matrix(b, f, &m).py()
+        } else if let Some(q) = right_quaternion {
+            let q = array4(q, &what("right_quaternion"))?;
+            self.world.set_attitude_right_quaternion(b, f, q).py()
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Sets the angular velocity (rad/s, in ``frame``'s own axes) of the body frame
+    /// ``frame`` relative to the integration frame; as ``set_position``.
+    fn set_attitude_rate(&mut self, body: &str, frame: &str, ang_vel: &Bound<'_, PyAny>) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        let ang_vel = vector3(ang_vel, &|| format!("frame '{frame}' ang_vel"))?;
+        self.world.set_attitude_rate(b, f, ang_vel).py()
+    }
+
+    /// Sets the state ``items`` (a name or a list of names: ``"position"``, ``"velocity"``,
+    /// ``"attitude"``, ``"rate"``, ``"translational"``, ``"rotational"``, ``"all"``) of the
+    /// body frame ``frame`` relative to the integration frame at once, and makes ``frame``
+    /// their source. Every named item needs its value and no other value may be given:
+    /// position ↔ ``position`` (m), velocity ↔ ``velocity`` (m/s), attitude ↔ exactly one of
+    /// ``quaternion`` / ``matrix`` / ``right_quaternion``, rate ↔ ``ang_vel`` (rad/s, the
+    /// frame's own axes).
+    ///
+    /// Raises InvalidValueError (unknown item name, missing or extra value, shape),
+    /// NonFiniteError, InvalidQuaternionError, InvalidMatrixError, TopologyError (``frame``
+    /// not a body frame of ``body``'s tree), UnknownNameError.
+    #[pyo3(signature = (
+        body, frame, items, *, position=None, velocity=None, quaternion=None, matrix=None,
+        right_quaternion=None, ang_vel=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn set_state(
+        &mut self,
+        body: &str,
+        frame: &str,
+        items: &Bound<'_, PyAny>,
+        position: Option<&Bound<'_, PyAny>>,
+        velocity: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        right_quaternion: Option<&Bound<'_, PyAny>>,
+        ang_vel: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        let items = items_arg(items)?;
+        let attitude = AttitudeArgs {
+            quaternion,
+            matrix,
+            right_quaternion,
+        };
+        let attitude_given = attitude.given().join(", ");
+        let values = [
+            (StateItems::POSITION, "position", "position", position.is_some()),
+            (StateItems::VELOCITY, "velocity", "velocity", velocity.is_some()),
+            (
+                StateItems::ATTITUDE,
+                "attitude",
+                if attitude.is_given() {
+                    attitude_given.as_str()
+                } else {
+                    "quaternion, matrix or right_quaternion"
+                },
+                attitude.is_given(),
+            ),
+            (StateItems::RATE, "rate", "ang_vel", ang_vel.is_some()),
+        ];
+        let mut problems = Vec::new();
+        for (item, item_name, argument, given) in values {
+            match (items.contains(item), given) {
+                (true, false) => problems.push(format!(
+                    "item '{item_name}' is named in items but no {argument} was given"
+                )),
+                (false, true) => problems.push(format!(
+                    "{argument} was given but item '{item_name}' is not named in items"
+                )),
+                _ => {}
+            }
+        }
+        if !problems.is_empty() {
+            return Err(invalid_value(
+                format!("set_state of frame '{frame}'"),
+                problems.join("; "),
+            ));
+        }
+        let state = forms::frame_state(
+            frame,
+            &FrameState::identity(),
+            position,
+            velocity,
+            attitude,
+            ang_vel,
+        )?;
+        self.world.set_state(b, items, &state, f).py()
+    }
+
+    /// Makes the body frame ``frame`` the source of ``items`` (names as in ``set_state``)
+    /// for ``body``'s tree without setting them; they must already be initialized in
+    /// ``frame`` (else IncompleteStateError).
+    fn set_state_source(&mut self, body: &str, frame: &str, items: &Bound<'_, PyAny>) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        let items = items_arg(items)?;
+        self.world.set_state_source(b, items, f).py()
+    }
+
+    // --- propagation and the integration frame -------------------------------------------
+
+    /// Propagates the set items of ``body``'s tree from their sources to the root's
+    /// integrated frame and to every body frame, in the order attitude, rate, position,
+    /// velocity; an item whose prerequisites are unknown stays where it was set. Returns the
+    /// names of the items now known at the integrated frame (in the order position,
+    /// velocity, attitude, rate).
+    fn propagate_state(&mut self, body: &str) -> PyResult<Vec<&'static str>> {
+        let id = self.body_id(body)?;
+        Ok(item_names(self.world.propagate_state(id).py()?))
+    }
+
+    /// ``propagate_state``, then IncompleteStateError unless all four items are known at
+    /// the integrated frame. The error is raised *after* the partial propagation, which is
+    /// kept (the engine's behaviour).
+    fn propagate_full_state(&mut self, body: &str) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        self.world.propagate_full_state(id).py()
+    }
+
+    /// The names of the initialized items of the body frame ``frame`` (in the order
+    /// position, velocity, attitude, rate). TopologyError for a frame that is not a body
+    /// frame.
+    fn initialized_items(&self, frame: &str) -> PyResult<Vec<&'static str>> {
+        let id = self.frame_id(frame)?;
+        Ok(item_names(self.world.initialized_items(id).py()?))
+    }
+
+    /// Moves ``body``'s whole tree to the integration frame ``frame`` (inertial, connected to
+    /// the old one), keeping every body frame's state relative to the rest of the world.
+    /// Pending set items are propagated first. A tree without state only moves its frames.
+    ///
+    /// Raises TopologyError (not inertial, not connected), InvalidValueError (a body frame),
+    /// IncompleteStateError (a partial state cannot be carried over), UnknownNameError.
+    fn switch_integration_frame(&mut self, body: &str, frame: &str) -> PyResult<()> {
+        let (b, f) = self.target(body, frame)?;
+        self.world.switch_integration_frame(b, f).py()
+    }
+
+    // --- queries -------------------------------------------------------------------------
+
+    /// The state of ``frame`` relative to its parent (for a body frame: relative to the
+    /// integration frame); items not initialized hold whatever was there (a new frame: the
+    /// identity state).
+    fn state(&self, frame: &str) -> PyResult<PyFrameState> {
+        let id = self.frame_id(frame)?;
+        Ok((*self.world.frames().get(id).py()?.state()).into())
+    }
+
+    /// The state of ``subject`` relative to ``reference`` (JEOD relative state, as
+    /// :meth:`FrameTree.relative_state`). TopologyError if the frames are not connected.
+    fn relative_state(&self, subject: &str, reference: &str) -> PyResult<PyFrameState> {
+        Ok(self
+            .world
+            .frames()
+            .relative_state_by_name(subject, reference)
+            .py()?
+            .into())
+    }
+
+    /// The names of the body frames of ``body``: structure, core_body, composite_body, then
+    /// the vehicle points in registration order.
+    fn body_frames(&self, body: &str) -> PyResult<Vec<String>> {
+        self.body(body)?
+            .frames()
+            .iter()
+            .map(|f| self.frame_name(f.frame))
+            .collect()
+    }
+
+    /// The name of ``body``'s integration frame.
+    fn integration_frame(&self, body: &str) -> PyResult<String> {
+        self.frame_name(self.body(body)?.integration_frame())
+    }
+
+    /// The name of the body frame ``body`` integrates (would integrate, for an attached
+    /// child): ``<body>.composite_body`` or ``<body>.structure``.
+    fn integrated_frame(&self, body: &str) -> PyResult<String> {
+        self.frame_name(self.body(body)?.integrated_frame())
+    }
+
+    /// The options of ``body``: a dict with ``integrated`` (``"composite_body"`` or
+    /// ``"structure"``), ``translational_dynamics``, ``rotational_dynamics``,
+    /// ``compute_point_derivatives``.
+    fn body_options<'py>(&self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyDict>> {
+        let o = *self.body(body)?.options();
+        let d = PyDict::new(py);
+        d.set_item("integrated", integrated_name(o.integrated))?;
+        d.set_item("translational_dynamics", o.translational_dynamics)?;
+        d.set_item("rotational_dynamics", o.rotational_dynamics)?;
+        d.set_item("compute_point_derivatives", o.compute_point_derivatives)?;
+        Ok(d)
+    }
+
+    /// The name of the body ``body`` is attached to, None for a root.
+    fn parent_body(&self, body: &str) -> PyResult<Option<String>> {
+        self.body(body)?.parent().map(|p| self.body_name(p)).transpose()
+    }
+
+    /// The names of the bodies attached to ``body``, in the order they were attached.
+    fn child_bodies(&self, body: &str) -> PyResult<Vec<String>> {
+        self.body(body)?
+            .children()
+            .iter()
+            .map(|&c| self.body_name(c))
+            .collect()
+    }
+
+    /// The name of the root of the body tree ``body`` belongs to (``body`` for a root).
+    fn root_body(&self, body: &str) -> PyResult<String> {
+        let id = self.body_id(body)?;
+        self.body_name(self.world.root_body(id).py()?)
+    }
+
+    /// The core mass properties of ``body`` (the body alone), in its structural frame.
+    fn core(&self, body: &str) -> PyResult<PyMassProperties> {
+        let mass = self.body(body)?.mass();
+        Ok((*self.world.mass().get(mass).py()?.core()).into())
+    }
+
+    /// The composite mass properties of ``body`` (with everything attached below it), in its
+    /// structural frame and core body axes.
+    fn composite(&self, body: &str) -> PyResult<PyMassProperties> {
+        let mass = self.body(body)?.mass();
+        Ok((*self.world.mass().get(mass).py()?.composite()).into())
+    }
+
+    /// All body names, depth first (every parent before the bodies attached to it): roots
+    /// in alphabetical order, children in the order they were attached.
+    fn bodies(&self) -> PyResult<Vec<String>> {
+        let mut roots: Vec<(&str, BodyId)> = self
+            .world
+            .bodies()
+            .filter(|(_, b)| b.parent().is_none())
+            .map(|(id, b)| (b.name(), id))
+            .collect();
+        roots.sort_by(|a, b| a.0.cmp(b.0));
+        let mut stack: Vec<BodyId> = roots.into_iter().rev().map(|(_, id)| id).collect();
+        let mut out = Vec::new();
+        while let Some(id) = stack.pop() {
+            let body = self.world.body(id).py()?;
+            out.push(body.name().to_owned());
+            stack.extend(body.children().iter().rev());
+        }
+        Ok(out)
+    }
+
+    /// All frame names (body frames included), depth first: roots in alphabetical order,
+    /// children in the order they were added.
+    fn frame_names(&self) -> PyResult<Vec<String>> {
+        depth_first_names(self.world.frames())
+    }
+
+    /// The name of the parent of ``frame`` (for a body frame: the integration frame), None
+    /// for a root.
+    fn frame_parent(&self, frame: &str) -> PyResult<Option<String>> {
+        let id = self.frame_id(frame)?;
+        self.world
+            .frames()
+            .get(id)
+            .py()?
+            .parent()
+            .map(|p| self.frame_name(p))
+            .transpose()
+    }
+
+    fn __repr__(&self) -> PyResult<String> {
+        let bodies = self.bodies()?;
+        const SHOWN: usize = 8;
+        let mut listed: Vec<String> = bodies.iter().take(SHOWN).map(|n| format!("'{n}'")).collect();
+        if bodies.len() > SHOWN {
+            listed.push("...".into());
+        }
+        let noun = if bodies.len() == 1 { "body" } else { "bodies" };
+        Ok(format!(
+            "World({} frames, {} {noun}: {})",
+            self.world.frames().len(),
+            bodies.len(),
+            listed.join(", ")
+        ))
+    }
+}

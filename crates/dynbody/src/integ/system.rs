@@ -1,0 +1,214 @@
+//! The first-order system the Runge–Kutta and Adams methods integrate, its flat layout, and
+//! the exact rotation increment the splitting methods use.
+//!
+//! The flat state vector is `y = [r (3), v (3), Q (4: scalar, x, y, z), ω (3), x (extra_len)]`
+//! and its derivative `ẏ = [v, a, [0, −½ω] ⊗ Q, α, ẋ]` (see the [module documentation](super)).
+
+use nalgebra::{Quaternion, Unit, UnitQuaternion};
+
+use super::{Dynamics, RigidDerivative, RigidState};
+use crate::error::{Error, Result};
+use crate::math::Vector3;
+
+/// Offset of the position (m) in the flat state.
+const POS: usize = 0;
+/// Offset of the velocity (m/s).
+const VEL: usize = 3;
+/// Offset of the quaternion components `[s, x, y, z]`.
+const QUAT: usize = 6;
+/// Offset of the angular velocity (rad/s, body axes).
+const OMEGA: usize = 10;
+/// Length of the rigid-body part of the flat state; the extra states follow it.
+pub(super) const RIGID_LEN: usize = 13;
+
+fn vector_at(y: &[f64], at: usize) -> Vector3 {
+    Vector3::new(y[at], y[at + 1], y[at + 2])
+}
+
+fn put_vector(y: &mut [f64], at: usize, v: &Vector3) {
+    y[at..at + 3].copy_from_slice(v.as_slice());
+}
+
+/// The raw (not normalized) quaternion components stored at `QUAT`.
+pub(super) fn quaternion_at(y: &[f64]) -> Quaternion<f64> {
+    Quaternion::new(y[QUAT], y[QUAT + 1], y[QUAT + 2], y[QUAT + 3])
+}
+
+fn put_quaternion(y: &mut [f64], q: &Quaternion<f64>) {
+    y[QUAT] = q.w;
+    y[QUAT + 1] = q.i;
+    y[QUAT + 2] = q.j;
+    y[QUAT + 3] = q.k;
+}
+
+/// Writes `state` and `extra` into the flat vector `y` (length `RIGID_LEN + extra.len()`).
+pub(super) fn pack(state: &RigidState, extra: &[f64], y: &mut [f64]) {
+    put_vector(y, POS, &state.position);
+    put_vector(y, VEL, &state.velocity);
+    put_quaternion(y, state.attitude.quaternion());
+    put_vector(y, OMEGA, &state.ang_vel);
+    y[RIGID_LEN..].copy_from_slice(extra);
+}
+
+/// Writes the rigid part of a flat vector from its pieces (`q` as given, not normalized).
+pub(super) fn pack_rigid(y: &mut [f64], r: &Vector3, v: &Vector3, q: &Quaternion<f64>, w: &Vector3) {
+    put_vector(y, POS, r);
+    put_vector(y, VEL, v);
+    put_quaternion(y, q);
+    put_vector(y, OMEGA, w);
+}
+
+/// Normalizes the quaternion of `y` in place (the projection onto ‖Q‖ = 1 after a step).
+/// `Err` if its norm is zero or not finite (the step diverged).
+pub(super) fn normalize_quaternion(y: &mut [f64], what: impl FnOnce() -> String) -> Result<()> {
+    let q = quaternion_at(y);
+    let norm = q.norm();
+    if !norm.is_finite() {
+        return Err(Error::NonFinite { what: what() });
+    }
+    if norm <= f64::MIN_POSITIVE {
+        return Err(Error::InvalidValue {
+            what: what(),
+            rule: "the integrated attitude quaternion has zero norm".into(),
+        });
+    }
+    put_quaternion(y, &(q / norm));
+    Ok(())
+}
+
+/// The unit quaternion `Q/‖Q‖` of a stage state, as the dynamics sees it. `Err` if `Q` is zero
+/// or not finite.
+fn stage_attitude(q: &Quaternion<f64>) -> Result<UnitQuaternion<f64>> {
+    let norm = q.norm();
+    if !norm.is_finite() {
+        return Err(Error::NonFinite {
+            what: "integrator stage attitude quaternion".into(),
+        });
+    }
+    if norm <= f64::MIN_POSITIVE {
+        return Err(Error::InvalidValue {
+            what: "integrator stage attitude quaternion".into(),
+            rule: "must have a non-zero norm".into(),
+        });
+    }
+    Ok(Unit::new_unchecked(q / norm))
+}
+
+/// Writes `state` and `extra` from a flat vector whose quaternion is already normalized.
+pub(super) fn unpack(y: &[f64], state: &mut RigidState, extra: &mut [f64]) {
+    state.position = vector_at(y, POS);
+    state.velocity = vector_at(y, VEL);
+    state.attitude = Unit::new_unchecked(quaternion_at(y));
+    state.ang_vel = vector_at(y, OMEGA);
+    extra.copy_from_slice(&y[RIGID_LEN..]);
+}
+
+/// `Q̇ = [0, −½ω] ⊗ Q` (JEOD left-quaternion kinematics, `docs/conventions.md`) for the raw
+/// components `q` and the body-axis angular velocity `omega` (rad/s); 1/s.
+pub(super) fn quaternion_rate(q: &Quaternion<f64>, omega: &Vector3) -> Quaternion<f64> {
+    Quaternion::new(0.0, -0.5 * omega.x, -0.5 * omega.y, -0.5 * omega.z) * q
+}
+
+/// Calls the dynamics with `extra_derivative` zeroed first, so that a `Dynamics` that writes
+/// nothing for some extra state gives it a zero derivative.
+pub(super) fn call<D: Dynamics + ?Sized>(
+    dynamics: &mut D,
+    t: f64,
+    state: &RigidState,
+    extra: &[f64],
+    extra_derivative: &mut [f64],
+) -> Result<RigidDerivative> {
+    extra_derivative.fill(0.0);
+    dynamics.derivative(t, state, extra, extra_derivative)
+}
+
+/// `dy = f(t, y)` for the flat first-order system. The dynamics sees the attitude `Q/‖Q‖`;
+/// `Q̇` is formed from the raw components (the linear kinematic equation).
+pub(super) fn evaluate<D: Dynamics + ?Sized>(
+    dynamics: &mut D,
+    t: f64,
+    y: &[f64],
+    dy: &mut [f64],
+) -> Result<()> {
+    let q = quaternion_at(y);
+    let state = RigidState {
+        position: vector_at(y, POS),
+        velocity: vector_at(y, VEL),
+        attitude: stage_attitude(&q)?,
+        ang_vel: vector_at(y, OMEGA),
+    };
+    let (rigid, extra_derivative) = dy.split_at_mut(RIGID_LEN);
+    let d = call(dynamics, t, &state, &y[RIGID_LEN..], extra_derivative)?;
+    put_vector(rigid, POS, &state.velocity);
+    put_vector(rigid, VEL, &d.acceleration);
+    put_quaternion(rigid, &quaternion_rate(&q, &state.ang_vel));
+    put_vector(rigid, OMEGA, &d.angular_acceleration);
+    Ok(())
+}
+
+/// `y += alpha · x` over equal-length slices.
+pub(super) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += alpha * xi;
+    }
+}
+
+/// Below this half angle (rad) `sin(φ)/φ` is evaluated as `1 − φ²/6`: the next term of the
+/// series, φ⁴/120 < 1e-18, is below the f64 resolution of 1, and the series avoids 0/0.
+const SMALL_HALF_ANGLE: f64 = 1e-4;
+
+/// The exact rotation increment for a constant body rate: the left quaternion
+/// `E(ω Δt) = [cos(|ω|Δt/2), −sin(|ω|Δt/2)·ω̂]` of a frame turned by `|ω|Δt` about `ω̂`, so
+/// that `E ⊗ Q(t)` is the exact solution `Q(t + Δt)` of `Q̇ = [0, −½ω] ⊗ Q` for constant
+/// `ω` (rad/s, body axes; the body axes of `Q(t)` and `Q(t + Δt)` agree on `ω̂`). `dt` in s.
+pub(super) fn rotation_increment(omega: &Vector3, dt: f64) -> Quaternion<f64> {
+    let half = 0.5 * dt * omega.norm();
+    let sinc = if half.abs() < SMALL_HALF_ANGLE {
+        1.0 - half * half / 6.0
+    } else {
+        half.sin() / half
+    };
+    // −sin(half)·ω̂ = −(sin(half)/half)·(dt/2)·ω.
+    let k = -0.5 * dt * sinc;
+    Quaternion::new(half.cos(), k * omega.x, k * omega.y, k * omega.z)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::LeftQuaternion;
+
+    /// E(ωΔt) must be the left quaternion of a rotation by |ω|Δt about ω̂ (the library's own
+    /// `from_axis_angle`), to round-off: components of size ≤ 1 computed along two different
+    /// paths (axis normalization, sin/cos of the half angle) agree to a few ulps of 1 (1e-15).
+    #[test]
+    fn rotation_increment_is_the_axis_angle_left_quaternion() {
+        let omega = Vector3::new(0.3, -1.2, 0.7);
+        for dt in [1e-9, 1e-5, 0.01, 0.5, 3.0] {
+            let e = rotation_increment(&omega, dt);
+            let reference = LeftQuaternion::from_axis_angle(omega, omega.norm() * dt, || "ref".into())
+                .unwrap()
+                .to_scalar_first();
+            let got = [e.w, e.i, e.j, e.k];
+            for (g, r) in got.iter().zip(reference) {
+                assert!((g - r).abs() < 1e-15, "dt {dt}: {got:?} vs {reference:?}");
+            }
+        }
+        // Zero rate: exactly the identity.
+        let e = rotation_increment(&Vector3::zeros(), 0.1);
+        assert_eq!([e.w, e.i, e.j, e.k], [1.0, 0.0, 0.0, 0.0]);
+    }
+
+    /// The increment's derivative at Δt = 0 is the kinematic rate: (E(ωΔt) − 1)/Δt → [0, −½ω],
+    /// checked by a forward difference: truncation error Δt·|ω|²/8 = 2.5e-8 for Δt = 1e-7 s and
+    /// |ω|² = 2.02 rad²/s², round-off ~1e-16/Δt = 1e-9; tolerance 1e-7.
+    #[test]
+    fn rotation_increment_matches_the_kinematics() {
+        let omega = Vector3::new(0.3, -1.2, 0.7);
+        let q0 = Quaternion::new(0.5, 0.5, -0.5, 0.5);
+        let dt = 1e-7;
+        let fd = (rotation_increment(&omega, dt) * q0 - q0) / dt;
+        let rate = quaternion_rate(&q0, &omega);
+        assert!((fd - rate).norm() < 1e-7, "{fd:?} vs {rate:?}");
+    }
+}
