@@ -16,6 +16,7 @@
 //! - [`dynamics`]: equations of motion (composite- or structure-integrated), gravity hook,
 //!   vehicle-point accelerations;
 //! - [`integ`]: fixed-step integrators of a body's translational and rotational state;
+//! - [`scenario`]: TOML scenario files (serde, located errors) built into simulations;
 //! - [`sim`]: the World that owns frames, mass bodies and DynBodies;
 //! - [`error`]: the one error type.
 //!
@@ -47,6 +48,7 @@ pub mod integ;
 pub mod loads;
 pub mod mass;
 pub mod math;
+pub mod scenario;
 pub mod sim;
 pub mod time;
 

@@ -1,6 +1,10 @@
 //! The World (JEOD's dynamics manager): the one owner of every frame, mass body and
-//! DynBody, addressed by handles and, at the edge, by names.
+//! DynBody, addressed by handles and, at the edge, by names; its time step; and runs with
+//! timed events and recording.
 
+mod simulation;
+mod step;
 pub(crate) mod world;
 
+pub use simulation::{Action, Probe, Recording, Simulation};
 pub use world::World;

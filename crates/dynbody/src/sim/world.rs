@@ -6,15 +6,18 @@ use serde::{Deserialize, Serialize};
 use slotmap::{SecondaryMap, SlotMap};
 
 use crate::body::DynBody;
+use crate::dynamics::{FrameDerivatives, GravityField, RigidBodyModel};
 use crate::error::{Error, Result};
 use crate::frame::{FrameState, FrameTree};
 use crate::handles::{BodyId, FrameId};
+use crate::integ::{Integrator, IntegratorKind, RigidState};
 use crate::mass::MassTree;
+use crate::time::{Epoch, SimClock};
 
 /// Owns every frame, mass body and DynBody of a simulation (DESIGN.md §2). Operations
 /// validate first and change nothing when they fail. `Clone` (Monte Carlo forks) and
 /// serializable (checkpoints).
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct World {
     pub(crate) frames: FrameTree,
     pub(crate) mass: MassTree,
@@ -22,6 +25,49 @@ pub struct World {
     pub(crate) body_names: HashMap<String, BodyId>,
     /// For every body frame: its body and its index in the body's frame list.
     pub(crate) body_frame_owner: SecondaryMap<FrameId, (BodyId, usize)>,
+    /// Simulation time.
+    pub(crate) clock: SimClock,
+    /// The integration method of every root body.
+    pub(crate) integrator_kind: IntegratorKind,
+    /// One integrator (with its history) per root body; rebuilt when missing.
+    pub(crate) integrators: SecondaryMap<BodyId, Integrator>,
+    /// The gravity hook (a full Gravity Model comes later).
+    pub(crate) gravity: GravityField,
+    /// Second derivatives of body frames from the last step.
+    pub(crate) derivatives: SecondaryMap<FrameId, FrameDerivatives>,
+    /// Step scratch: the roots (reused, so the step loop allocates nothing after the first step).
+    #[serde(skip)]
+    pub(crate) roots: Vec<BodyId>,
+    /// Step scratch: new states before they are committed.
+    #[serde(skip)]
+    pub(crate) pending: Vec<(BodyId, RigidState, RigidBodyModel)>,
+}
+
+impl Default for World {
+    fn default() -> Self {
+        Self {
+            frames: Default::default(),
+            mass: Default::default(),
+            bodies: Default::default(),
+            body_names: Default::default(),
+            body_frame_owner: Default::default(),
+            clock: SimClock::new(Epoch::from_gregorian_hms(
+                2000,
+                1,
+                1,
+                12,
+                0,
+                0,
+                crate::time::TimeScale::TT,
+            )),
+            integrator_kind: IntegratorKind::Rk4,
+            integrators: Default::default(),
+            gravity: GravityField::None,
+            derivatives: Default::default(),
+            roots: Vec::new(),
+            pending: Vec::new(),
+        }
+    }
 }
 
 pub(crate) const BODY: &str = "body";
@@ -30,6 +76,46 @@ impl World {
     /// An empty world.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The simulation clock.
+    pub fn clock(&self) -> &SimClock {
+        &self.clock
+    }
+
+    /// Restarts the clock at `epoch` (before a run).
+    pub fn set_epoch(&mut self, epoch: Epoch) {
+        self.clock = SimClock::new(epoch);
+    }
+
+    /// Chooses the integration method (every root body; multi-step histories restart).
+    pub fn set_integrator(&mut self, kind: IntegratorKind) {
+        self.integrator_kind = kind;
+        self.integrators.clear();
+    }
+
+    /// The integration method.
+    pub fn integrator(&self) -> IntegratorKind {
+        self.integrator_kind
+    }
+
+    /// Discards multi-step histories (after a discontinuity: an event, an attachment).
+    pub fn reset_integrators(&mut self) {
+        for (_, i) in self.integrators.iter_mut() {
+            i.reset();
+        }
+    }
+
+    /// Sets the gravity hook.
+    pub fn set_gravity(&mut self, gravity: GravityField) -> Result<()> {
+        let values: &[f64] = match &gravity {
+            GravityField::None => &[],
+            GravityField::Uniform(g) => g.as_slice(),
+            GravityField::PointMass { mu } => std::slice::from_ref(mu),
+        };
+        Error::check_finite(|| "gravity field".into(), values)?;
+        self.gravity = gravity;
+        Ok(())
     }
 
     /// The frame tree (read-only: body frames are changed only through body operations).

@@ -1,0 +1,461 @@
+//! Building a [`Simulation`] from a parsed scenario. Every failure is an
+//! [`Error::Scenario`] naming the table entry (e.g. `bodies[2] 'tug'`) and wrapping the
+//! engine's own error; the World is new, so nothing is left half-built.
+
+use super::schema::*;
+use crate::body::{AttachGeometry, BodyOptions, IntegratedFrame, StateItems};
+use crate::dynamics::GravityField;
+use crate::error::{Error, Result};
+use crate::frame::FrameState;
+use crate::handles::{BodyId, FrameId};
+use crate::integ::IntegratorKind;
+use crate::loads::{Load, LoadCategory};
+use crate::mass::{MassPoint, MassProperties};
+use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
+use crate::sim::{Action, Probe, Simulation, World};
+use crate::time::{duration_from_seconds, parse_epoch};
+
+fn v3(a: [f64; 3]) -> Vector3 {
+    Vector3::from(a)
+}
+
+fn m3(rows: [[f64; 3]; 3]) -> Matrix3 {
+    Matrix3::from_row_slice(&rows.concat())
+}
+
+/// Wraps an engine error with the scenario location `at`.
+fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
+    r.map_err(|e| Error::Scenario {
+        file: source.into(),
+        line: 0,
+        column: 0,
+        message: format!("{at}: {e}"),
+    })
+}
+
+fn invalid(source: &str, at: &str, rule: &str) -> Error {
+    Error::Scenario {
+        file: source.into(),
+        line: 0,
+        column: 0,
+        message: format!("{at}: {rule}"),
+    }
+}
+
+/// The attitude of an [`AttitudeSpec`]: exactly one form.
+fn attitude(source: &str, at: &str, a: &AttitudeSpec) -> Result<LeftQuaternion> {
+    let euler = a.euler_sequence.is_some() || a.euler_angles_deg.is_some();
+    let forms = [
+        a.quaternion.is_some(),
+        a.right_quaternion.is_some(),
+        a.matrix.is_some(),
+        euler,
+    ];
+    if forms.iter().filter(|f| **f).count() != 1 {
+        return Err(invalid(source, at, "give exactly one of quaternion, right_quaternion, matrix, or euler_sequence with euler_angles_deg"));
+    }
+    let what = || at.to_string();
+    if let Some(q) = a.quaternion {
+        return located(source, at, LeftQuaternion::from_scalar_first(q, what));
+    }
+    if let Some(q) = a.right_quaternion {
+        return located(source, at, LeftQuaternion::from_right_scalar_first(q, what));
+    }
+    if let Some(m) = a.matrix {
+        return located(source, at, LeftQuaternion::from_matrix(&m3(m), what));
+    }
+    let (Some(seq), Some(angles)) = (&a.euler_sequence, a.euler_angles_deg) else {
+        return Err(invalid(
+            source,
+            at,
+            "euler_sequence and euler_angles_deg go together",
+        ));
+    };
+    let seq: EulerSequence = located(source, at, seq.parse())?;
+    let t = located(source, at, seq.try_to_matrix(angles.map(f64::to_radians), what))?;
+    Ok(LeftQuaternion::from_matrix_unchecked(&t))
+}
+
+fn body_frame(world: &World, source: &str, at: &str, body: BodyId, frame: &str) -> Result<FrameId> {
+    let name = located(source, at, world.body(body))?.name().to_string();
+    world
+        .frame_id(&format!("{name}.{frame}"))
+        .or_else(|_| world.frame_id(frame))
+        .map_err(|_| {
+            invalid(
+                source,
+                at,
+                &format!("body '{name}' has no frame '{frame}' (nor is there a frame of that full name)"),
+            )
+        })
+}
+
+fn state_action(
+    world: &World,
+    source: &str,
+    at: &str,
+    s: &StateSpec,
+) -> Result<(BodyId, FrameId, StateItems, FrameState)> {
+    let body = located(source, at, world.body_id(&s.body))?;
+    let frame = body_frame(world, source, at, body, &s.frame)?;
+    let mut state = FrameState::identity();
+    let mut items = StateItems::NONE;
+    let what = || at.to_string();
+    if let Some(p) = s.position {
+        located(source, at, state.set_position(v3(p), what))?;
+        items = items.with(StateItems::POSITION);
+    }
+    if let Some(v) = s.velocity {
+        located(source, at, state.set_velocity(v3(v), what))?;
+        items = items.with(StateItems::VELOCITY);
+    }
+    if let Some(a) = &s.attitude {
+        state.set_attitude(attitude(source, at, a)?);
+        items = items.with(StateItems::ATTITUDE);
+    }
+    if let Some(w) = s.ang_vel {
+        located(source, at, state.set_ang_vel(v3(w), what))?;
+        items = items.with(StateItems::RATE);
+    }
+    if items.is_empty() {
+        return Err(invalid(
+            source,
+            at,
+            "sets nothing: give position, velocity, attitude and/or ang_vel",
+        ));
+    }
+    Ok((body, frame, items, state))
+}
+
+pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
+    let mut world = World::new();
+    let sim = &file.simulation;
+    if let Some(epoch) = &sim.epoch {
+        world.set_epoch(located(source, "simulation.epoch", parse_epoch(epoch))?);
+    }
+    let step = located(
+        source,
+        "simulation.step",
+        duration_from_seconds(sim.step, "simulation.step"),
+    )?;
+    let duration = located(
+        source,
+        "simulation.duration",
+        duration_from_seconds(sim.duration, "simulation.duration"),
+    )?;
+    if let Some(name) = &sim.integrator {
+        world.set_integrator(located(
+            source,
+            "simulation.integrator",
+            name.parse::<IntegratorKind>(),
+        )?);
+    }
+    if let Some(g) = &sim.gravity {
+        let field = match g {
+            GravitySpec::None => GravityField::None,
+            GravitySpec::Uniform { acceleration } => GravityField::Uniform(v3(*acceleration)),
+            GravitySpec::PointMass { mu } => GravityField::PointMass { mu: *mu },
+        };
+        located(source, "simulation.gravity", world.set_gravity(field))?;
+    }
+
+    for (i, f) in file.frames.iter().enumerate() {
+        let at = format!("frames[{i}] '{}'", f.name);
+        let parent = match &f.parent {
+            Some(p) => Some(located(source, &at, world.frame_id(p))?),
+            None => None,
+        };
+        let id = located(source, &at, world.add_frame(&f.name, parent, f.inertial))?;
+        if parent.is_some() {
+            let mut s = FrameState::identity();
+            let what = || at.clone();
+            if let Some(p) = f.position {
+                located(source, &at, s.set_position(v3(p), what))?;
+            }
+            if let Some(v) = f.velocity {
+                located(source, &at, s.set_velocity(v3(v), what))?;
+            }
+            if let Some(a) = &f.attitude {
+                s.set_attitude(attitude(source, &at, a)?);
+            }
+            if let Some(w) = f.ang_vel {
+                located(source, &at, s.set_ang_vel(v3(w), what))?;
+            }
+            located(source, &at, world.set_frame_state(id, s))?;
+        } else if f.position.is_some() || f.velocity.is_some() || f.attitude.is_some() || f.ang_vel.is_some()
+        {
+            return Err(invalid(
+                source,
+                &at,
+                "a root frame has no state relative to a parent; remove position/velocity/attitude/ang_vel",
+            ));
+        }
+    }
+
+    for (i, b) in file.bodies.iter().enumerate() {
+        let at = format!("bodies[{i}] '{}'", b.name);
+        let what = || at.clone();
+        let inertia = match (b.inertia, b.principal_moments) {
+            (Some(m), None) => located(source, &at, InertiaTensor::new(m3(m), what))?,
+            (None, Some(p)) => located(
+                source,
+                &at,
+                InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what),
+            )?,
+            _ => {
+                return Err(invalid(
+                    source,
+                    &at,
+                    "give exactly one of inertia or principal_moments",
+                ))
+            }
+        };
+        let t_sb = match &b.body_axes {
+            Some(a) => attitude(source, &at, a)?.matrix(),
+            None => Matrix3::identity(),
+        };
+        let core = located(
+            source,
+            &at,
+            MassProperties::new(b.mass, v3(b.center_of_mass), t_sb, inertia, what),
+        )?;
+        let integrated = match b.integrated.as_deref() {
+            None | Some("composite_body") => IntegratedFrame::CompositeBody,
+            Some("structure") => IntegratedFrame::Structure,
+            Some(other) => {
+                return Err(invalid(
+                    source,
+                    &at,
+                    &format!("integrated must be \"composite_body\" or \"structure\", not \"{other}\""),
+                ))
+            }
+        };
+        let options = BodyOptions {
+            integrated,
+            translational_dynamics: b.translational_dynamics.unwrap_or(true),
+            rotational_dynamics: b.rotational_dynamics.unwrap_or(true),
+            compute_point_derivatives: b.compute_point_derivatives.unwrap_or(false),
+        };
+        let frame = located(source, &at, world.frame_id(&b.integration_frame))?;
+        let id = located(source, &at, world.add_body(&b.name, core, frame, options))?;
+        for (k, p) in b.points.iter().enumerate() {
+            let at = format!("{at} points[{k}] '{}'", p.name);
+            let q = match &p.orientation {
+                Some(a) => attitude(source, &at, a)?,
+                None => LeftQuaternion::identity(),
+            };
+            let point = located(
+                source,
+                &at,
+                MassPoint::from_quaternion(&p.name, v3(p.position), &q),
+            )?;
+            located(source, &at, world.add_mass_point(id, point))?;
+            if p.vehicle_point.unwrap_or(true) {
+                located(source, &at, world.register_vehicle_point(id, &p.name))?;
+            }
+        }
+    }
+
+    for (i, a) in file.attachments.iter().enumerate() {
+        let at = format!("attachments[{i}] '{}' to '{}'", a.child, a.parent);
+        let child = located(source, &at, world.body_id(&a.child))?;
+        let parent = located(source, &at, world.body_id(&a.parent))?;
+        let geometry = match (&a.child_point, &a.parent_point, a.position) {
+            (Some(c), Some(p), None) if a.orientation.is_none() => AttachGeometry::Points {
+                child_point: c,
+                parent_point: p,
+            },
+            (None, None, Some(position)) => {
+                let q = match &a.orientation {
+                    Some(o) => attitude(source, &at, o)?,
+                    None => LeftQuaternion::identity(),
+                };
+                AttachGeometry::Pose(located(
+                    source,
+                    &at,
+                    Pose::from_quaternion(v3(position), &q, || at.clone()),
+                )?)
+            }
+            _ => {
+                return Err(invalid(
+                    source,
+                    &at,
+                    "give child_point and parent_point, or position (with an optional orientation)",
+                ))
+            }
+        };
+        located(
+            source,
+            &at,
+            world.attach_at_initialization(child, parent, geometry),
+        )?;
+    }
+
+    let mut touched = Vec::new();
+    for (i, s) in file.states.iter().enumerate() {
+        let at = format!("states[{i}] '{}' {}", s.body, s.frame);
+        let (body, frame, items, state) = state_action(&world, source, &at, s)?;
+        located(source, &at, world.set_state(body, items, &state, frame))?;
+        touched.push(body);
+    }
+    for body in touched {
+        located(source, "states", world.propagate_state(body))?;
+    }
+
+    for (i, l) in file.loads.iter().enumerate() {
+        let at = format!("loads[{i}] '{}.{}'", l.body, l.name);
+        let body = located(source, &at, world.body_id(&l.body))?;
+        let category = located(source, &at, LoadCategory::from_name(&l.category))?;
+        let load = match (l.force, l.torque, l.point) {
+            (Some(f), None, None) => Load::Force(v3(f)),
+            (None, Some(t), None) => Load::Torque(v3(t)),
+            (Some(f), t, Some(p)) => Load::Wrench {
+                force: v3(f),
+                torque: v3(t.unwrap_or_default()),
+                point: v3(p),
+            },
+            _ => {
+                return Err(invalid(
+                    source,
+                    &at,
+                    "give force, or torque, or force and point (a wrench, with an optional torque)",
+                ))
+            }
+        };
+        let id = located(source, &at, world.add_load(body, &l.name, category, load))?;
+        if l.active == Some(false) {
+            located(source, &at, world.set_load_active(id, false))?;
+        }
+    }
+
+    let mut events = Vec::new();
+    for (i, e) in file.events.iter().enumerate() {
+        let at = format!("events[{i}] at t = {} s", e.time);
+        let time = if e.time == 0.0 {
+            crate::time::Duration::ZERO
+        } else {
+            located(source, &at, duration_from_seconds(e.time, "event time"))?
+        };
+        match (&e.set_load, &e.set_state) {
+            (Some(s), None) => {
+                let body = located(source, &at, world.body_id(&s.body))?;
+                let id = located(source, &at, world.load_id(body, &s.name))?;
+                let current = located(source, &at, world.loads(body))?
+                    .iter()
+                    .nth(id.index)
+                    .map(|l| l.load);
+                let new = match (current, s.force, s.torque) {
+                    (_, None, None) => None,
+                    (Some(Load::Force(_)), Some(f), None) => Some(Load::Force(v3(f))),
+                    (Some(Load::Torque(_)), None, Some(t)) => Some(Load::Torque(v3(t))),
+                    (Some(Load::Wrench { point, torque, .. }), Some(f), t) => Some(Load::Wrench {
+                        force: v3(f),
+                        torque: t.map(v3).unwrap_or(torque),
+                        point,
+                    }),
+                    (Some(Load::Wrench { point, force, .. }), None, Some(t)) => Some(Load::Wrench {
+                        force,
+                        torque: v3(t),
+                        point,
+                    }),
+                    _ => {
+                        return Err(invalid(
+                            source,
+                            &at,
+                            &format!("load '{}' is not of the kind given", s.name),
+                        ))
+                    }
+                };
+                if let Some(load) = new {
+                    load.check_finite(|| at.clone())
+                        .map_err(|e| invalid(source, &at, &e.to_string()))?;
+                    events.push((time, Action::SetLoad(id, load)));
+                }
+                if let Some(active) = s.active {
+                    events.push((time, Action::SetLoadActive(id, active)));
+                }
+            }
+            (None, Some(s)) => {
+                let (body, frame, items, state) = state_action(&world, source, &at, s)?;
+                events.push((
+                    time,
+                    Action::SetState {
+                        body,
+                        frame,
+                        items,
+                        state,
+                    },
+                ));
+            }
+            _ => return Err(invalid(source, &at, "give exactly one of set_load or set_state")),
+        }
+    }
+
+    let (interval, probes) = match &file.recording {
+        None => (None, Vec::new()),
+        Some(r) => {
+            let interval = located(
+                source,
+                "recording.interval",
+                duration_from_seconds(r.interval, "recording.interval"),
+            )?;
+            if interval.total_nanoseconds() % step.total_nanoseconds() != 0 {
+                return Err(invalid(
+                    source,
+                    "recording.interval",
+                    "must be a whole multiple of simulation.step",
+                ));
+            }
+            let mut probes = Vec::new();
+            for v in &r.variables {
+                probes.push((v.clone(), probe(&world, source, v)?));
+            }
+            (Some(interval), probes)
+        }
+    };
+    Ok(Simulation::new(world, step, duration, events, interval, probes))
+}
+
+/// Resolves a recording variable (see [`RecordingSpec::variables`]).
+fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
+    let at = format!("recording.variables '{variable}'");
+    let Some((subject, item)) = variable.rsplit_once('.') else {
+        return Err(invalid(
+            source,
+            &at,
+            "expected '<frame>.<item>' or '<frame>@<reference>.<item>'",
+        ));
+    };
+    let (frame_name, reference_name) = match subject.split_once('@') {
+        Some((f, r)) => (f, Some(r)),
+        None => (subject, None),
+    };
+    let frame = located(source, &at, world.frame_id(frame_name))?;
+    let reference = match reference_name {
+        Some(r) => located(source, &at, world.frame_id(r))?,
+        None => match located(source, &at, world.frames().get(frame))?.parent() {
+            Some(p) => p,
+            None => frame,
+        },
+    };
+    let derivative = |item| -> Result<Probe> {
+        if world.body_frame_owner(frame).is_none() {
+            return Err(invalid(
+                source,
+                &at,
+                "accelerations are recorded for body frames only",
+            ));
+        }
+        Ok(Probe::Derivative { frame, item })
+    };
+    match item {
+        "position" => Ok(Probe::State { frame, reference, item: 0 }),
+        "velocity" => Ok(Probe::State { frame, reference, item: 1 }),
+        "quaternion" => Ok(Probe::State { frame, reference, item: 2 }),
+        "ang_vel" => Ok(Probe::State { frame, reference, item: 3 }),
+        "acceleration" => derivative(0),
+        "non_grav_acceleration" => derivative(1),
+        "angular_acceleration" => derivative(2),
+        other => Err(invalid(source, &at, &format!("unknown item '{other}' (position, velocity, quaternion, ang_vel, acceleration, non_grav_acceleration, angular_acceleration)"))),
+    }
+}

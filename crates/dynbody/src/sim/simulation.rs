@@ -1,0 +1,242 @@
+//! A run: a World plus its schedule (timed events), step, end time and recording.
+
+use crate::body::StateItems;
+use crate::error::{Error, Result};
+use crate::frame::FrameState;
+use crate::handles::{BodyId, FrameId};
+use crate::loads::{Load, LoadId};
+use crate::sim::World;
+use crate::time::Duration;
+
+/// What an event does.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    /// Set a load's value.
+    SetLoad(LoadId, Load),
+    /// Switch a load on or off.
+    SetLoadActive(LoadId, bool),
+    /// Override state items of a body frame, then propagate.
+    SetState {
+        /// The body whose tree is set.
+        body: BodyId,
+        /// The body frame.
+        frame: FrameId,
+        /// Which items.
+        items: StateItems,
+        /// Their values.
+        state: FrameState,
+    },
+}
+
+/// One recorded quantity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Probe {
+    /// Position (3), velocity (3), left quaternion (4) or angular velocity (3) of `frame`
+    /// relative to `reference`.
+    State {
+        /// Subject.
+        frame: FrameId,
+        /// Reference (the subject's parent when recorded as `<frame>.<item>`).
+        reference: FrameId,
+        /// 0 position, 1 velocity, 2 quaternion, 3 angular velocity.
+        item: u8,
+    },
+    /// A body frame's acceleration (0), non-gravitational acceleration (1) or angular
+    /// acceleration (2) from the last step.
+    Derivative {
+        /// The body frame.
+        frame: FrameId,
+        /// Which one.
+        item: u8,
+    },
+}
+
+impl Probe {
+    /// Number of columns.
+    pub fn width(&self) -> usize {
+        match self {
+            Probe::State { item: 2, .. } => 4,
+            _ => 3,
+        }
+    }
+}
+
+/// Recorded samples: `times` (s) and one row of `values` per time, columns named in `columns`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Recording {
+    /// Column names (`"<variable>[k]"`).
+    pub columns: Vec<String>,
+    /// Sample times, s from the start.
+    pub times: Vec<f64>,
+    /// Row-major samples, `times.len() × columns.len()`.
+    pub values: Vec<f64>,
+}
+
+/// A ready-to-run simulation.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    /// The world.
+    pub world: World,
+    /// The integration step (exact).
+    pub step: Duration,
+    /// Run length (exact).
+    pub duration: Duration,
+    /// Events, sorted by time (stable for equal times: file order).
+    pub events: Vec<(Duration, Action)>,
+    /// Recording interval (exact); `None`: no recording.
+    pub interval: Option<Duration>,
+    /// Recorded variables and their column names.
+    pub probes: Vec<(String, Probe)>,
+    /// The samples so far.
+    pub recording: Recording,
+    next_event: usize,
+}
+
+impl Simulation {
+    /// A simulation of `world` (its clock at the start) with the given schedule.
+    pub fn new(
+        world: World,
+        step: Duration,
+        duration: Duration,
+        mut events: Vec<(Duration, Action)>,
+        interval: Option<Duration>,
+        probes: Vec<(String, Probe)>,
+    ) -> Self {
+        events.sort_by_key(|(t, _)| *t);
+        let columns = probes
+            .iter()
+            .flat_map(|(name, p)| (0..p.width()).map(move |k| format!("{name}[{k}]")))
+            .collect();
+        Self {
+            world,
+            step,
+            duration,
+            events,
+            interval,
+            probes,
+            recording: Recording {
+                columns,
+                ..Default::default()
+            },
+            next_event: 0,
+        }
+    }
+
+    /// Runs to the end: events due at the start are applied first; every step ends on the
+    /// step grid, on an event time or on the end, whichever comes first; events at a time are
+    /// applied right after the step that reaches it (multi-step integrators restart); samples
+    /// are taken at every multiple of the interval.
+    pub fn run(&mut self) -> Result<()> {
+        self.apply_due_events()?;
+        self.record_if_due()?;
+        while self.world.clock.elapsed() < self.duration {
+            let now = self.world.clock.elapsed();
+            let step_ns = self.step.total_nanoseconds();
+            let grid = Duration::from_total_nanoseconds((now.total_nanoseconds() / step_ns + 1) * step_ns);
+            let mut stop = grid.min(self.duration);
+            if let Some((t, _)) = self.events.get(self.next_event) {
+                if *t > now && *t < stop {
+                    stop = *t;
+                }
+            }
+            self.world.step(stop - now)?;
+            self.apply_due_events()?;
+            self.record_if_due()?;
+        }
+        Ok(())
+    }
+
+    fn apply_due_events(&mut self) -> Result<()> {
+        let now = self.world.clock.elapsed();
+        let mut applied = false;
+        while let Some((t, action)) = self.events.get(self.next_event) {
+            if *t > now {
+                break;
+            }
+            let action = action.clone();
+            match action {
+                Action::SetLoad(id, load) => self.world.set_load(id, load)?,
+                Action::SetLoadActive(id, active) => self.world.set_load_active(id, active)?,
+                Action::SetState {
+                    body,
+                    frame,
+                    items,
+                    state,
+                } => {
+                    self.world.set_state(body, items, &state, frame)?;
+                    self.world.propagate_state(body)?;
+                }
+            }
+            self.next_event += 1;
+            applied = true;
+        }
+        if applied {
+            self.world.reset_integrators();
+        }
+        Ok(())
+    }
+
+    fn record_if_due(&mut self) -> Result<()> {
+        let Some(interval) = self.interval else {
+            return Ok(());
+        };
+        let now = self.world.clock.elapsed();
+        if now.total_nanoseconds() % interval.total_nanoseconds() != 0 {
+            return Ok(());
+        }
+        self.recording.times.push(now.to_seconds());
+        for (name, probe) in &self.probes {
+            match *probe {
+                Probe::State {
+                    frame,
+                    reference,
+                    item,
+                } => {
+                    let s = self.world.relative_state(frame, reference)?;
+                    match item {
+                        0 => self.recording.values.extend_from_slice(s.position.as_slice()),
+                        1 => self.recording.values.extend_from_slice(s.velocity.as_slice()),
+                        2 => self
+                            .recording
+                            .values
+                            .extend_from_slice(&s.attitude().to_scalar_first()),
+                        _ => self.recording.values.extend_from_slice(s.ang_vel.as_slice()),
+                    }
+                }
+                Probe::Derivative { frame, item } => {
+                    let d = self.world.frame_derivatives(frame).unwrap_or_default();
+                    let v = match item {
+                        0 => d.acceleration,
+                        1 => d.non_gravitational_acceleration,
+                        _ => d.angular_acceleration,
+                    };
+                    self.recording.values.extend_from_slice(v.as_slice());
+                }
+            }
+            let _ = name;
+        }
+        Ok(())
+    }
+
+    /// The recorded column of `variable[k]`, if recorded.
+    pub fn column(&self, name: &str) -> Result<Vec<f64>> {
+        let c = self
+            .recording
+            .columns
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| Error::UnknownName {
+                kind: "recorded column",
+                name: name.into(),
+            })?;
+        let width = self.recording.columns.len();
+        Ok(self
+            .recording
+            .values
+            .iter()
+            .skip(c)
+            .step_by(width)
+            .copied()
+            .collect())
+    }
+}

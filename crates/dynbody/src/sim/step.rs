@@ -1,0 +1,203 @@
+//! One time step of the World (DESIGN.md §3; spec §3.1.1.13–3.1.1.15, §3.4.13).
+//!
+//! For every root body: collect the loads of its tree (eqs. 3.7–3.12), build the
+//! [`RigidBodyModel`] of its integrated frame, integrate that frame's state with the
+//! World's integrator (the equations of motion are evaluated at every stage with the
+//! stage's position, attitude and rate), and keep the result. Only when every root has a
+//! finite new state are the states committed, propagated to every frame of each tree
+//! (eqs. 3.20–3.27) and the vehicle-point derivatives computed (eqs. 3.28–3.36); then the
+//! clock advances by the exact step. A failure leaves every state and the clock as they were.
+
+use crate::body::{IntegratedFrame, StateItems};
+use crate::dynamics::{Accelerations, FrameDerivatives, RigidBodyModel};
+use crate::error::{Error, Result};
+use crate::handles::BodyId;
+use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
+use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
+use crate::sim::World;
+use crate::time::Duration;
+
+/// The equations of motion of one root body, as the integrator sees them.
+struct BodyDynamics<'a> {
+    model: &'a RigidBodyModel,
+}
+
+impl Dynamics for BodyDynamics<'_> {
+    fn derivative(
+        &mut self,
+        _t: f64,
+        state: &RigidState,
+        _extra: &[f64],
+        _extra_derivative: &mut [f64],
+    ) -> Result<RigidDerivative> {
+        let t_ix = *state.attitude.to_rotation_matrix().matrix();
+        let a = self.model.accelerations(&state.position, &t_ix, &state.ang_vel);
+        Ok(RigidDerivative {
+            acceleration: a.linear,
+            angular_acceleration: a.angular,
+        })
+    }
+}
+
+impl World {
+    /// Advances every root body by `step` (exact; see [`crate::time::SimClock`]).
+    pub fn step(&mut self, step: Duration) -> Result<()> {
+        let h = step.to_seconds();
+        if h <= 0.0 || !h.is_finite() {
+            return Err(Error::Time {
+                what: format!("step {step}"),
+                reason: "a step must be positive".into(),
+            });
+        }
+        let t = self.clock.elapsed_seconds();
+        self.roots.clear();
+        self.roots.extend(
+            self.bodies
+                .iter()
+                .filter(|(_, b)| b.parent.is_none())
+                .map(|(id, _)| id),
+        );
+        self.pending.clear();
+        for k in 0..self.roots.len() {
+            let root = self.roots[k];
+            let model = self.rigid_body_model(root)?;
+            let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
+            let s = *self.frames.get(frame)?.state();
+            let mut state = RigidState {
+                position: s.position,
+                velocity: s.velocity,
+                attitude: *s.attitude().as_unit_quaternion(),
+                ang_vel: s.ang_vel,
+            };
+            let kind = self.integrator_kind;
+            let integrator = match self.integrators.get_mut(root) {
+                Some(i) if i.kind() == kind => i,
+                _ => {
+                    self.integrators.insert(root, Integrator::new(kind, 0));
+                    self.integrators.get_mut(root).ok_or_else(|| Error::StaleHandle {
+                        kind: "integrator",
+                        handle: format!("{root:?}"),
+                    })?
+                }
+            };
+            integrator.step(t, h, &mut state, &mut [], &mut BodyDynamics { model: &model })?;
+            let finite = [state.position, state.velocity, state.ang_vel]
+                .iter()
+                .all(|v| v.iter().all(|x| x.is_finite()))
+                && state.attitude.coords.iter().all(|x| x.is_finite());
+            if !finite {
+                return Err(Error::InvalidValue {
+                    what: format!(
+                        "state of body '{}' after the step from t = {t} s",
+                        self.bodies[root].name
+                    ),
+                    rule: "the integrated state is not finite; the run stops with the last good state kept"
+                        .into(),
+                });
+            }
+            self.pending.push((root, state, model));
+        }
+        // Commit.
+        for k in 0..self.pending.len() {
+            let (root, state, model) = self.pending[k];
+            let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
+            if let Some(target) = self.frames.state_mut(frame) {
+                target.position = state.position;
+                target.velocity = state.velocity;
+                target.set_attitude(LeftQuaternion::from_unit_quaternion(state.attitude));
+                target.ang_vel = state.ang_vel;
+            }
+            self.propagate_items_from_integrated(root, StateItems::ALL);
+            self.compute_point_derivatives(root, &model);
+        }
+        self.clock.advance(step)
+    }
+
+    /// The model of `root`'s integrated frame from its composite mass properties and its
+    /// tree's collected loads; requires the full state.
+    pub(crate) fn rigid_body_model(&mut self, root: BodyId) -> Result<RigidBodyModel> {
+        let known = self.integrated_items(root);
+        if known != StateItems::ALL {
+            let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
+            return Err(Error::IncompleteState {
+                body: self.bodies[root].name.clone(),
+                operation: "a time step".into(),
+                frame: self.frame_name(frame),
+                missing: StateItems::ALL.without(known).to_string(),
+                initialized: known.to_string(),
+            });
+        }
+        let loads = self.collect_loads(root);
+        let b = &self.bodies[root];
+        let node = self.mass.get(b.mass)?;
+        let comp = node.composite();
+        let t_sb = comp.t_struct_body();
+        let (force, torque, com, inertia, inverse_inertia) = match b.options.integrated {
+            IntegratedFrame::CompositeBody => (
+                t_sb * loads.total_force(),
+                t_sb * loads.total_torque(),
+                Vector3::zeros(),
+                *comp.inertia().matrix(),
+                *comp.inverse_inertia(),
+            ),
+            IntegratedFrame::Structure => (
+                loads.total_force(),
+                loads.total_torque(),
+                *comp.position(),
+                *comp.inertia_in_structure_axes(),
+                t_sb.transpose() * comp.inverse_inertia() * t_sb,
+            ),
+        };
+        Ok(RigidBodyModel {
+            mass: comp.mass(),
+            inertia,
+            inverse_inertia,
+            force,
+            torque,
+            center_of_mass: com,
+            gravity: self.gravity,
+            translational: b.options.translational_dynamics,
+            rotational: b.options.rotational_dynamics,
+        })
+    }
+
+    /// Vehicle-point derivatives of the root's frames, and of child bodies' frames where
+    /// their `compute_point_derivatives` flag is set, from the equations of motion at the
+    /// committed state.
+    fn compute_point_derivatives(&mut self, root: BodyId, model: &RigidBodyModel) {
+        let integrated = self.integrated_index(root);
+        let frame = self.bodies[root].frames[integrated].frame;
+        let Ok(s) = self.frames.get(frame).map(|f| *f.state()) else {
+            return;
+        };
+        let t_ix: Matrix3 = *s.matrix();
+        let acc: Accelerations = model.accelerations(&s.position, &t_ix, &s.ang_vel);
+        let r_cm = s.position + t_ix.tr_mul(&model.center_of_mass);
+        let gradient = model.gravity.gradient(&r_cm);
+        let pose_x_inverse: Pose = self.pose_in_root_structure(root, root, integrated).inverse();
+        for k in 0..self.bodies[root].tree.len() {
+            let body = self.bodies[root].tree[k];
+            if body != root && !self.bodies[body].options.compute_point_derivatives {
+                continue;
+            }
+            for index in 0..self.bodies[body].frames.len() {
+                let offset = pose_x_inverse.then(&self.pose_in_root_structure(root, body, index));
+                let d = FrameDerivatives::of_point(
+                    &offset,
+                    &model.center_of_mass,
+                    &t_ix,
+                    &s.ang_vel,
+                    &acc,
+                    &gradient,
+                );
+                let f = self.bodies[body].frames[index].frame;
+                self.derivatives.insert(f, d);
+            }
+        }
+    }
+
+    /// The last computed second derivatives of a body frame (after a step), if any.
+    pub fn frame_derivatives(&self, frame: crate::handles::FrameId) -> Option<FrameDerivatives> {
+        self.derivatives.get(frame).copied()
+    }
+}
