@@ -99,5 +99,6 @@ impl World {
             stack.extend(self.bodies[b].children.iter().rev());
         }
         self.bodies[root].tree = order;
+        self.bodies[root].frame_offsets = None;
     }
 }

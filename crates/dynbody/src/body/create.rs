@@ -62,6 +62,7 @@ impl World {
             children: Vec::new(),
             tree: Vec::new(),
             sources: [None; 4],
+            frame_offsets: None,
             loads: Default::default(),
             collected: Default::default(),
         });
@@ -129,6 +130,7 @@ impl World {
             items: StateItems::NONE,
         });
         let root = self.root_body(body)?;
+        self.bodies[root].frame_offsets = None;
         let known = self.integrated_items(root);
         if !known.is_empty() {
             self.propagate_items_from_integrated(root, known);
@@ -150,6 +152,7 @@ impl World {
         }
         let known = self.integrated_items(root);
         self.mass.set_core_properties(mass, core)?;
+        self.bodies[root].frame_offsets = None;
         if !known.is_empty() {
             let structure = self.bodies[root].structure();
             for item in known.iter() {

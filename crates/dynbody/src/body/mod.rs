@@ -109,6 +109,11 @@ pub struct DynBody {
     /// For a root: the frame that is the definitive source of each item (indexed by
     /// [`StateItem::index`]).
     pub(crate) sources: [Option<FrameId>; 4],
+    /// For a root: every body frame of the tree except the integrated frame, with its owner,
+    /// index and fixed pose in the integrated frame; `None` when a topology or mass change
+    /// made it stale (rebuilt on the next propagation).
+    #[serde(skip)]
+    pub(crate) frame_offsets: Option<Vec<(FrameId, BodyId, usize, crate::math::Pose)>>,
     /// The body's own loads (structural frame).
     pub(crate) loads: BodyLoads,
     /// The last collection of its loads and its children's (structural frame, about the

@@ -12,7 +12,7 @@
 use super::{BodyFrameKind, IntegratedFrame, StateItem, StateItems, COMPOSITE_BODY, STRUCTURE};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
-use crate::handles::BodyId;
+use crate::handles::{BodyId, FrameId};
 use crate::math::Pose;
 use crate::sim::World;
 
@@ -75,30 +75,48 @@ impl World {
     }
 
     /// Writes `items` of every body frame of `root`'s tree from the integrated frame's state
-    /// (no allocation, no name look-up: the step loop's propagation).
+    /// (no allocation once the frame offsets are cached, no name look-up: the step loop's
+    /// propagation).
     pub(crate) fn propagate_items_from_integrated(&mut self, root: BodyId, items: StateItems) {
         let integrated = self.integrated_index(root);
         let integrated_frame = self.bodies[root].frames[integrated].frame;
         let Ok(state_integrated) = self.frames.get(integrated_frame).map(|f| *f.state()) else {
             return;
         };
+        if self.bodies[root].frame_offsets.is_none() {
+            let offsets = self.frame_offsets(root);
+            self.bodies[root].frame_offsets = Some(offsets);
+        }
+        let Some(offsets) = self.bodies[root].frame_offsets.take() else {
+            return;
+        };
+        for (frame, body, index, offset) in &offsets {
+            let computed = state_integrated.offset_by(offset);
+            if let Some(target) = self.frames.state_mut(*frame) {
+                target.copy_items(&computed, items);
+            }
+            let f = &mut self.bodies[*body].frames[*index];
+            f.items = f.items.with(items);
+        }
+        self.bodies[root].frame_offsets = Some(offsets);
+    }
+
+    /// Every body frame of `root`'s tree but the integrated one, with its pose in the
+    /// integrated frame: `P_I⁻¹ ∘ P_F`.
+    fn frame_offsets(&self, root: BodyId) -> Vec<(FrameId, BodyId, usize, Pose)> {
+        let integrated = self.integrated_index(root);
         let pose_integrated_inverse = self.pose_in_root_structure(root, root, integrated).inverse();
-        for k in 0..self.bodies[root].tree.len() {
-            let body = self.bodies[root].tree[k];
+        let mut out = Vec::new();
+        for &body in &self.bodies[root].tree {
             for index in 0..self.bodies[body].frames.len() {
                 if body == root && index == integrated {
                     continue;
                 }
                 let offset = pose_integrated_inverse.then(&self.pose_in_root_structure(root, body, index));
-                let computed = state_integrated.offset_by(&offset);
-                let frame = self.bodies[body].frames[index].frame;
-                if let Some(target) = self.frames.state_mut(frame) {
-                    target.copy_items(&computed, items);
-                }
-                let f = &mut self.bodies[body].frames[index];
-                f.items = f.items.with(items);
+                out.push((self.bodies[body].frames[index].frame, body, index, offset));
             }
         }
+        out
     }
 
     /// Pose of frame `index` of `body` in the structural frame of `root` (`body` must be in

@@ -63,6 +63,7 @@ pub struct Accelerations {
 impl RigidBodyModel {
     /// The accelerations at position `r` (m, of X's origin in the integration frame),
     /// attitude `t_ix`, angular velocity `omega` (rad/s, X axes).
+    #[inline]
     pub fn accelerations(&self, r: &Vector3, t_ix: &Matrix3, omega: &Vector3) -> Accelerations {
         let angular = if self.rotational {
             self.inverse_inertia * (self.torque - omega.cross(&(self.inertia * omega)))
@@ -76,12 +77,20 @@ impl RigidBodyModel {
             };
         }
         let c = &self.center_of_mass;
-        let r_cm = r + t_ix.tr_mul(c);
         let non_gravitational_at_com = t_ix.tr_mul(&self.force) / self.mass;
-        let gravitational_at_com = self.gravity.acceleration(&r_cm);
-        let rigid = angular.cross(c) + omega.cross(&omega.cross(c));
+        // A composite-integrated body has c = 0: no rigid-body terms, gravity at X's origin.
+        let at_origin = *c == Vector3::zeros();
+        let gravitational_at_com = match self.gravity {
+            GravityField::None => Vector3::zeros(),
+            g if at_origin => g.acceleration(r),
+            g => g.acceleration(&(r + t_ix.tr_mul(c))),
+        };
+        let mut linear = non_gravitational_at_com + gravitational_at_com;
+        if !at_origin {
+            linear -= t_ix.tr_mul(&(angular.cross(c) + omega.cross(&omega.cross(c))));
+        }
         Accelerations {
-            linear: non_gravitational_at_com + gravitational_at_com - t_ix.tr_mul(&rigid),
+            linear,
             angular,
             non_gravitational_at_com,
             gravitational_at_com,

@@ -235,13 +235,15 @@ impl Kinematics {
         }
     }
 
+    /// The state, with the quaternion extracted from the composed matrix (the two agree to
+    /// round-off; the matrix is kept as composed rather than rebuilt from the quaternion).
     #[inline]
     pub fn into_state(self) -> FrameState {
         let attitude = LeftQuaternion::from_matrix_unchecked(&self.t_parent_this);
         FrameState {
             position: self.position,
             velocity: self.velocity,
-            t_parent_this: attitude.matrix(),
+            t_parent_this: self.t_parent_this,
             attitude,
             ang_vel: self.ang_vel,
         }

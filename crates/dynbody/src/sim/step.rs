@@ -161,10 +161,24 @@ impl World {
         })
     }
 
-    /// Vehicle-point derivatives of the root's frames, and of child bodies' frames where
-    /// their `compute_point_derivatives` flag is set, from the equations of motion at the
-    /// committed state.
+    /// Vehicle-point derivatives (spec §3.4.17: for the registered vehicle points) of the
+    /// root body, and of child bodies where their `compute_point_derivatives` flag is set,
+    /// from the equations of motion at the committed state. Nothing is evaluated for a tree
+    /// without such points.
     fn compute_point_derivatives(&mut self, root: BodyId, model: &RigidBodyModel) {
+        let wanted = |b: &crate::body::DynBody, is_root: bool| {
+            (is_root || b.options.compute_point_derivatives)
+                && b.frames
+                    .iter()
+                    .any(|f| matches!(f.kind, crate::body::BodyFrameKind::Point(_)))
+        };
+        let any = self.bodies[root]
+            .tree
+            .iter()
+            .any(|&b| wanted(&self.bodies[b], b == root));
+        if !any {
+            return;
+        }
         let integrated = self.integrated_index(root);
         let frame = self.bodies[root].frames[integrated].frame;
         let Ok(s) = self.frames.get(frame).map(|f| *f.state()) else {
@@ -181,6 +195,12 @@ impl World {
                 continue;
             }
             for index in 0..self.bodies[body].frames.len() {
+                if !matches!(
+                    self.bodies[body].frames[index].kind,
+                    crate::body::BodyFrameKind::Point(_)
+                ) {
+                    continue;
+                }
                 let offset = pose_x_inverse.then(&self.pose_in_root_structure(root, body, index));
                 let d = FrameDerivatives::of_point(
                     &offset,

@@ -1,0 +1,129 @@
+//! Scenario files (issue 5): a scenario with timed load events runs; bad files give
+//! located errors.
+
+use dynbody::scenario;
+use dynbody::Error;
+
+const EXAMPLE: &str = include_str!("../../../scenarios/examples/tumbling_tug.toml");
+
+/// The tug example: a 20 N jet 1 m off the x axis for 10 s, then the opposite for 10 s.
+/// The torque about the composite z axis is −(1 m)(20 N) (arm (·, 1, 0) × (20, 0, 0)), so the
+/// spin rate after the first burn is −200 N·m·s / I_zz and zero after the second.
+#[test]
+fn example_scenario_runs_with_timed_events() {
+    let mut sim = scenario::load(EXAMPLE, "tumbling_tug.toml").unwrap();
+    let tug = sim.world.body_id("tug").unwrap();
+    let mass = sim.world.mass().get(sim.world.body(tug).unwrap().mass()).unwrap();
+    let izz = mass.composite().inertia().matrix()[(2, 2)];
+    // Products of inertia vanish: every part lies on the x axis with aligned principal axes.
+    assert!(mass.composite().inertia().matrix()[(0, 2)].abs() < 1e-9);
+    sim.run().unwrap();
+    assert_eq!(sim.world.clock().elapsed_seconds(), 60.0);
+    let times = &sim.recording.times;
+    assert_eq!(times.len(), 61);
+    let wz = sim.column("tug.composite_body.ang_vel[2]").unwrap();
+    let at = |t: f64| times.iter().position(|x| *x == t).unwrap();
+    assert_eq!(wz[at(5.0)], 0.0, "nothing before the first burn");
+    let expected = -200.0 / izz;
+    // The spin is about a principal axis, so ω_z changes only by the torque: the RK4 error is
+    // at round-off for this linear-in-time problem.
+    assert!(
+        (wz[at(15.0)] - expected).abs() < 1e-12 * expected.abs(),
+        "{} vs {expected}",
+        wz[at(15.0)]
+    );
+    assert!((wz[at(30.0)] - expected).abs() < 1e-12 * expected.abs());
+    assert!(wz[at(60.0)].abs() < 1e-12, "spin stopped: {}", wz[at(60.0)]);
+    // The IMU is off the CoM: while spinning it feels the centripetal acceleration ω²·r.
+    let a = sim.column("tug.imu.non_grav_acceleration[0]").unwrap();
+    assert!(a[at(30.0)].abs() > 0.0);
+}
+
+/// Events off the step grid: the step ends exactly on the event and the grid resumes.
+#[test]
+fn events_between_grid_points_end_a_step_exactly() {
+    let text = EXAMPLE
+        .replace("time = 5.0\n", "time = 5.005\n")
+        .replace("duration = 60.0", "duration = 6.0");
+    let mut sim = scenario::load(&text, "off_grid.toml").unwrap();
+    sim.run().unwrap();
+    assert_eq!(sim.world.clock().elapsed().total_nanoseconds(), 6_000_000_000);
+    let tug = sim.world.body_id("tug").unwrap();
+    let comp = sim.world.body(tug).unwrap().composite_body();
+    // The burn started at 5.005 s: by 6 s, 0.995 s of torque.
+    let mass = sim.world.mass().get(sim.world.body(tug).unwrap().mass()).unwrap();
+    let izz = mass.composite().inertia().matrix()[(2, 2)];
+    let wz = sim.world.frames().get(comp).unwrap().state().ang_vel.z;
+    assert!((wz - (-20.0 * 0.995 / izz)).abs() < 1e-12, "{wz}");
+}
+
+fn scenario_error(text: &str) -> (usize, usize, String) {
+    match scenario::load(text, "bad.toml") {
+        Err(Error::Scenario {
+            file,
+            line,
+            column,
+            message,
+        }) => {
+            assert_eq!(file, "bad.toml");
+            (line, column, message)
+        }
+        other => panic!("expected a scenario error, got {other:?}"),
+    }
+}
+
+#[test]
+fn unknown_key_wrong_type_and_missing_field_are_located() {
+    let minimal = "[simulation]\nduration = 1.0\nstep = 0.1\n";
+    assert!(scenario::load(minimal, "ok.toml").is_ok());
+    let (line, column, message) = scenario_error("[simulation]\nduration = 1.0\nstep = 0.1\nstpe = 0.2\n");
+    assert_eq!((line, column), (4, 1), "{message}");
+    assert!(message.contains("unknown field `stpe`"), "{message}");
+    let (line, _, message) = scenario_error("[simulation]\nduration = \"long\"\nstep = 0.1\n");
+    assert_eq!(line, 2, "{message}");
+    let (line, _, message) = scenario_error("[simulation]\nduration = 1.0\n");
+    assert!(message.contains("missing field `step`"), "{message}");
+    assert!(line >= 1);
+    let (line, _, message) =
+        scenario_error(&EXAMPLE.replace("center_of_mass = [1.0, 0.0, 0.0]", "center_of_mass = [1.0, 0.0]"));
+    let expected_line = EXAMPLE
+        .lines()
+        .position(|l| l.starts_with("center_of_mass = [1.0, 0.0, 0.0]"))
+        .unwrap()
+        + 1;
+    assert_eq!(line, expected_line, "{message}");
+}
+
+#[test]
+fn unknown_names_name_the_entry() {
+    let (_, _, message) = scenario_error(&EXAMPLE.replace(
+        "integration_frame = \"space.inertial\"\nmass = 400.0",
+        "integration_frame = \"nowhere\"\nmass = 400.0",
+    ));
+    assert!(
+        message.contains("bodies[1] 'payload'") && message.contains("unknown frame 'nowhere'"),
+        "{message}"
+    );
+    let (_, _, message) =
+        scenario_error(&EXAMPLE.replace("parent_point = \"dock\"", "parent_point = \"nose\""));
+    assert!(
+        message.contains("attachments[0]") && message.contains("'nose'"),
+        "{message}"
+    );
+    let (_, _, message) =
+        scenario_error(&EXAMPLE.replace("\"tug.imu.non_grav_acceleration\"", "\"tug.imu.jerk\""));
+    assert!(message.contains("unknown item 'jerk'"), "{message}");
+    let (_, _, message) = scenario_error(&EXAMPLE.replace("interval = 1.0", "interval = 0.015"));
+    assert!(message.contains("multiple of simulation.step"), "{message}");
+    let (_, _, message) = scenario_error(&EXAMPLE.replace("integrator = \"rk4\"", "integrator = \"rk5\""));
+    assert!(
+        message.contains("simulation.integrator") && message.contains("rk5"),
+        "{message}"
+    );
+    let (_, _, message) =
+        scenario_error(&EXAMPLE.replace("category = \"effector\"", "category = \"thruster\""));
+    assert!(
+        message.contains("loads[0]") && message.contains("thruster"),
+        "{message}"
+    );
+}
