@@ -15,6 +15,7 @@ RATIOS = [
     ("relative_state_5_levels", "engine_leaf_to_cousin_leaf", "baseline_leaf_to_cousin_leaf"),
     ("mass_composite_100_nodes", "engine_leaf_mass_change_ternary", "baseline_direct_sum_all_nodes"),
     ("mass_composite_100_nodes", "engine_leaf_mass_change_chain", "baseline_direct_sum_all_nodes"),
+    ("integrator_rk4_step", "engine_rk4_step", "baseline_rk4_step"),
     ("world_step", "engine_one_body_rk4", "baseline_rk4_rigid_body"),
     ("world_step", "engine_chain_10_bodies_rk4", "baseline_rk4_rigid_body"),
 ]

@@ -5,13 +5,14 @@
 //!
 //! A [`RigidState`]: the position and velocity of the integrated frame's origin relative to
 //! its integration frame (3-vectors), its attitude as a JEOD left quaternion (a 4-vector) and
-//! its angular velocity (a 3-vector). This is exactly the split of spec §3.4.13: "the
-//! translational state integrator uses 3-vectors for generalized position and velocity; the
-//! rotational state integrator uses a 4-vector for generalized position and a 3-vector for
-//! generalized velocity". Here one [`Integrator`] advances both, plus the user's *extra*
-//! states (an ODE integrated in lockstep, the "associated integrable objects" of spec
-//! §3.1), because every stage of the translational, rotational and extra integrations must
-//! see the same stage state: accelerations depend on the attitude and the extras on both.
+//! its angular velocity (a 3-vector). This is the split of spec §3.4.13: "The created
+//! translational state integrator uses 3-vectors for generalized position and velocity. The
+//! created rotational state integrator uses a 4-vector for generalized position and a
+//! 3-vector for generalized velocity." Here one [`Integrator`] advances both, plus the
+//! user's *extra* states (an ODE integrated in lockstep, like the additional
+//! IntegrableObjects a DynBody may carry, spec §3.1), because every stage of the
+//! translational, rotational and extra integrations must see the same stage state:
+//! accelerations depend on the attitude and the extras on both.
 //!
 //! Time is not part of the state: [`Integrator::step`] receives the start time `t` and the
 //! step `h` and never returns a time. The caller advances its clock (an exact integer
@@ -72,7 +73,7 @@
 //!   velocity, such as the gyroscopic torque `−ω × Iω`, are then in error by `O(h²)` at the
 //!   end of the step, which enters the velocity as `h/2 · O(h²) = O(h³)` per step: global
 //!   order **2**, as for position-only accelerations, where the method is the standard
-//!   velocity Verlet (Störmer–Verlet, HLW GNI §I.1.4), symplectic and time-reversible in the
+//!   velocity Verlet (Störmer–Verlet, HLW GNI Chapter I), symplectic and time-reversible in the
 //!   translation. The rotational drift at the mid-step rate `ω½` matches `∫ω dt` to `O(h³)`
 //!   and neglects the `O(h³)` commutator term of the Magnus series (HLW GNI §IV.7), so the
 //!   attitude is also of order 2. Two evaluations per step; extras by Heun's method
@@ -109,8 +110,9 @@
 //! # Allocation
 //!
 //! [`Integrator::new`] allocates every buffer the chosen method needs (stage derivatives,
-//! stage state, multistep history) for `RIGID_LEN + extra_len` values; `step` allocates
-//! nothing (the tests count allocations).
+//! stage states, multistep history): the 13 rigid-body numbers live in fixed-size arrays,
+//! the extras in vectors of `extra_len` sized once. `step` allocates nothing (the tests
+//! count allocations).
 
 mod adams;
 mod kind;
@@ -126,7 +128,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::math::Vector3;
-use system::RIGID_LEN;
+use system::{Rigid, OMEGA, RIGID_LEN, VEL};
 
 /// Generalized state of one rigid body's integrated frame relative to its integration frame
 /// (spec §3.4.13; a JEOD frame state, `docs/conventions.md`).
@@ -160,8 +162,8 @@ pub struct RigidDerivative {
 }
 
 /// What the integrator needs from the world: the accelerations at a stage, plus the time
-/// derivative of the user's extra states (an ODE integrated in lockstep; spec §3.1
-/// "associated integrable objects").
+/// derivative of the user's extra states (an ODE integrated in lockstep, like the
+/// additional IntegrableObjects of spec §3.1).
 ///
 /// Closures `FnMut(f64, &RigidState, &[f64], &mut [f64]) -> Result<RigidDerivative>`
 /// implement it.
@@ -200,17 +202,26 @@ const STEP_SIZE_TOLERANCE: f64 = 1e-9;
 /// multistep history continues (a few ulps of `t` are allowed on top).
 const TIME_GAP_TOLERANCE: f64 = 1e-6;
 
-/// Preallocated scratch of one step (contents meaningless between steps).
+/// Preallocated scratch of one step (contents meaningless between steps). The rigid-body
+/// part lives in fixed-size arrays; the `extra_len` extra states in vectors sized once.
 #[derive(Debug, Clone)]
 struct Work {
-    /// The flat state at the start of the step (`RIGID_LEN + extra_len`).
-    y0: Vec<f64>,
-    /// A stage state (same length).
-    y_stage: Vec<f64>,
-    /// The new state (same length).
-    y_new: Vec<f64>,
-    /// Stage derivatives, `stages × (RIGID_LEN + extra_len)` (Runge–Kutta and ABM4).
-    k: Vec<f64>,
+    /// The rigid state at the start of the step.
+    y0: Rigid,
+    /// A stage state.
+    y_stage: Rigid,
+    /// The new state.
+    y_new: Rigid,
+    /// The extras at the start of the step, at a stage, and new (`extra_len` each).
+    x0: Vec<f64>,
+    /// See `x0`.
+    x_stage: Vec<f64>,
+    /// See `x0`.
+    x_new: Vec<f64>,
+    /// Stage derivatives of the rigid state (Runge–Kutta and ABM4: one per stage).
+    k: Vec<Rigid>,
+    /// Stage derivatives of the extras, `stages × extra_len`.
+    kx: Vec<f64>,
     /// Extra-state derivatives at the start and at the end of a splitting step (`extra_len`).
     g0: Vec<f64>,
     /// See `g0`.
@@ -228,37 +239,45 @@ struct History {
     h: f64,
     /// Time the last step ended at, s.
     t_end: f64,
-    /// Flat state the last step returned (empty for one-step methods).
-    y_end: Vec<f64>,
-    /// ABM4: `fₙ₋₁, fₙ₋₂, fₙ₋₃`, each a flat derivative. Beeman: `aₙ₋₁` (m/s²) then `αₙ₋₁`
-    /// (rad/s²).
-    past: Vec<f64>,
+    /// Rigid state the last step returned.
+    y_end: Rigid,
+    /// Extras the last step returned (empty for one-step methods).
+    x_end: Vec<f64>,
+    /// Past rigid derivatives, newest first. ABM4: `fₙ₋₁, fₙ₋₂, fₙ₋₃`. Beeman: one, of
+    /// which only the acceleration (m/s²) and angular acceleration (rad/s²) slots are used.
+    past: Vec<Rigid>,
+    /// ABM4: the extras' past derivatives, `PAST × extra_len`, newest first.
+    past_extra: Vec<f64>,
 }
 
 impl History {
-    fn sized(y_end: usize, past: usize) -> Self {
+    fn sized(past: usize, extra_len: usize, past_extra: usize) -> Self {
         History {
             count: 0,
             h: 0.0,
             t_end: 0.0,
-            y_end: vec![0.0; y_end],
-            past: vec![0.0; past],
+            y_end: [0.0; RIGID_LEN],
+            x_end: vec![0.0; extra_len],
+            past: vec![[0.0; RIGID_LEN]; past],
+            past_extra: vec![0.0; past_extra],
         }
     }
 
-    /// Whether a step from `t` with `h` at flat state `y0` continues the last step (see the
+    /// Whether a step from `t` with `h` at state `(y0, x0)` continues the last step (see the
     /// module documentation, "Multistep history and restarts").
-    fn continues(&self, t: f64, h: f64, y0: &[f64]) -> bool {
+    fn continues(&self, t: f64, h: f64, y0: &Rigid, x0: &[f64]) -> bool {
         self.count > 0
             && (h - self.h).abs() <= STEP_SIZE_TOLERANCE * self.h
             && (t - self.t_end).abs() <= TIME_GAP_TOLERANCE * h + 4.0 * f64::EPSILON * t.abs()
-            && self.y_end.as_slice() == y0
+            && self.y_end == *y0
+            && self.x_end.as_slice() == x0
     }
 
-    fn record_end(&mut self, t: f64, h: f64, y_new: &[f64]) {
+    fn record_end(&mut self, t: f64, h: f64, y_new: &Rigid, x_new: &[f64]) {
         self.h = h;
         self.t_end = t + h;
-        self.y_end.copy_from_slice(y_new);
+        self.y_end = *y_new;
+        self.x_end.copy_from_slice(x_new);
     }
 }
 
@@ -302,21 +321,23 @@ impl TryFrom<IntegratorData> for Integrator {
     fn try_from(data: IntegratorData) -> Result<Self> {
         let mut integrator = Integrator::new(data.kind, data.extra_len);
         let expected = &integrator.history;
-        let max_count = match data.kind {
+        let max_count = expected.past.len().min(match data.kind {
             IntegratorKind::Abm4 => adams::PAST,
-            IntegratorKind::Beeman => 1,
-            _ => 0,
-        };
-        if data.history.y_end.len() != expected.y_end.len()
+            _ => 1,
+        });
+        if data.history.x_end.len() != expected.x_end.len()
             || data.history.past.len() != expected.past.len()
+            || data.history.past_extra.len() != expected.past_extra.len()
             || data.history.count > max_count
         {
             return Err(Error::InvalidValue {
                 what: format!("serialized {} integrator history", data.kind.name()),
                 rule: format!(
-                    "must hold {} state values, {} past-derivative values and at most {max_count} past steps",
-                    expected.y_end.len(),
-                    expected.past.len()
+                    "must hold {} extra states, {} past derivatives, {} past extra derivatives and a count \
+                     of at most {max_count}",
+                    expected.x_end.len(),
+                    expected.past.len(),
+                    expected.past_extra.len()
                 ),
             });
         }
@@ -329,7 +350,7 @@ impl Integrator {
     /// An integrator of the given kind for a [`RigidState`] plus `extra_len` extra states,
     /// with every buffer it will need allocated now.
     pub fn new(kind: IntegratorKind, extra_len: usize) -> Self {
-        let n = RIGID_LEN + extra_len;
+        let m = extra_len;
         let stages = match kind {
             IntegratorKind::Euler => tableau::EULER.stages(),
             IntegratorKind::Rk2Heun => tableau::HEUN.stages(),
@@ -339,25 +360,24 @@ impl Integrator {
             IntegratorKind::Rkf78 => tableau::RKF78.stages(),
             IntegratorKind::SymplecticEuler | IntegratorKind::VelocityVerlet | IntegratorKind::Beeman => 0,
         };
-        let split_extra = match kind {
-            IntegratorKind::SymplecticEuler | IntegratorKind::VelocityVerlet | IntegratorKind::Beeman => {
-                extra_len
-            }
-            _ => 0,
-        };
+        let split_extra = if stages == 0 { m } else { 0 };
         let history = match kind {
-            IntegratorKind::Abm4 => History::sized(n, adams::PAST * n),
-            IntegratorKind::Beeman => History::sized(n, 6),
-            _ => History::sized(0, 0),
+            IntegratorKind::Abm4 => History::sized(adams::PAST, m, adams::PAST * m),
+            IntegratorKind::Beeman => History::sized(1, m, 0),
+            _ => History::sized(0, 0, 0),
         };
         Integrator {
             kind,
             extra_len,
             work: Work {
-                y0: vec![0.0; n],
-                y_stage: vec![0.0; n],
-                y_new: vec![0.0; n],
-                k: vec![0.0; stages * n],
+                y0: [0.0; RIGID_LEN],
+                y_stage: [0.0; RIGID_LEN],
+                y_new: [0.0; RIGID_LEN],
+                x0: vec![0.0; m],
+                x_stage: vec![0.0; m],
+                x_new: vec![0.0; m],
+                k: vec![[0.0; RIGID_LEN]; stages],
+                kx: vec![0.0; stages * m],
                 g0: vec![0.0; split_extra],
                 g1: vec![0.0; split_extra],
                 x_pred: vec![0.0; split_extra],
@@ -391,13 +411,15 @@ impl Integrator {
         dynamics: &mut D,
     ) -> Result<()> {
         self.validate(t, h, extra.len())?;
-        system::pack(state, extra, &mut self.work.y0);
-        Error::check_finite(
-            || "integrator input state (position, velocity, attitude, angular velocity, extra states)".into(),
-            &self.work.y0,
-        )?;
-        let continues = self.history.continues(t, h, &self.work.y0);
         let work = &mut self.work;
+        work.y0 = system::pack(state);
+        work.x0.copy_from_slice(extra);
+        Error::check_finite(
+            || "integrator input state (position, velocity, attitude, angular velocity)".into(),
+            &work.y0,
+        )?;
+        Error::check_finite(|| "integrator input extra states".into(), &work.x0)?;
+        let continues = self.kind.is_multistep() && self.history.continues(t, h, &work.y0, &work.x0);
         let mut start_derivative = None;
         match self.kind {
             IntegratorKind::Euler => runge_kutta::step(&tableau::EULER, work, t, h, dynamics)?,
@@ -413,10 +435,10 @@ impl Integrator {
             }
             IntegratorKind::Beeman => {
                 let d0 = if continues {
-                    let p = &self.history.past;
+                    let p = &self.history.past[0];
                     let previous = RigidDerivative {
-                        acceleration: Vector3::new(p[0], p[1], p[2]),
-                        angular_acceleration: Vector3::new(p[3], p[4], p[5]),
+                        acceleration: system::vector_at(p, VEL),
+                        angular_acceleration: system::vector_at(p, OMEGA),
                     };
                     split::beeman(work, t, h, state, extra, &previous, dynamics)?
                 } else {
@@ -430,15 +452,16 @@ impl Integrator {
             IntegratorKind::Abm4 => adams::record(&mut self.history, &self.work, continues),
             IntegratorKind::Beeman => {
                 if let Some(d0) = start_derivative {
-                    self.history.past[..3].copy_from_slice(d0.acceleration.as_slice());
-                    self.history.past[3..6].copy_from_slice(d0.angular_acceleration.as_slice());
+                    let p = &mut self.history.past[0];
+                    p[VEL..VEL + 3].copy_from_slice(d0.acceleration.as_slice());
+                    p[OMEGA..OMEGA + 3].copy_from_slice(d0.angular_acceleration.as_slice());
                     self.history.count = 1;
                 }
             }
             _ => {}
         }
         if self.kind.is_multistep() {
-            self.history.record_end(t, h, &self.work.y_new);
+            self.history.record_end(t, h, &self.work.y_new, &self.work.x_new);
         }
         Ok(())
     }
@@ -479,13 +502,15 @@ impl Integrator {
         Ok(())
     }
 
-    /// Normalizes the quaternion of `work.y_new`, checks it is finite, and writes it out.
+    /// Normalizes the quaternion of the new state, checks it is finite, and writes it out.
     fn commit(&mut self, t: f64, h: f64, state: &mut RigidState, extra: &mut [f64]) -> Result<()> {
         let name = self.kind.name();
         let what = move || format!("state after a {name} step from t = {t} s with h = {h} s");
         system::normalize_quaternion(&mut self.work.y_new, what)?;
         Error::check_finite(what, &self.work.y_new)?;
-        system::unpack(&self.work.y_new, state, extra);
+        Error::check_finite(what, &self.work.x_new)?;
+        system::unpack(&self.work.y_new, state);
+        extra.copy_from_slice(&self.work.x_new);
         Ok(())
     }
 }

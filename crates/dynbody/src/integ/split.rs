@@ -5,11 +5,11 @@
 //! rate, `Q ← E(ω Δt) ⊗ Q` with `E = [cos(|ω|Δt/2), −sin(|ω|Δt/2)·ω̂]`
 //! ([`rotation_increment`]). Equations, predictors and orders: the
 //! [module documentation](super). Each function leaves the new state (quaternion not yet
-//! normalized) in `work.y_new`; the caller commits it.
+//! normalized) in `work.y_new` and `work.x_new`; the caller commits it.
 
 use nalgebra::{Quaternion, Unit};
 
-use super::system::{call, pack_rigid, rotation_increment, RIGID_LEN};
+use super::system::{call, pack_rigid, rotation_increment};
 use super::{Dynamics, RigidDerivative, RigidState, Work};
 use crate::error::Result;
 use crate::math::Vector3;
@@ -31,7 +31,7 @@ fn predicted(r: Vector3, v: Vector3, q: &Quaternion<f64>, w: Vector3) -> RigidSt
     }
 }
 
-/// Symplectic Euler, kick then drift (HLW GNI §I.1.2, the "symplectic Euler method"):
+/// Symplectic Euler, kick then drift (HLW GNI Chapter I, the "symplectic Euler method"):
 ///
 /// ```text
 /// vₙ₊₁ = vₙ + h aₙ,   rₙ₊₁ = rₙ + h vₙ₊₁
@@ -54,7 +54,7 @@ pub(super) fn symplectic_euler<D: Dynamics + ?Sized>(
     let w1 = state.ang_vel + d0.angular_acceleration * h;
     let q1 = drift_attitude(state.attitude.quaternion(), &w1, h);
     pack_rigid(&mut work.y_new, &r1, &v1, &q1, &w1);
-    for ((x1, x0), g0) in work.y_new[RIGID_LEN..].iter_mut().zip(extra).zip(&work.g0) {
+    for ((x1, x0), g0) in work.x_new.iter_mut().zip(extra).zip(&work.g0) {
         *x1 = x0 + h * g0;
     }
     Ok(())
@@ -67,20 +67,15 @@ fn predict_extras(work: &mut Work, h: f64, extra: &[f64]) {
     }
 }
 
-/// `x₁ = x₀ + h/2 (ẋ₀ + ẋ*)` (Heun's corrector), into `work.y_new`.
+/// `x₁ = x₀ + h/2 (ẋ₀ + ẋ*)` (Heun's corrector), into `work.x_new`.
 fn correct_extras(work: &mut Work, h: f64, extra: &[f64]) {
-    for (((x1, x0), g0), g1) in work.y_new[RIGID_LEN..]
-        .iter_mut()
-        .zip(extra)
-        .zip(&work.g0)
-        .zip(&work.g1)
-    {
+    for (((x1, x0), g0), g1) in work.x_new.iter_mut().zip(extra).zip(&work.g0).zip(&work.g1) {
         *x1 = x0 + 0.5 * h * (g0 + g1);
     }
 }
 
 /// Velocity Verlet, kick–drift–kick (Swope, Andersen, Berens & Wilson, J. Chem. Phys. 76,
-/// 637 (1982); HLW GNI §I.1.4 Störmer–Verlet), with Euler predictors for the velocities at
+/// 637 (1982); HLW GNI Chapter I, Störmer–Verlet), with Euler predictors for the velocities at
 /// which the end-of-step accelerations are evaluated:
 ///
 /// ```text

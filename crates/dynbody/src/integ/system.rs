@@ -1,8 +1,10 @@
 //! The first-order system the Runge–Kutta and Adams methods integrate, its flat layout, and
 //! the exact rotation increment the splitting methods use.
 //!
-//! The flat state vector is `y = [r (3), v (3), Q (4: scalar, x, y, z), ω (3), x (extra_len)]`
-//! and its derivative `ẏ = [v, a, [0, −½ω] ⊗ Q, α, ẋ]` (see the [module documentation](super)).
+//! The rigid-body part of the state is the fixed-size array
+//! `y = [r (3), v (3), Q (4: scalar, x, y, z), ω (3)]` ([`Rigid`]) and its derivative
+//! `ẏ = [v, a, [0, −½ω] ⊗ Q, α]`; the extra states `x` and their derivatives `ẋ` are slices
+//! of the length given to `Integrator::new` (see the [module documentation](super)).
 
 use nalgebra::{Quaternion, Unit, UnitQuaternion};
 
@@ -10,58 +12,67 @@ use super::{Dynamics, RigidDerivative, RigidState};
 use crate::error::{Error, Result};
 use crate::math::Vector3;
 
-/// Offset of the position (m) in the flat state.
+/// Offset of the position (m) in [`Rigid`].
 const POS: usize = 0;
-/// Offset of the velocity (m/s).
-const VEL: usize = 3;
+/// Offset of the velocity (m/s); in a derivative, of the acceleration (m/s²).
+pub(super) const VEL: usize = 3;
 /// Offset of the quaternion components `[s, x, y, z]`.
 const QUAT: usize = 6;
-/// Offset of the angular velocity (rad/s, body axes).
-const OMEGA: usize = 10;
-/// Length of the rigid-body part of the flat state; the extra states follow it.
+/// Offset of the angular velocity (rad/s, body axes); in a derivative, of the angular
+/// acceleration (rad/s²).
+pub(super) const OMEGA: usize = 10;
+/// Length of the rigid-body part of the state.
 pub(super) const RIGID_LEN: usize = 13;
 
-fn vector_at(y: &[f64], at: usize) -> Vector3 {
+/// The rigid-body part of a flat state or derivative.
+pub(super) type Rigid = [f64; RIGID_LEN];
+
+pub(super) fn vector_at(y: &Rigid, at: usize) -> Vector3 {
     Vector3::new(y[at], y[at + 1], y[at + 2])
 }
 
-fn put_vector(y: &mut [f64], at: usize, v: &Vector3) {
-    y[at..at + 3].copy_from_slice(v.as_slice());
+fn put_vector(y: &mut Rigid, at: usize, v: &Vector3) {
+    y[at] = v.x;
+    y[at + 1] = v.y;
+    y[at + 2] = v.z;
 }
 
-/// The raw (not normalized) quaternion components stored at `QUAT`.
-pub(super) fn quaternion_at(y: &[f64]) -> Quaternion<f64> {
+/// The raw (not normalized) quaternion components.
+fn quaternion_at(y: &Rigid) -> Quaternion<f64> {
     Quaternion::new(y[QUAT], y[QUAT + 1], y[QUAT + 2], y[QUAT + 3])
 }
 
-fn put_quaternion(y: &mut [f64], q: &Quaternion<f64>) {
+fn put_quaternion(y: &mut Rigid, q: &Quaternion<f64>) {
     y[QUAT] = q.w;
     y[QUAT + 1] = q.i;
     y[QUAT + 2] = q.j;
     y[QUAT + 3] = q.k;
 }
 
-/// Writes `state` and `extra` into the flat vector `y` (length `RIGID_LEN + extra.len()`).
-pub(super) fn pack(state: &RigidState, extra: &[f64], y: &mut [f64]) {
-    put_vector(y, POS, &state.position);
-    put_vector(y, VEL, &state.velocity);
-    put_quaternion(y, state.attitude.quaternion());
-    put_vector(y, OMEGA, &state.ang_vel);
-    y[RIGID_LEN..].copy_from_slice(extra);
+/// The rigid part of `state` as a flat array.
+pub(super) fn pack(state: &RigidState) -> Rigid {
+    let mut y = [0.0; RIGID_LEN];
+    pack_rigid(
+        &mut y,
+        &state.position,
+        &state.velocity,
+        state.attitude.quaternion(),
+        &state.ang_vel,
+    );
+    y
 }
 
-/// Writes the rigid part of a flat vector from its pieces (`q` as given, not normalized).
-pub(super) fn pack_rigid(y: &mut [f64], r: &Vector3, v: &Vector3, q: &Quaternion<f64>, w: &Vector3) {
+/// Writes a flat array from its pieces (`q` as given, not normalized).
+pub(super) fn pack_rigid(y: &mut Rigid, r: &Vector3, v: &Vector3, q: &Quaternion<f64>, w: &Vector3) {
     put_vector(y, POS, r);
     put_vector(y, VEL, v);
     put_quaternion(y, q);
     put_vector(y, OMEGA, w);
 }
 
-/// Normalizes the quaternion of `y` in place (the projection onto ‖Q‖ = 1 after a step).
-/// `Err` if its norm is zero or not finite (the step diverged).
-pub(super) fn normalize_quaternion(y: &mut [f64], what: impl FnOnce() -> String) -> Result<()> {
-    let q = quaternion_at(y);
+/// `1/‖q‖`, or `Err` naming `what` if the norm is not finite or zero.
+#[inline]
+fn inverse_norm(q: &Quaternion<f64>, what: impl FnOnce() -> String) -> Result<f64> {
     let norm = q.norm();
     if !norm.is_finite() {
         return Err(Error::NonFinite { what: what() });
@@ -69,38 +80,34 @@ pub(super) fn normalize_quaternion(y: &mut [f64], what: impl FnOnce() -> String)
     if norm <= f64::MIN_POSITIVE {
         return Err(Error::InvalidValue {
             what: what(),
-            rule: "the integrated attitude quaternion has zero norm".into(),
+            rule: "the attitude quaternion has zero norm".into(),
         });
     }
-    put_quaternion(y, &(q / norm));
+    Ok(1.0 / norm)
+}
+
+/// Normalizes the quaternion of `y` in place (the projection onto ‖Q‖ = 1 after a step).
+/// `Err` if its norm is zero or not finite (the step diverged).
+pub(super) fn normalize_quaternion(y: &mut Rigid, what: impl FnOnce() -> String) -> Result<()> {
+    let q = quaternion_at(y);
+    let inv = inverse_norm(&q, what)?;
+    put_quaternion(y, &(q * inv));
     Ok(())
 }
 
-/// The unit quaternion `Q/‖Q‖` of a stage state, as the dynamics sees it. `Err` if `Q` is zero
-/// or not finite.
+/// The unit quaternion `Q/‖Q‖` of a stage state, as the dynamics sees it.
+#[inline]
 fn stage_attitude(q: &Quaternion<f64>) -> Result<UnitQuaternion<f64>> {
-    let norm = q.norm();
-    if !norm.is_finite() {
-        return Err(Error::NonFinite {
-            what: "integrator stage attitude quaternion".into(),
-        });
-    }
-    if norm <= f64::MIN_POSITIVE {
-        return Err(Error::InvalidValue {
-            what: "integrator stage attitude quaternion".into(),
-            rule: "must have a non-zero norm".into(),
-        });
-    }
-    Ok(Unit::new_unchecked(q / norm))
+    let inv = inverse_norm(q, || "integrator stage attitude quaternion".into())?;
+    Ok(Unit::new_unchecked(q * inv))
 }
 
-/// Writes `state` and `extra` from a flat vector whose quaternion is already normalized.
-pub(super) fn unpack(y: &[f64], state: &mut RigidState, extra: &mut [f64]) {
+/// Writes `state` from a flat array whose quaternion is already normalized.
+pub(super) fn unpack(y: &Rigid, state: &mut RigidState) {
     state.position = vector_at(y, POS);
     state.velocity = vector_at(y, VEL);
     state.attitude = Unit::new_unchecked(quaternion_at(y));
     state.ang_vel = vector_at(y, OMEGA);
-    extra.copy_from_slice(&y[RIGID_LEN..]);
 }
 
 /// `Q̇ = [0, −½ω] ⊗ Q` (JEOD left-quaternion kinematics, `docs/conventions.md`) for the raw
@@ -122,13 +129,16 @@ pub(super) fn call<D: Dynamics + ?Sized>(
     dynamics.derivative(t, state, extra, extra_derivative)
 }
 
-/// `dy = f(t, y)` for the flat first-order system. The dynamics sees the attitude `Q/‖Q‖`;
-/// `Q̇` is formed from the raw components (the linear kinematic equation).
+/// `(dy, dx) = f(t, y, x)` for the first-order system. The dynamics sees the attitude
+/// `Q/‖Q‖`; `Q̇` is formed from the raw components (the linear kinematic equation).
+#[inline]
 pub(super) fn evaluate<D: Dynamics + ?Sized>(
     dynamics: &mut D,
     t: f64,
-    y: &[f64],
-    dy: &mut [f64],
+    y: &Rigid,
+    x: &[f64],
+    dy: &mut Rigid,
+    dx: &mut [f64],
 ) -> Result<()> {
     let q = quaternion_at(y);
     let state = RigidState {
@@ -137,16 +147,25 @@ pub(super) fn evaluate<D: Dynamics + ?Sized>(
         attitude: stage_attitude(&q)?,
         ang_vel: vector_at(y, OMEGA),
     };
-    let (rigid, extra_derivative) = dy.split_at_mut(RIGID_LEN);
-    let d = call(dynamics, t, &state, &y[RIGID_LEN..], extra_derivative)?;
-    put_vector(rigid, POS, &state.velocity);
-    put_vector(rigid, VEL, &d.acceleration);
-    put_quaternion(rigid, &quaternion_rate(&q, &state.ang_vel));
-    put_vector(rigid, OMEGA, &d.angular_acceleration);
+    let d = call(dynamics, t, &state, x, dx)?;
+    pack_rigid(
+        dy,
+        &state.velocity,
+        &d.acceleration,
+        &quaternion_rate(&q, &state.ang_vel),
+        &d.angular_acceleration,
+    );
     Ok(())
 }
 
-/// `y += alpha · x` over equal-length slices.
+/// `y += alpha · x` over the rigid part.
+pub(super) fn axpy_rigid(alpha: f64, x: &Rigid, y: &mut Rigid) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += alpha * xi;
+    }
+}
+
+/// `y += alpha · x` over equal-length slices (the extras).
 pub(super) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     for (yi, xi) in y.iter_mut().zip(x) {
         *yi += alpha * xi;
@@ -210,5 +229,33 @@ mod tests {
         let fd = (rotation_increment(&omega, dt) * q0 - q0) / dt;
         let rate = quaternion_rate(&q0, &omega);
         assert!((fd - rate).norm() < 1e-7, "{fd:?} vs {rate:?}");
+    }
+
+    /// `evaluate` lays out `[v, a, Q̇, α]`, shows the dynamics the normalized attitude, and
+    /// forms Q̇ from the raw (non-unit) components.
+    #[test]
+    fn evaluate_lays_out_the_derivative_and_normalizes_the_stage_attitude() {
+        let mut seen_norm = 0.0;
+        let mut dynamics = |_t: f64, s: &RigidState, _x: &[f64], dx: &mut [f64]| -> Result<RigidDerivative> {
+            seen_norm = s.attitude.quaternion().norm();
+            dx[0] = 5.0;
+            Ok(RigidDerivative {
+                acceleration: Vector3::new(1.0, 2.0, 3.0),
+                angular_acceleration: Vector3::new(4.0, 5.0, 6.0),
+            })
+        };
+        let q = Quaternion::new(0.5, 0.5, -0.5, 0.5) * 1.1;
+        let (v, w) = (Vector3::new(7.0, 8.0, 9.0), Vector3::new(0.1, 0.2, 0.3));
+        let mut y = [0.0; RIGID_LEN];
+        pack_rigid(&mut y, &Vector3::zeros(), &v, &q, &w);
+        let (mut dy, mut dx) = ([0.0; RIGID_LEN], [9.0]);
+        evaluate(&mut dynamics, 0.0, &y, &[1.0], &mut dy, &mut dx).unwrap();
+        assert!((seen_norm - 1.0).abs() < 1e-15);
+        let qd = quaternion_rate(&q, &w);
+        let expected = [
+            7.0, 8.0, 9.0, 1.0, 2.0, 3.0, qd.w, qd.i, qd.j, qd.k, 4.0, 5.0, 6.0,
+        ];
+        assert_eq!(dy, expected);
+        assert_eq!(dx, [5.0]);
     }
 }

@@ -7,8 +7,8 @@
 //! of the source, evaluated by the compiler (one correctly rounded division each).
 //!
 //! The unit tests check every order condition `Σ bᵢ Φᵢ(τ) = 1/γ(τ)` over all rooted trees
-//! `τ` up to the claimed order (HNW I, §II.2, the order-condition theorem of Butcher), and that some condition of the next
-//! order fails, so a mistyped coefficient cannot pass unnoticed.
+//! `τ` up to the claimed order (Butcher's order conditions, HNW I, §II.2), and that some
+//! condition of the next order fails, so a mistyped coefficient cannot pass unnoticed.
 
 /// An explicit Runge–Kutta tableau (see the module documentation).
 #[derive(Debug)]
