@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 # PyO3's build script must see the interpreter the extension is built for.
 export PYO3_PYTHON := $(abspath $(PY))
 
-.PHONY: setup build demo test test-rust test-python bench fmt clean
+.PHONY: setup build demo test test-rust test-python verify bench fmt clean
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -34,6 +34,10 @@ test-rust:
 
 test-python:
 	$(PY) -m pytest -q tests/python
+
+# The verification cases (scenarios/vv): case, metric, value, limit, PASS/FAIL.
+verify: build
+	$(PY) -m dynbody verify
 
 bench: build
 	cargo bench -p dynbody

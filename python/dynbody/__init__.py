@@ -28,6 +28,12 @@ Conventions (the same as JEOD's; see ``docs/conventions.md``):
   position need the attitude; velocity needs attitude and rate.
 - Time: :class:`Epoch` is exact to the nanosecond in any of UTC, TAI, TT, TDB, ET, GPST…;
   :class:`SimClock` accumulates steps as integers (no drift).
+- Running: :meth:`World.step` / :meth:`World.run` integrate every root body with the
+  loads (forces, torques, wrenches in the body's structural frame, in the categories
+  effector / environmental / non_transmitted) and the gravity field of the world;
+  :func:`load_scenario` builds a :class:`Simulation` from a TOML scenario
+  (``docs/scenarios.md``) whose ``run()`` records a :class:`Recording`. The command line
+  ``dynbody run SCENARIO.toml`` and ``dynbody verify`` (:mod:`dynbody.verify`) use them.
 
 Errors: everything the engine rejects raises a subclass of :class:`DynbodyError` whose
 message names the offending frame, body, point or argument; a call that raises changes nothing.
@@ -42,7 +48,9 @@ from ._core import (
     FrameTree,
     MassProperties,
     MassTree,
+    Recording,
     SimClock,
+    Simulation,
     World,
     euler_from_matrix,
     euler_sequences,
@@ -52,6 +60,7 @@ from ._core import (
     left_quaternion_derivative,
     left_quaternion_from_axis_angle,
     left_quaternion_from_matrix,
+    load_scenario,
     matrix_from_euler,
     matrix_from_left_quaternion,
 )
@@ -64,6 +73,7 @@ from .errors import (
     InvalidQuaternionError,
     InvalidValueError,
     NonFiniteError,
+    ScenarioError,
     TimeError,
     TopologyError,
     UnknownNameError,
@@ -88,6 +98,10 @@ __all__ = [
     "MassProperties",
     # dynamic bodies
     "World",
+    # scenario runs
+    "Simulation",
+    "Recording",
+    "load_scenario",
     # attitude and inertia
     "left_quaternion_from_matrix",
     "matrix_from_left_quaternion",
@@ -116,5 +130,6 @@ __all__ = [
     "TopologyError",
     "IncompleteStateError",
     "TimeError",
+    "ScenarioError",
     "__version__",
 ]

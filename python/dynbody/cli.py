@@ -2,17 +2,36 @@
 
 Subcommands:
 
-- ``demo [--epoch TEXT]``: the reference-frame demonstration (:mod:`dynbody.demo`).
+- ``demo [--output DIR] [--no-plots]``: the main demonstration, a docked tug and payload
+  spun up and stopped by thruster burns, checked against the analytic answer, with plots
+  (:mod:`dynbody.flight_demo`).
+- ``frames-demo [--epoch TEXT]``: the reference-frame demonstration (:mod:`dynbody.demo`).
+- ``run SCENARIO.toml [--output CSV] [--quiet]``: runs a TOML scenario
+  (``docs/scenarios.md``), writes its recording as CSV to ``--output`` or to the scenario's
+  ``[recording] file`` (relative to the scenario file's directory), and prints a summary:
+  steps, simulated time, wall time, and the last recorded sample of every variable.
+  ``--quiet`` prints nothing but errors.
+- ``verify [CASE ...] [--json] [--list] [--scenarios DIR]``: runs verification cases
+  (:mod:`dynbody.verify`; all when none is named) and prints a table ``case, metric,
+  value, limit, PASS/FAIL``, or with ``--json`` exactly ``{"cases": [{"name", "pass",
+  "metrics": [{"name", "value", "limit", "pass"}]}]}``. ``--list`` lists the cases.
+  ``--scenarios DIR``: the verification scenario directory (default: ``scenarios/vv``
+  found above the package, or ``$DYNBODY_SCENARIOS``).
 
-Exit codes: 0 success; 1 the demo's self-check failed; 2 invalid input (a command-line
-error, or any :class:`~dynbody.DynbodyError`, reported as one line on stderr without a
-traceback).
+Exit codes: 0 success; 1 the demo's self-check failed, or a verification case failed; 2
+invalid input (a command-line error, an unknown case, a scenario that cannot be read or
+built, or any other :class:`~dynbody.DynbodyError`, reported as one line on stderr without
+a traceback; a CSV that cannot be written).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import math
 import sys
+import time
+from pathlib import Path
 from typing import Sequence
 
 from . import __version__
@@ -26,7 +45,10 @@ def _parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"dynbody {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    demo = sub.add_parser("demo", help="reference-frame demonstration with a self-check")
+    flight = sub.add_parser("demo", help="a dynamics scenario with analytic checks and plots")
+    flight.add_argument("--output", default="demo_output", help="directory for the plots (default: demo_output)")
+    flight.add_argument("--no-plots", action="store_true", help="skip the plots (no matplotlib needed)")
+    demo = sub.add_parser("frames-demo", help="reference-frame demonstration with a self-check")
     from .demo import DEFAULT_EPOCH
 
     demo.add_argument(
@@ -34,7 +56,109 @@ def _parser() -> argparse.ArgumentParser:
         default=DEFAULT_EPOCH,
         help=f"epoch of the scenario, e.g. '2026-12-12T00:00:00 UTC' (default: {DEFAULT_EPOCH!r})",
     )
+
+    run = sub.add_parser("run", help="run a TOML scenario and write its recording as CSV")
+    run.add_argument("scenario", metavar="SCENARIO.toml", help="the scenario file")
+    run.add_argument(
+        "--output",
+        "-o",
+        metavar="CSV",
+        help="where to write the recording (default: the scenario's [recording] file, "
+        "relative to the scenario's directory; nothing is written if neither is given)",
+    )
+    run.add_argument("--quiet", "-q", action="store_true", help="print nothing but errors")
+
+    verify = sub.add_parser("verify", help="run verification cases (exit code 1 if one fails)")
+    verify.add_argument("cases", nargs="*", metavar="CASE", help="cases to run (default: all)")
+    verify.add_argument("--json", action="store_true", help="print the results as JSON")
+    verify.add_argument("--list", action="store_true", help="list the cases and exit")
+    verify.add_argument(
+        "--scenarios",
+        metavar="DIR",
+        help="directory of the verification scenarios (default: scenarios/vv of the source tree)",
+    )
     return parser
+
+
+def _fmt(x: float) -> str:
+    return f"{x:.9g}"
+
+
+def _run(args: argparse.Namespace) -> int:
+    from ._core import load_scenario
+
+    scenario = Path(args.scenario)
+    sim = load_scenario(scenario)
+    start = time.perf_counter()
+    sim.run()
+    wall = time.perf_counter() - start
+    rec = sim.recording
+    if args.output is not None:
+        output: Path | None = Path(args.output)
+    elif sim.recording_file is not None:
+        output = scenario.parent / sim.recording_file
+    else:
+        output = None
+    if output is not None:
+        rec.to_csv(output)
+    if args.quiet:
+        return 0
+    world = sim.world
+    print(
+        f"{scenario}: {sim.steps_taken} steps of {_fmt(sim.step)} s ({world.integrator}), "
+        f"{_fmt(sim.time)} s simulated in {wall:.3f} s wall time"
+    )
+    if output is not None:
+        print(f"recording: {len(rec)} samples of {len(rec.variables)} variables -> {output}")
+    elif sim.interval is not None:
+        print(f"recording: {len(rec)} samples of {len(rec.variables)} variables (not written: no file)")
+    if len(rec):
+        t = rec.times[-1]
+        print(f"final recorded states (t = {_fmt(t)} s):")
+        width = max(len(v) for v in rec.variables)
+        for v in rec.variables:
+            values = ", ".join(f"{x:+.9e}" for x in rec.variable(v)[-1])
+            print(f"  {v:<{width}}  [{values}]")
+    return 0
+
+
+def _verify(args: argparse.Namespace) -> int:
+    from . import verify
+
+    if args.scenarios is not None:
+        verify.set_scenarios_dir(args.scenarios)
+    if args.list:
+        for name in args.cases or verify.case_names():
+            print(f"{name}: {verify.load_case(name).DESCRIPTION}")
+        return 0
+    results = verify.run_cases(args.cases)
+    for r in results:
+        if r.error is not None:
+            print(f"dynbody: verify: case {r.name} did not complete: {r.error}", file=sys.stderr)
+    if args.json:
+        print(json.dumps({"cases": [r.to_json() for r in results]}))
+    else:
+        _print_table(results)
+    return 0 if all(r.passed for r in results) else 1
+
+
+def _number(x: float | None) -> str:
+    if x is None:
+        return "-"
+    return f"{x:.3e}" if math.isfinite(x) else str(x)
+
+
+def _print_table(results) -> None:
+    rows = [("case", "metric", "value", "limit", "result")]
+    for r in results:
+        for m in r.metrics:
+            rows.append((r.name, m.name, _number(m.value), _number(m.limit), "PASS" if m.passed else "FAIL"))
+    widths = [max(len(row[k]) for row in rows) for k in range(5)]
+    for row in rows:
+        print("  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
+    failed = [r.name for r in results if not r.passed]
+    summary = f"{len(results) - len(failed)} of {len(results)} cases passed"
+    print(summary + (f"; failed: {', '.join(failed)}" if failed else ""))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -44,18 +168,31 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exit_:  # --help, --version, usage errors: argparse has printed
         return int(exit_.code) if isinstance(exit_.code, int) else 2
+    from .verify import VerifyError
+
     try:
         if args.command == "demo":
+            from . import flight_demo
+
+            return 0 if flight_demo.run(args.output, plots=not args.no_plots) else 1
+        if args.command == "frames-demo":
             from . import demo
 
             return 0 if demo.run(args.epoch) else 1
+        if args.command == "run":
+            return _run(args)
+        if args.command == "verify":
+            return _verify(args)
         print(f"dynbody: error: unknown command {args.command!r}", file=sys.stderr)
         return 2
-    except DynbodyError as err:
+    except (DynbodyError, VerifyError) as err:
         print(f"dynbody: error: {err}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into e.g. `head`
         return 0
+    except OSError as err:  # e.g. the CSV cannot be written
+        print(f"dynbody: error: {err}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

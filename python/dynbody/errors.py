@@ -17,9 +17,15 @@
     │                                      frame that is not a body frame of the body's tree
     ├── IncompleteStateError               an operation needs state items (position,
     │                                      velocity, attitude, rate) not yet initialized
-    └── TimeError              ValueError  unparsable epoch, invalid clock step
+    ├── TimeError              ValueError  unparsable epoch, invalid clock step
+    └── ScenarioError          ValueError  a scenario file that cannot be read, is malformed
+                                           (unknown key, wrong type, missing field) or names
+                                           something that does not exist; attributes
+                                           ``file``, ``line``, ``column`` (None if unknown)
 
-Each message is the engine's text and names the offending frame or argument. An argument
+Each message is the engine's text and names the offending frame or argument. A
+``ScenarioError`` reads ``file:line:column: message`` for a malformed file and
+``file: <entry>: message`` for an entry that cannot be built (``bodies[1] 'payload': ...``). An argument
 that cannot be converted to a float array at all raises the built-in ``TypeError``.
 """
 
@@ -32,6 +38,7 @@ from ._core import (
     InvalidQuaternionError,
     InvalidValueError,
     NonFiniteError,
+    ScenarioError,
     TimeError,
     TopologyError,
     UnknownNameError,
@@ -49,4 +56,5 @@ __all__ = [
     "TopologyError",
     "IncompleteStateError",
     "TimeError",
+    "ScenarioError",
 ]

@@ -1,4 +1,4 @@
-"""The command line: ``python -m dynbody demo`` and its error handling."""
+"""The command line: ``python -m dynbody demo`` / ``frames-demo`` and its error handling."""
 
 import subprocess
 import sys
@@ -13,8 +13,19 @@ def run(*args):
     )
 
 
+def test_flight_demo_passes_its_checks_and_writes_plots(tmp_path):
+    result = run("demo", "--output", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.rstrip().endswith("PASS"), result.stdout
+    # Two non-empty PNG files.
+    for name in ("body_rates.png", "attitude_and_imu.png"):
+        data = (tmp_path / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, name
+    assert "analytic" in result.stdout
+
+
 def test_demo_runs_and_its_self_check_passes():
-    result = run("demo")
+    result = run("frames-demo")
     assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert len(lines) <= 40
@@ -30,13 +41,13 @@ def test_demo_runs_and_its_self_check_passes():
 
 
 def test_demo_at_another_epoch():
-    result = run("demo", "--epoch", "2030-03-20T12:00:00 TDB")
+    result = run("frames-demo", "--epoch", "2030-03-20T12:00:00 TDB")
     assert result.returncode == 0, result.stderr
     assert "PASS" in result.stdout
 
 
 def test_engine_error_is_one_line_and_exit_code_2():
-    result = run("demo", "--epoch", "garbage")
+    result = run("frames-demo", "--epoch", "garbage")
     assert result.returncode == 2
     assert result.stderr.startswith("dynbody: error: time: epoch 'garbage'")
     assert "Traceback" not in result.stderr and len(result.stderr.splitlines()) == 1

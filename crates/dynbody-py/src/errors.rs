@@ -19,13 +19,18 @@
 //!     │                                           body's tree
 //!     ├── IncompleteStateError                    an operation needs state items (position,
 //!     │                                           velocity, attitude, rate) not initialized
-//!     └── TimeError               (+ValueError)   unparsable epoch, bad clock step
+//!     ├── TimeError               (+ValueError)   unparsable epoch, bad clock step
+//!     └── ScenarioError           (+ValueError)   a scenario file that cannot be read, is
+//!                                                 malformed (unknown key, wrong type, missing
+//!                                                 field) or names something that does not
+//!                                                 exist; attributes `file`, `line`, `column`
 //! ```
 //!
 //! The classes need two bases each (a `DynbodyError` *and* the matching built-in), which
 //! `pyo3::create_exception!` cannot express, so they are made once with Python's `type()`
 //! and kept in a [`PyOnceLock`]. The message of every exception is the engine error's
-//! `Display` text, which names the offending object.
+//! `Display` text, which names the offending object — except a `ScenarioError` whose location
+//! is unknown (line 0), whose message is `file: message` instead of `file:0:0: message`.
 
 use pyo3::exceptions::{PyException, PyLookupError, PyValueError};
 use pyo3::prelude::*;
@@ -45,6 +50,7 @@ pub struct Exceptions {
     pub topology: Py<PyType>,
     pub incomplete_state: Py<PyType>,
     pub time: Py<PyType>,
+    pub scenario: Py<PyType>,
 }
 
 static EXCEPTIONS: PyOnceLock<Exceptions> = PyOnceLock::new();
@@ -64,6 +70,7 @@ enum Kind {
     Topology,
     IncompleteState,
     Time,
+    Scenario,
 }
 
 fn kind_of(err: &dynbody::Error) -> Kind {
@@ -89,6 +96,7 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         | E::DynBodyUnderMassBody { .. } => Kind::Topology,
         E::IncompleteState { .. } => Kind::IncompleteState,
         E::Time { .. } => Kind::Time,
+        E::Scenario { .. } => Kind::Scenario,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,
     }
@@ -171,6 +179,14 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
             "TimeError",
             "An epoch could not be parsed, or a clock step is invalid.",
         )?,
+        scenario: v(
+            "ScenarioError",
+            "A scenario file could not be read, is malformed (an unknown key, a wrong type, a \
+             missing field: the message starts with file:line:column) or names something that \
+             does not exist (the message names the table entry, e.g. bodies[1] 'payload'). \
+             Attributes: file (the file name given), line and column (1-based; None when the \
+             error is not tied to a place in the text).",
+        )?,
         base,
     })
 }
@@ -196,6 +212,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         &e.topology,
         &e.incomplete_state,
         &e.time,
+        &e.scenario,
     ] {
         let class = class.bind(py);
         m.add(class.name()?, class)?;
@@ -203,32 +220,81 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
+/// A `ScenarioError` carrying `file`, `line` and `column` (None for 0: unknown) as
+/// attributes; its message is `file:line:column: message`, or `file: message` when the
+/// location is unknown.
+fn scenario_error(class: &Bound<'_, PyType>, file: &str, line: usize, column: usize, message: &str) -> PyErr {
+    let text = if line == 0 {
+        format!("{file}: {message}")
+    } else {
+        format!("{file}:{line}:{column}: {message}")
+    };
+    let place = |n: usize| (n > 0).then_some(n);
+    let made = class.call1((text,)).and_then(|exc| {
+        exc.setattr("file", file)?;
+        exc.setattr("line", place(line))?;
+        exc.setattr("column", place(column))?;
+        Ok(exc)
+    });
+    match made {
+        Ok(exc) => PyErr::from_value(exc),
+        Err(failure) => failure,
+    }
+}
+
 /// Converts an engine error into the matching Python exception, its message being the
-/// engine's `Display` text.
+/// engine's `Display` text (a `ScenarioError` also carries its location as attributes).
 pub fn to_py(err: dynbody::Error) -> PyErr {
     Python::attach(|py| {
-        let message = err.to_string();
-        match exceptions(py) {
-            Ok(e) => {
-                let class = match kind_of(&err) {
-                    Kind::Base => &e.base,
-                    Kind::NonFinite => &e.non_finite,
-                    Kind::InvalidQuaternion => &e.invalid_quaternion,
-                    Kind::InvalidMatrix => &e.invalid_matrix,
-                    Kind::InvalidInertia => &e.invalid_inertia,
-                    Kind::InvalidValue => &e.invalid_value,
-                    Kind::UnknownName => &e.unknown_name,
-                    Kind::DuplicateName => &e.duplicate_name,
-                    Kind::Topology => &e.topology,
-                    Kind::IncompleteState => &e.incomplete_state,
-                    Kind::Time => &e.time,
-                };
-                PyErr::from_type(class.bind(py).clone(), (message,))
-            }
+        let e = match exceptions(py) {
+            Ok(e) => e,
             // Only reachable if creating the classes failed (e.g. out of memory): report that
             // failure rather than lose it.
-            Err(creation_failure) => creation_failure,
+            Err(creation_failure) => return creation_failure,
+        };
+        if let dynbody::Error::Scenario {
+            file,
+            line,
+            column,
+            message,
+        } = &err
+        {
+            return scenario_error(e.scenario.bind(py), file, *line, *column, message);
         }
+        let class = match kind_of(&err) {
+            Kind::Base => &e.base,
+            Kind::NonFinite => &e.non_finite,
+            Kind::InvalidQuaternion => &e.invalid_quaternion,
+            Kind::InvalidMatrix => &e.invalid_matrix,
+            Kind::InvalidInertia => &e.invalid_inertia,
+            Kind::InvalidValue => &e.invalid_value,
+            Kind::UnknownName => &e.unknown_name,
+            Kind::DuplicateName => &e.duplicate_name,
+            Kind::Topology => &e.topology,
+            Kind::IncompleteState => &e.incomplete_state,
+            Kind::Time => &e.time,
+            Kind::Scenario => &e.scenario,
+        };
+        PyErr::from_type(class.bind(py).clone(), (err.to_string(),))
+    })
+}
+
+/// A `ScenarioError` raised by the bindings themselves (a scenario file that cannot be read),
+/// with no location in the text.
+pub fn scenario(file: &str, message: impl Into<String>) -> PyErr {
+    to_py(dynbody::Error::Scenario {
+        file: file.into(),
+        line: 0,
+        column: 0,
+        message: message.into(),
+    })
+}
+
+/// An `UnknownNameError` with a message of the bindings' own (e.g. listing the valid names).
+pub fn unknown_name(message: String) -> PyErr {
+    Python::attach(|py| match exceptions(py) {
+        Ok(e) => PyErr::from_type(e.unknown_name.bind(py).clone(), (message,)),
+        Err(creation_failure) => creation_failure,
     })
 }
 

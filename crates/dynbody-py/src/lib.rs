@@ -10,7 +10,9 @@
 //!   axes, mass points, poses, attitudes, frame states);
 //! - [`frames`]: `FrameTree`, `FrameState`;
 //! - [`mass`]: `MassTree`, `MassProperties`;
-//! - [`world`]: `World` (frames, DynBodies, staged states, propagation);
+//! - [`world`]: `World` (frames, DynBodies, staged states, propagation, loads, time
+//!   steps);
+//! - [`simulation`]: `Simulation`, `Recording`, `load_scenario` (TOML scenario runs);
 //! - [`math`]: quaternions, Euler sequences, inertia tensors;
 //! - [`time`]: `Epoch`, `SimClock`.
 
@@ -22,6 +24,7 @@ mod forms;
 mod frames;
 mod mass;
 mod math;
+mod simulation;
 mod time;
 mod world;
 
@@ -34,6 +37,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<mass::PyMassTree>()?;
     m.add_class::<mass::PyMassProperties>()?;
     m.add_class::<world::PyWorld>()?;
+    m.add_class::<simulation::PySimulation>()?;
+    m.add_class::<simulation::PyRecording>()?;
+    m.add_function(wrap_pyfunction!(simulation::load_scenario, m)?)?;
     m.add_class::<time::PyEpoch>()?;
     m.add_class::<time::PySimClock>()?;
     m.add_function(wrap_pyfunction!(math::left_quaternion_from_matrix, m)?)?;

@@ -3,19 +3,24 @@
 
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyString};
+use pyo3::types::{PyBytes, PyDict, PyList, PyString};
 
 use dynbody::body::{AttachGeometry, BodyOptions, DynBody, IntegratedFrame, StateItems};
+use dynbody::dynamics::GravityField;
 use dynbody::frame::{FrameId, FrameState};
 use dynbody::handles::BodyId;
-use dynbody::math::LeftQuaternion;
+use dynbody::integ::IntegratorKind;
+use dynbody::loads::{Load, LoadCategory, LoadId};
+use dynbody::math::{LeftQuaternion, Vector3};
 use dynbody::sim::World;
+use dynbody::time::{duration_from_seconds, Duration};
 
-use crate::convert::{array4, matrix3, vector3};
-use crate::errors::{invalid_value, IntoPyResult};
+use crate::convert::{arg, array4, matrix3, vector3, vector_to_py};
+use crate::errors::{invalid_value, unknown_name, IntoPyResult};
 use crate::forms::{self, AttitudeArgs, PropertiesArgs};
 use crate::frames::{depth_first_names, PyFrameState};
 use crate::mass::PyMassProperties;
+use crate::time::PyEpoch;
 
 /// The names `items` arguments accept.
 const ITEM_NAMES: &str = "position, velocity, attitude, rate, translational, rotational, all";
@@ -90,6 +95,61 @@ fn integrated_name(i: IntegratedFrame) -> &'static str {
     }
 }
 
+/// The integrator names, comma-separated (for error messages and docs).
+fn integrator_names() -> String {
+    IntegratorKind::ALL.map(IntegratorKind::name).join(", ")
+}
+
+/// A load category name (`"effector"`, `"environmental"`, `"non_transmitted"`).
+fn category_arg(name: &str) -> PyResult<LoadCategory> {
+    LoadCategory::from_name(name).map_err(|_| {
+        let names = LoadCategory::ALL.map(LoadCategory::name).join(", ");
+        unknown_name(format!(
+            "unknown load category '{name}' (expected one of {names})"
+        ))
+    })
+}
+
+/// `Epoch` or epoch text.
+fn epoch_arg(obj: &Bound<'_, PyAny>) -> PyResult<dynbody::time::Epoch> {
+    if let Ok(e) = obj.cast::<PyEpoch>() {
+        return Ok(e.get().inner);
+    }
+    if let Ok(s) = obj.cast::<PyString>() {
+        return dynbody::time::parse_epoch(s.to_str()?).py();
+    }
+    Err(PyTypeError::new_err(format!(
+        "argument 'epoch' must be an Epoch or epoch text, not {}",
+        obj.get_type().name()?
+    )))
+}
+
+/// Steps taken per GIL release by `World.run` (Ctrl-C is noticed between chunks).
+const RUN_CHUNK: u64 = 10_000;
+
+/// Steps `world` from its current time to `end` with steps of `step`, the last one shortened
+/// to end exactly on `end`, at most `limit` steps. Returns the steps taken, the first error
+/// (the world then keeps its last good state) and whether `end` was reached.
+fn step_towards(
+    world: &mut World,
+    end: Duration,
+    step: Duration,
+    limit: u64,
+) -> (u64, dynbody::Result<()>, bool) {
+    let mut taken = 0;
+    while taken < limit {
+        let now = world.clock().elapsed();
+        if now >= end {
+            return (taken, Ok(()), true);
+        }
+        if let Err(e) = world.step(step.min(end - now)) {
+            return (taken, Err(e), true);
+        }
+        taken += 1;
+    }
+    (taken, Ok(()), world.clock().elapsed() >= end)
+}
+
 /// The frames, mass bodies and dynamic bodies of a simulation (JEOD's dynamics manager and
 /// ``DynBody``), addressed by name. Every method validates before it changes anything: when
 /// it raises, the world is unchanged (one documented exception: ``propagate_full_state``).
@@ -117,12 +177,42 @@ fn integrated_name(i: IntegratedFrame) -> &'static str {
 /// set before its prerequisites stays at its source until they are known. State item names:
 /// ``"position"``, ``"velocity"``, ``"attitude"``, ``"rate"`` (also ``"translational"``,
 /// ``"rotational"``, ``"all"`` where a set of items is asked for).
+///
+/// **Loads.** ``add_force`` / ``add_torque`` / ``add_wrench`` give a body named loads in
+/// its structural frame, in a category (``"effector"``, ``"environmental"`` — both
+/// transmitted to the body it is attached to — or ``"non_transmitted"``); ``set_force`` /
+/// ``set_torque`` / ``set_wrench`` / ``set_load_active`` change them between steps;
+/// ``loads`` lists them and ``collected_loads`` sums them over the body's tree.
+///
+/// **Time steps.** ``step(seconds)`` and ``run(duration, step)`` integrate every root
+/// body (a body tree moves as one rigid body) with the chosen method (``set_integrator``;
+/// RK4 by default) under its collected loads and the gravity field (``set_gravity``), then
+/// propagate every body frame and compute the frames' accelerations
+/// (``frame_derivatives``). The clock (``time``, ``epoch``, ``now()``) is exact to the
+/// nanosecond. Scenario files build a World with a schedule: see :class:`Simulation`.
 #[pyclass(name = "World", module = "dynbody")]
 pub struct PyWorld {
-    world: World,
+    pub(crate) world: World,
 }
 
 impl PyWorld {
+    /// Wraps a world (a simulation's).
+    pub(crate) fn from_world(world: World) -> Self {
+        Self { world }
+    }
+
+    fn add_load(&mut self, body: &str, name: &str, category: &str, load: Load) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        let category = category_arg(category)?;
+        self.world.add_load(id, name, category, load).py()?;
+        Ok(())
+    }
+
+    fn load_handle(&self, body: &str, name: &str) -> PyResult<LoadId> {
+        let id = self.body_id(body)?;
+        self.world.load_id(id, name).py()
+    }
+
     fn frame_id(&self, name: &str) -> PyResult<FrameId> {
         self.world.frame_id(name).py()
     }
@@ -728,6 +818,362 @@ impl PyWorld {
             .parent()
             .map(|p| self.frame_name(p))
             .transpose()
+    }
+
+    // --- time, integration method, gravity ------------------------------------------------
+
+    /// Advances every root body by ``seconds`` (s) — one step of the integration method
+    /// (``integrator``), rounded once to the nanosecond and added exactly to the clock. For
+    /// each root body: the loads of its tree are collected, its integrated frame's state is
+    /// integrated, then every body frame is propagated and the vehicle-point derivatives
+    /// (``frame_derivatives``) are computed. Every root body needs a full state (position,
+    /// velocity, attitude, rate) propagated to its integrated frame.
+    ///
+    /// Raises IncompleteStateError (a root body without a full state), NonFiniteError /
+    /// TimeError (``seconds`` NaN, infinite, below 1 ns or above 1e10 s), NonFiniteError
+    /// (the integrated state became non-finite). On error nothing changes: states and
+    /// clock stay as they were.
+    fn step(&mut self, seconds: f64) -> PyResult<()> {
+        let step = duration_from_seconds(seconds, "argument 'seconds'").py()?;
+        self.world.step(step).py()
+    }
+
+    /// Runs for ``duration`` (s) from the current time with steps of ``step`` (s); the last
+    /// step is shortened so that the run ends exactly at ``time + duration`` (the clock is
+    /// exact to the nanosecond, so 1000 steps of 0.01 s end exactly 10 s later). Returns the
+    /// number of steps taken. ``duration`` 0 takes no step.
+    ///
+    /// The GIL is released while stepping (other Python threads run; touching this World
+    /// from one of them meanwhile raises RuntimeError "Already mutably borrowed") and Ctrl-C is
+    /// honoured every 10 000 steps. Errors as ``step``; on an error (or KeyboardInterrupt)
+    /// the world keeps the state of the last completed step.
+    fn run(&mut self, py: Python<'_>, duration: f64, step: f64) -> PyResult<u64> {
+        let step = duration_from_seconds(step, "argument 'step'").py()?;
+        if duration == 0.0 {
+            return Ok(0);
+        }
+        let duration = duration_from_seconds(duration, "argument 'duration'").py()?;
+        let end = self.world.clock().elapsed() + duration;
+        let mut total = 0;
+        loop {
+            let world = &mut self.world;
+            let (taken, result, done) = py.detach(|| step_towards(world, end, step, RUN_CHUNK));
+            total += taken;
+            result.py()?;
+            if done {
+                return Ok(total);
+            }
+            py.check_signals()?;
+        }
+    }
+
+    /// Simulation time: seconds elapsed since the start epoch (rounded once from the exact
+    /// integer nanoseconds).
+    #[getter]
+    fn time(&self) -> f64 {
+        self.world.clock().elapsed_seconds()
+    }
+
+    /// Simulation time, exact: integer nanoseconds since the start epoch.
+    #[getter]
+    fn time_nanoseconds(&self) -> i128 {
+        self.world.clock().elapsed().total_nanoseconds()
+    }
+
+    /// The start epoch of the clock (``time`` counts from it; default 2000-01-01T12:00:00
+    /// TT). See ``now`` for the current epoch.
+    #[getter]
+    fn epoch(&self) -> PyEpoch {
+        PyEpoch {
+            inner: self.world.clock().start(),
+        }
+    }
+
+    /// The current epoch: start epoch + ``time`` (exact).
+    fn now(&self) -> PyEpoch {
+        PyEpoch {
+            inner: self.world.clock().now(),
+        }
+    }
+
+    /// Restarts the clock at ``epoch`` (an :class:`Epoch` or epoch text such as
+    /// ``"2026-12-12T00:00:00 UTC"``): ``epoch`` becomes the start epoch and ``time`` 0.
+    /// Meant for before a run; states are not changed. Raises TimeError (unparsable text),
+    /// TypeError.
+    fn set_epoch(&mut self, epoch: &Bound<'_, PyAny>) -> PyResult<()> {
+        let epoch = epoch_arg(epoch)?;
+        self.world.set_epoch(epoch);
+        Ok(())
+    }
+
+    /// Chooses the integration method of every root body by name: ``"euler"``,
+    /// ``"symplectic_euler"``, ``"rk2_heun"``, ``"rk2_midpoint"``, ``"rk4"`` (the default),
+    /// ``"rkf45"``, ``"rkf78"``, ``"abm4"``, ``"velocity_verlet"``, ``"beeman"``. Multistep
+    /// histories restart. Raises UnknownNameError (the message lists the names).
+    fn set_integrator(&mut self, name: &str) -> PyResult<()> {
+        let kind: IntegratorKind = name.parse().map_err(|_| {
+            unknown_name(format!(
+                "unknown integrator '{name}' (expected one of {})",
+                integrator_names()
+            ))
+        })?;
+        self.world.set_integrator(kind);
+        Ok(())
+    }
+
+    /// The name of the integration method (see ``set_integrator``).
+    #[getter]
+    fn integrator(&self) -> &'static str {
+        self.world.integrator().name()
+    }
+
+    /// Discards the multistep histories (``abm4``, ``beeman``): the next step restarts them,
+    /// as after an event. Needed only after a discontinuity the engine cannot see (a step
+    /// of another size, or a changed state, already restarts them); no effect on one-step
+    /// methods.
+    fn reset_integrators(&mut self) {
+        self.world.reset_integrators();
+    }
+
+    /// Sets the gravity field of the equations of motion (every body, in its integration
+    /// frame): ``"none"`` (empty space, the default); ``"uniform"`` with ``acceleration``
+    /// (m/s², integration-frame axes, shape (3,)); ``"point_mass"`` with ``mu`` (GM, m³/s²)
+    /// at the origin of each integration frame. Raises InvalidValueError (unknown kind, a
+    /// missing or extra argument, shape), NonFiniteError.
+    #[pyo3(signature = (kind="none", *, acceleration=None, mu=None))]
+    fn set_gravity(
+        &mut self,
+        kind: &str,
+        acceleration: Option<&Bound<'_, PyAny>>,
+        mu: Option<f64>,
+    ) -> PyResult<()> {
+        let what = || format!("gravity field '{kind}'");
+        let field = match (kind, acceleration, mu) {
+            ("none", None, None) => GravityField::None,
+            ("uniform", Some(a), None) => GravityField::Uniform(vector3(a, &arg("acceleration"))?),
+            ("point_mass", None, Some(mu)) => GravityField::PointMass { mu },
+            ("none", ..) => return Err(invalid_value(what(), "it takes neither acceleration nor mu")),
+            ("uniform", ..) => return Err(invalid_value(what(), "it needs acceleration (and no mu)")),
+            ("point_mass", ..) => return Err(invalid_value(what(), "it needs mu (and no acceleration)")),
+            _ => {
+                return Err(invalid_value(
+                    "argument 'kind'".into(),
+                    format!("'{kind}' is not a gravity field (expected none, uniform or point_mass)"),
+                ))
+            }
+        };
+        self.world.set_gravity(field).py()
+    }
+
+    // --- loads -------------------------------------------------------------------------
+
+    /// Adds the force ``name`` (N, ``body``'s structural frame, acting through the body's
+    /// composite centre of mass; shape (3,)) to ``body``, active. ``category``:
+    /// ``"effector"`` (default) or ``"environmental"`` (both transmitted to the body this
+    /// one is attached to, with the moment of the force about its centre of mass), or
+    /// ``"non_transmitted"`` (acts only while ``body`` is a root). Loads are kept for the
+    /// life of the world (switch them off with ``set_load_active``).
+    ///
+    /// Raises UnknownNameError (body, category), DuplicateNameError (``body`` has a load of
+    /// that name), InvalidValueError (name, shape), NonFiniteError.
+    #[pyo3(signature = (body, name, value, category="effector"))]
+    fn add_force(
+        &mut self,
+        body: &str,
+        name: &str,
+        value: &Bound<'_, PyAny>,
+        category: &str,
+    ) -> PyResult<()> {
+        let force = vector3(value, &|| format!("force '{body}.{name}'"))?;
+        self.add_load(body, name, category, Load::Force(force))
+    }
+
+    /// Adds the torque ``name`` (N·m, structural frame, a free vector; shape (3,)) to
+    /// ``body``; categories and errors as ``add_force``.
+    #[pyo3(signature = (body, name, value, category="effector"))]
+    fn add_torque(
+        &mut self,
+        body: &str,
+        name: &str,
+        value: &Bound<'_, PyAny>,
+        category: &str,
+    ) -> PyResult<()> {
+        let torque = vector3(value, &|| format!("torque '{body}.{name}'"))?;
+        self.add_load(body, name, category, Load::Torque(torque))
+    }
+
+    /// Adds the wrench ``name`` to ``body``: a ``force`` (N) applied at ``point`` (m), plus
+    /// a ``torque`` (N·m) that does *not* include the force's moment — the collection adds
+    /// (point − composite CoM) × force. All in ``body``'s structural frame. Categories and
+    /// errors as ``add_force``.
+    #[pyo3(signature = (body, name, *, force, point, torque=None, category="effector"))]
+    fn add_wrench(
+        &mut self,
+        body: &str,
+        name: &str,
+        force: &Bound<'_, PyAny>,
+        point: &Bound<'_, PyAny>,
+        torque: Option<&Bound<'_, PyAny>>,
+        category: &str,
+    ) -> PyResult<()> {
+        let load = Load::Wrench {
+            force: vector3(force, &|| format!("wrench '{body}.{name}' force"))?,
+            torque: match torque {
+                Some(t) => vector3(t, &|| format!("wrench '{body}.{name}' torque"))?,
+                None => Vector3::zeros(),
+            },
+            point: vector3(point, &|| format!("wrench '{body}.{name}' point"))?,
+        };
+        self.add_load(body, name, category, load)
+    }
+
+    /// Sets the value of ``body``'s force ``name`` (N, structural frame). Raises
+    /// UnknownNameError (body, load), InvalidValueError (the load is not a force; shape),
+    /// NonFiniteError.
+    fn set_force(&mut self, body: &str, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        let force = vector3(value, &|| format!("force '{body}.{name}'"))?;
+        self.world.set_load(id, Load::Force(force)).py()
+    }
+
+    /// Sets the value of ``body``'s torque ``name`` (N·m, structural frame); as
+    /// ``set_force``.
+    fn set_torque(&mut self, body: &str, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        let torque = vector3(value, &|| format!("torque '{body}.{name}'"))?;
+        self.world.set_load(id, Load::Torque(torque)).py()
+    }
+
+    /// Changes parts of ``body``'s wrench ``name``: its ``force`` (N), ``torque`` (N·m)
+    /// and/or application ``point`` (m); what is not given keeps its value. Raises
+    /// UnknownNameError, InvalidValueError (the load is not a wrench; shape),
+    /// NonFiniteError.
+    #[pyo3(signature = (body, name, *, force=None, torque=None, point=None))]
+    fn set_wrench(
+        &mut self,
+        body: &str,
+        name: &str,
+        force: Option<&Bound<'_, PyAny>>,
+        torque: Option<&Bound<'_, PyAny>>,
+        point: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        let current = self
+            .world
+            .loads(id.body)
+            .py()?
+            .iter()
+            .nth(id.index)
+            .map(|l| l.load);
+        let Some(Load::Wrench {
+            force: f0,
+            torque: t0,
+            point: p0,
+        }) = current
+        else {
+            let kind = current.map_or("missing load", |l| l.kind());
+            return Err(invalid_value(
+                format!("load '{body}.{name}'"),
+                format!("it is a {kind}; set_wrench changes wrenches only"),
+            ));
+        };
+        let part = |v: Option<&Bound<'_, PyAny>>, old: Vector3, field: &'static str| -> PyResult<Vector3> {
+            match v {
+                Some(v) => vector3(v, &|| format!("wrench '{body}.{name}' {field}")),
+                None => Ok(old),
+            }
+        };
+        let load = Load::Wrench {
+            force: part(force, f0, "force")?,
+            torque: part(torque, t0, "torque")?,
+            point: part(point, p0, "point")?,
+        };
+        self.world.set_load(id, load).py()
+    }
+
+    /// Switches ``body``'s load ``name`` on or off (an inactive load is kept but not
+    /// summed). Raises UnknownNameError.
+    fn set_load_active(&mut self, body: &str, name: &str, active: bool) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        self.world.set_load_active(id, active).py()
+    }
+
+    /// The loads of ``body`` in the order they were added: a list of dicts with ``name``,
+    /// ``category``, ``kind`` (``"force"``, ``"torque"`` or ``"wrench"``), ``active``, and
+    /// the values as float64 arrays of shape (3,), structural frame: ``force`` (N) for a
+    /// force, ``torque`` (N·m) for a torque, ``force``, ``torque`` and ``point`` (m) for a
+    /// wrench.
+    fn loads<'py>(&self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyList>> {
+        let id = self.body_id(body)?;
+        let out = PyList::empty(py);
+        for l in self.world.loads(id).py()?.iter() {
+            let d = PyDict::new(py);
+            d.set_item("name", &l.name)?;
+            d.set_item("category", l.category.name())?;
+            d.set_item("kind", l.load.kind())?;
+            d.set_item("active", l.active)?;
+            match &l.load {
+                Load::Force(f) => d.set_item("force", vector_to_py(py, f))?,
+                Load::Torque(t) => d.set_item("torque", vector_to_py(py, t))?,
+                Load::Wrench { force, torque, point } => {
+                    d.set_item("force", vector_to_py(py, force))?;
+                    d.set_item("torque", vector_to_py(py, torque))?;
+                    d.set_item("point", vector_to_py(py, point))?;
+                }
+            }
+            out.append(d)?;
+        }
+        Ok(out)
+    }
+
+    /// ``body``'s collected loads now (as a step would collect them): a dict with, for each
+    /// category ``"effector"``, ``"environmental"``, ``"non_transmitted"``, a dict of
+    /// ``force`` (N) and ``torque`` (N·m, about ``body``'s composite centre of mass), both
+    /// in ``body``'s structural frame — its own active loads plus what the bodies attached
+    /// below it transmit (effector and environmental only, with the moment of their forces)
+    /// — and the sums over the categories, ``total_force`` and ``total_torque``. For a body
+    /// attached to another, its ``non_transmitted`` loads are listed here but do not move
+    /// the tree. Raises UnknownNameError.
+    fn collected_loads<'py>(&mut self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyDict>> {
+        let id = self.body_id(body)?;
+        let c = self.world.collected_loads(id).py()?;
+        let d = PyDict::new(py);
+        for category in LoadCategory::ALL {
+            let (force, torque) = c.category(category);
+            let entry = PyDict::new(py);
+            entry.set_item("force", vector_to_py(py, &force))?;
+            entry.set_item("torque", vector_to_py(py, &torque))?;
+            d.set_item(category.name(), entry)?;
+        }
+        d.set_item("total_force", vector_to_py(py, &c.total_force()))?;
+        d.set_item("total_torque", vector_to_py(py, &c.total_torque()))?;
+        Ok(d)
+    }
+
+    /// The second derivatives of the body frame ``frame`` computed by the last step, or
+    /// None when the last step computed none for it: before the first step, and for every
+    /// frame that is not a registered vehicle point (the engine computes them for vehicle
+    /// points, spec §3.4.17 — register one at the centre of mass for the body's own) or that
+    /// is a point of an attached body whose ``compute_point_derivatives`` is off. They are
+    /// not recomputed when a state is set between steps. A dict of float64 arrays
+    /// of shape (3,): ``acceleration`` (m/s², of the frame's origin relative to the
+    /// integration frame, integration-frame axes), ``non_gravitational_acceleration``
+    /// (m/s², what an accelerometer there senses, integration-frame axes),
+    /// ``angular_acceleration`` (rad/s², relative to the integration frame, the frame's own
+    /// axes). Raises UnknownNameError.
+    fn frame_derivatives<'py>(&self, py: Python<'py>, frame: &str) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let id = self.frame_id(frame)?;
+        let Some(fd) = self.world.frame_derivatives(id) else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("acceleration", vector_to_py(py, &fd.acceleration))?;
+        d.set_item(
+            "non_gravitational_acceleration",
+            vector_to_py(py, &fd.non_gravitational_acceleration),
+        )?;
+        d.set_item("angular_acceleration", vector_to_py(py, &fd.angular_acceleration))?;
+        Ok(Some(d))
     }
 
     fn __repr__(&self) -> PyResult<String> {

@@ -42,11 +42,12 @@ fn example_scenario_runs_with_timed_events() {
 /// Events off the step grid: the step ends exactly on the event and the grid resumes.
 #[test]
 fn events_between_grid_points_end_a_step_exactly() {
-    let text = EXAMPLE
-        .replace("time = 5.0\n", "time = 5.005\n")
-        .replace("duration = 60.0", "duration = 6.0");
+    let text = EXAMPLE.replace("time = 5.0\n", "time = 5.005\n");
     let mut sim = scenario::load(&text, "off_grid.toml").unwrap();
-    sim.run().unwrap();
+    sim.run_until(dynbody::time::duration_from_seconds(6.0, "t").unwrap())
+        .unwrap();
+    // 500 grid steps to 5 s, one to 5.005 s, one back onto the grid at 5.01 s, then 99 more.
+    assert_eq!(sim.steps_taken, 500 + 2 + 99);
     assert_eq!(sim.world.clock().elapsed().total_nanoseconds(), 6_000_000_000);
     let tug = sim.world.body_id("tug").unwrap();
     let comp = sim.world.body(tug).unwrap().composite_body();
@@ -113,6 +114,26 @@ fn unknown_names_name_the_entry() {
     let (_, _, message) =
         scenario_error(&EXAMPLE.replace("\"tug.imu.non_grav_acceleration\"", "\"tug.imu.jerk\""));
     assert!(message.contains("unknown item 'jerk'"), "{message}");
+    let (_, _, message) = scenario_error(&EXAMPLE.replace("time = 50.0", "time = 61.0"));
+    assert!(
+        message.contains("events[3]") && message.contains("after the end"),
+        "{message}"
+    );
+    let (_, _, message) = scenario_error(&EXAMPLE.replace(
+        "\"tug.imu.non_grav_acceleration\"",
+        "\"tug.composite_body.acceleration\"",
+    ));
+    assert!(message.contains("vehicle points only"), "{message}");
+    let (_, _, message) = scenario_error(&EXAMPLE.replace("time = 50.0", "time = 61.0"));
+    assert!(
+        message.contains("events[3]") && message.contains("after the end"),
+        "{message}"
+    );
+    let (_, _, message) = scenario_error(&EXAMPLE.replace(
+        "\"tug.imu.non_grav_acceleration\"",
+        "\"tug.composite_body.acceleration\"",
+    ));
+    assert!(message.contains("vehicle points only"), "{message}");
     let (_, _, message) = scenario_error(&EXAMPLE.replace("interval = 1.0", "interval = 0.015"));
     assert!(message.contains("multiple of simulation.step"), "{message}");
     let (_, _, message) = scenario_error(&EXAMPLE.replace("integrator = \"rk4\"", "integrator = \"rk5\""));

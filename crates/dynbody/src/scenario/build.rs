@@ -336,6 +336,16 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
         } else {
             located(source, &at, duration_from_seconds(e.time, "event time"))?
         };
+        if time > duration {
+            return Err(invalid(
+                source,
+                &at,
+                &format!(
+                    "is after the end of the run ({} s): it would never happen",
+                    sim.duration
+                ),
+            ));
+        }
         match (&e.set_load, &e.set_state) {
             (Some(s), None) => {
                 let body = located(source, &at, world.body_id(&s.body))?;
@@ -413,7 +423,9 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
             (Some(interval), probes)
         }
     };
-    Ok(Simulation::new(world, step, duration, events, interval, probes))
+    let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
+    simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
+    Ok(simulation)
 }
 
 /// Resolves a recording variable (see [`RecordingSpec::variables`]).
@@ -439,11 +451,15 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
         },
     };
     let derivative = |item| -> Result<Probe> {
-        if world.body_frame_owner(frame).is_none() {
+        let is_point = world
+            .body_frame_owner(frame)
+            .and_then(|(body, index)| world.body(body).ok().map(|b| b.frames()[index].kind))
+            .is_some_and(|kind| matches!(kind, crate::body::BodyFrameKind::Point(_)));
+        if !is_point {
             return Err(invalid(
                 source,
                 &at,
-                "accelerations are recorded for body frames only",
+                "accelerations are computed for vehicle points only (spec §3.4.17): register a mass point as a vehicle point and record that",
             ));
         }
         Ok(Probe::Derivative { frame, item })

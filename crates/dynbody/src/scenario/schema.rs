@@ -243,7 +243,7 @@ pub struct RecordingSpec {
     /// Variables: `"<frame>.<item>"` with item `position`, `velocity`, `quaternion`,
     /// `ang_vel` (relative to the frame's parent), or `"<frame>@<reference>.<item>"` for a
     /// relative state; `"<frame>.acceleration"`, `".non_grav_acceleration"`,
-    /// `".angular_acceleration"` for body frames after a step.
+    /// `".angular_acceleration"` for vehicle points after a step.
     pub variables: Vec<String>,
     /// Output CSV file (the CLI writes it; relative to the scenario file).
     pub file: Option<String>,

@@ -89,6 +89,10 @@ pub struct Simulation {
     pub probes: Vec<(String, Probe)>,
     /// The samples so far.
     pub recording: Recording,
+    /// The scenario's `[recording] file`, if any (for the caller to write).
+    pub recording_file: Option<String>,
+    /// Steps taken so far.
+    pub steps_taken: u64,
     next_event: usize,
 }
 
@@ -118,6 +122,8 @@ impl Simulation {
                 columns,
                 ..Default::default()
             },
+            recording_file: None,
+            steps_taken: 0,
             next_event: 0,
         }
     }
@@ -127,19 +133,27 @@ impl Simulation {
     /// applied right after the step that reaches it (multi-step integrators restart); samples
     /// are taken at every multiple of the interval.
     pub fn run(&mut self) -> Result<()> {
+        self.run_until(self.duration)
+    }
+
+    /// [`Self::run`] up to `until` (clamped to the end); may be called again to continue (a
+    /// run resumed after an error continues from the last good state).
+    pub fn run_until(&mut self, until: Duration) -> Result<()> {
+        let until = until.min(self.duration);
         self.apply_due_events()?;
         self.record_if_due()?;
-        while self.world.clock.elapsed() < self.duration {
+        while self.world.clock.elapsed() < until {
             let now = self.world.clock.elapsed();
             let step_ns = self.step.total_nanoseconds();
             let grid = Duration::from_total_nanoseconds((now.total_nanoseconds() / step_ns + 1) * step_ns);
-            let mut stop = grid.min(self.duration);
+            let mut stop = grid.min(until);
             if let Some((t, _)) = self.events.get(self.next_event) {
                 if *t > now && *t < stop {
                     stop = *t;
                 }
             }
             self.world.step(stop - now)?;
+            self.steps_taken += 1;
             self.apply_due_events()?;
             self.record_if_due()?;
         }
@@ -184,8 +198,12 @@ impl Simulation {
         if now.total_nanoseconds() % interval.total_nanoseconds() != 0 {
             return Ok(());
         }
+        // A resumed run does not sample the same instant twice.
+        if self.recording.times.last() == Some(&now.to_seconds()) {
+            return Ok(());
+        }
         self.recording.times.push(now.to_seconds());
-        for (name, probe) in &self.probes {
+        for (_, probe) in &self.probes {
             match *probe {
                 Probe::State {
                     frame,
@@ -213,7 +231,6 @@ impl Simulation {
                     self.recording.values.extend_from_slice(v.as_slice());
                 }
             }
-            let _ = name;
         }
         Ok(())
     }

@@ -1,0 +1,389 @@
+//! `Simulation`, `Recording` and `load_scenario`: runs of `dynbody::sim::Simulation` built
+//! from TOML scenarios (`dynbody::scenario`).
+//!
+//! **The simulation's World.** The engine's `Simulation` owns its `World`. Here the World
+//! lives in a Python `World` object (`Simulation.world`, always the same object), so that
+//! Python can inspect and change it before (and between) runs with the whole `World` API.
+//! `run()` borrows that object mutably, moves the World into the engine's `Simulation` for
+//! the run (with the GIL released) and moves it back afterwards, on success, error or
+//! panic. While a run is in progress, touching the World (or the Simulation) from another
+//! Python thread raises `RuntimeError` ("Already mutably borrowed"): it can never observe the
+//! placeholder.
+//!
+//! The handles of the schedule (events' loads and bodies, recorded frames) stay valid
+//! whatever Python adds to the World; the engine reports a stale one at run time.
+
+use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+use numpy::ndarray::Array2;
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::PyImportError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use dynbody::sim::Simulation;
+
+use crate::errors::{scenario, to_py, IntoPyResult};
+use crate::world::PyWorld;
+
+/// Recorded samples of a run (a snapshot: later steps do not change it).
+///
+/// - ``times``: float64 array (n,), s from the start;
+/// - ``columns``: the column names, ``"<variable>[k]"``;
+/// - ``values``: float64 array (n, len(columns)), one row per time;
+/// - ``variables``: the recorded variables (``"tug.composite_body.ang_vel"``...), in order;
+/// - ``column(name)`` / ``variable(name)``: one column (n,), or a variable's block
+///   (n, width) — width 4 for a quaternion (JEOD left quaternion, scalar first), else 3.
+///
+/// ``to_csv(path)`` writes ``time`` and the columns (round-trip exact numbers);
+/// ``to_dataframe()`` needs pandas (not a dependency of dynbody).
+#[pyclass(name = "Recording", module = "dynbody", frozen)]
+pub struct PyRecording {
+    columns: Vec<String>,
+    times: Vec<f64>,
+    /// Row-major, `times.len() × columns.len()`.
+    values: Vec<f64>,
+    /// Each variable with its first column and width.
+    variables: Vec<(String, usize, usize)>,
+}
+
+impl PyRecording {
+    fn of(sim: &Simulation) -> Self {
+        let mut first = 0;
+        let variables = sim
+            .probes
+            .iter()
+            .map(|(name, probe)| {
+                let entry = (name.clone(), first, probe.width());
+                first += probe.width();
+                entry
+            })
+            .collect();
+        Self {
+            columns: sim.recording.columns.clone(),
+            times: sim.recording.times.clone(),
+            values: sim.recording.values.clone(),
+            variables,
+        }
+    }
+
+    /// Columns `first..first + width` as an (n, width) array.
+    fn block<'py>(&self, py: Python<'py>, first: usize, width: usize) -> Bound<'py, PyArray2<f64>> {
+        let stride = self.columns.len();
+        let a = Array2::from_shape_fn((self.times.len(), width), |(i, k)| {
+            self.values[i * stride + first + k]
+        });
+        PyArray2::from_owned_array(py, a)
+    }
+
+    fn unknown(kind: &'static str, name: &str) -> PyErr {
+        to_py(dynbody::Error::UnknownName {
+            kind,
+            name: name.into(),
+        })
+    }
+}
+
+#[pymethods]
+impl PyRecording {
+    /// Sample times (s from the start), float64 array of shape (n,).
+    #[getter]
+    fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.times)
+    }
+
+    /// Column names, ``"<variable>[k]"``.
+    #[getter]
+    fn columns(&self) -> Vec<String> {
+        self.columns.clone()
+    }
+
+    /// The samples, float64 array of shape (n, len(columns)): row i is time ``times[i]``.
+    #[getter]
+    fn values<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.block(py, 0, self.columns.len())
+    }
+
+    /// The recorded variable names, in recording order.
+    #[getter]
+    fn variables(&self) -> Vec<String> {
+        self.variables.iter().map(|(n, ..)| n.clone()).collect()
+    }
+
+    /// The column ``name`` (e.g. ``"tug.composite_body.ang_vel[2]"``), float64 array of shape
+    /// (n,). Raises UnknownNameError.
+    fn column<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let c = self
+            .columns
+            .iter()
+            .position(|n| n == name)
+            .ok_or_else(|| Self::unknown("recorded column", name))?;
+        let stride = self.columns.len();
+        let column: Vec<f64> = (0..self.times.len())
+            .map(|i| self.values[i * stride + c])
+            .collect();
+        Ok(PyArray1::from_vec(py, column))
+    }
+
+    /// The block of the variable ``name`` (e.g. ``"tug.composite_body.ang_vel"``): float64
+    /// array of shape (n, width), width 4 for a quaternion and 3 otherwise. Raises
+    /// UnknownNameError.
+    fn variable<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (_, first, width) = self
+            .variables
+            .iter()
+            .find(|(n, ..)| n == name)
+            .ok_or_else(|| Self::unknown("recorded variable", name))?;
+        Ok(self.block(py, *first, *width))
+    }
+
+    /// A ``pandas.DataFrame`` of the samples: the columns, indexed by ``time`` (s). Raises
+    /// ImportError if pandas is not installed (dynbody does not depend on it).
+    fn to_dataframe<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let pandas = py.import("pandas").map_err(|e| {
+            let err = PyImportError::new_err(
+                "Recording.to_dataframe needs pandas, which is not installed (pip install pandas); \
+                 the arrays times, values and columns need nothing more than numpy",
+            );
+            err.set_cause(py, Some(e));
+            err
+        })?;
+        let index_kwargs = PyDict::new(py);
+        index_kwargs.set_item("name", "time")?;
+        let index = pandas
+            .getattr("Index")?
+            .call((self.times(py),), Some(&index_kwargs))?;
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("columns", self.columns.clone())?;
+        kwargs.set_item("index", index)?;
+        pandas
+            .getattr("DataFrame")?
+            .call((self.values(py),), Some(&kwargs))
+    }
+
+    /// Writes the samples as CSV (stdlib ``csv``, UTF-8): a header ``time`` + the column
+    /// names, then one row per sample, each number in Python's shortest round-trip form
+    /// (``float(text)`` gives back the exact value). Raises OSError.
+    fn to_csv(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
+        let csv = py.import("csv")?;
+        let open_kwargs = PyDict::new(py);
+        open_kwargs.set_item("newline", "")?;
+        open_kwargs.set_item("encoding", "utf-8")?;
+        let file = py
+            .import("builtins")?
+            .getattr("open")?
+            .call((path, "w"), Some(&open_kwargs))?;
+        let write = || -> PyResult<()> {
+            let writer = csv.getattr("writer")?.call1((&file,))?;
+            let mut header = Vec::with_capacity(self.columns.len() + 1);
+            header.push("time".to_string());
+            header.extend(self.columns.iter().cloned());
+            writer.call_method1("writerow", (header,))?;
+            let stride = self.columns.len();
+            let mut row = Vec::with_capacity(stride + 1);
+            for (i, t) in self.times.iter().enumerate() {
+                row.clear();
+                row.push(*t);
+                row.extend_from_slice(&self.values[i * stride..(i + 1) * stride]);
+                writer.call_method1("writerow", (PyList::new(py, &row)?,))?;
+            }
+            Ok(())
+        };
+        let written = write();
+        let closed = file.call_method0("close");
+        written?;
+        closed?;
+        Ok(())
+    }
+
+    /// The number of samples.
+    fn __len__(&self) -> usize {
+        self.times.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let span = match (self.times.first(), self.times.last()) {
+            (Some(a), Some(b)) => format!(", t = {a:?} .. {b:?} s"),
+            _ => String::new(),
+        };
+        format!(
+            "Recording({} samples of {} variables ({} columns){span})",
+            self.times.len(),
+            self.variables.len(),
+            self.columns.len()
+        )
+    }
+}
+
+/// A ready-to-run simulation built from a TOML scenario (``docs/scenarios.md``): a World
+/// with its bodies, states and loads, the step, the run length, the timed events and what to
+/// record. Make one with :func:`load_scenario` (a file) or ``Simulation.from_toml`` (text).
+///
+/// ``world`` is the simulation's :class:`World` (always the same object): inspect or change
+/// it with the whole World API before ``run()`` — set a load, change the integrator, add a
+/// body — and those changes are what runs. Scheduled events and recorded variables refer to
+/// the scenario's loads, bodies and frames.
+///
+/// ``run()`` runs from the current time to ``duration``: events due at a time are applied
+/// right after the step that reaches it (steps end exactly on event times; multistep
+/// integrators restart), and samples are recorded at every multiple of ``interval``. A
+/// second ``run()`` after a complete one does nothing. ``recording`` is a snapshot of the
+/// samples so far.
+#[pyclass(name = "Simulation", module = "dynbody")]
+pub struct PySimulation {
+    /// The schedule; its `world` field is a placeholder except during `run()`.
+    sim: Simulation,
+    world: Py<PyWorld>,
+    source: String,
+    finished: bool,
+}
+
+impl PySimulation {
+    fn build(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
+        let mut sim = dynbody::scenario::load(text, source).py()?;
+        let world = std::mem::take(&mut sim.world);
+        Ok(Self {
+            sim,
+            world: Py::new(py, PyWorld::from_world(world))?,
+            source: source.to_owned(),
+            finished: false,
+        })
+    }
+}
+
+#[pymethods]
+impl PySimulation {
+    /// Builds a simulation from scenario text; ``source`` names it in error messages.
+    /// Raises ScenarioError (malformed text: ``source:line:column: ...``; an entry naming
+    /// something that does not exist or breaking an engine rule: ``source: <entry>: ...``).
+    #[staticmethod]
+    #[pyo3(signature = (text, source="<string>"))]
+    fn from_toml(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
+        Self::build(py, text, source)
+    }
+
+    /// The simulation's World (the same object every time; see the class documentation).
+    #[getter]
+    fn world(&self, py: Python<'_>) -> Py<PyWorld> {
+        self.world.clone_ref(py)
+    }
+
+    /// Runs to the end (see the class documentation), with the GIL released: other Python
+    /// threads run, and touching this Simulation or its World from one of them meanwhile
+    /// raises RuntimeError ("Already mutably borrowed"). The engine runs to the end in one
+    /// call, so Ctrl-C is noticed only afterwards. Raises the engine's errors (e.g.
+    /// IncompleteStateError for a body without a full state, NonFiniteError for a state that
+    /// became non-finite); the world then keeps the state of the last completed step, the
+    /// samples recorded so far are kept, and ``finished`` stays False: fix the World and
+    /// ``run()`` again to resume from there.
+    fn run(&mut self, py: Python<'_>) -> PyResult<()> {
+        if self.finished {
+            return Ok(());
+        }
+        let mut world = self.world.bind(py).try_borrow_mut()?;
+        std::mem::swap(&mut self.sim.world, &mut world.world);
+        let sim = &mut self.sim;
+        let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| sim.run())));
+        std::mem::swap(&mut self.sim.world, &mut world.world);
+        drop(world);
+        match outcome {
+            Ok(result) => result.py()?,
+            Err(panic) => resume_unwind(panic),
+        }
+        self.finished = true;
+        Ok(())
+    }
+
+    /// The samples recorded so far (a snapshot :class:`Recording`).
+    #[getter]
+    fn recording(&self) -> PyRecording {
+        PyRecording::of(&self.sim)
+    }
+
+    /// The integration step (s).
+    #[getter]
+    fn step(&self) -> f64 {
+        self.sim.step.to_seconds()
+    }
+
+    /// The run length (s from the start).
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.sim.duration.to_seconds()
+    }
+
+    /// The recording interval (s), None when nothing is recorded.
+    #[getter]
+    fn interval(&self) -> Option<f64> {
+        self.sim.interval.map(|i| i.to_seconds())
+    }
+
+    /// The recorded variables, in recording order.
+    #[getter]
+    fn variables(&self) -> Vec<String> {
+        self.sim.probes.iter().map(|(n, _)| n.clone()).collect()
+    }
+
+    /// The times of the scheduled events (s), sorted (one entry per action).
+    #[getter]
+    fn event_times(&self) -> Vec<f64> {
+        self.sim.events.iter().map(|(t, _)| t.to_seconds()).collect()
+    }
+
+    /// Simulation time (s): the World's clock.
+    #[getter]
+    fn time(&self, py: Python<'_>) -> PyResult<f64> {
+        Ok(self.world.bind(py).try_borrow()?.world.clock().elapsed_seconds())
+    }
+
+    /// The number of steps ``run()`` has taken (every step ends on the step grid, on an
+    /// event time or on the end).
+    #[getter]
+    fn steps_taken(&self) -> u64 {
+        self.sim.steps_taken
+    }
+
+    /// True once ``run()`` has reached the end.
+    #[getter]
+    fn finished(&self) -> bool {
+        self.finished
+    }
+
+    /// The name the scenario was loaded under (its path, or ``from_toml``'s ``source``).
+    #[getter]
+    fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// ``[recording] file`` as written in the scenario (relative to the scenario file's
+    /// directory, where ``dynbody run`` writes it), or None.
+    #[getter]
+    fn recording_file(&self) -> Option<String> {
+        self.sim.recording_file.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Simulation('{}', step {:?} s, duration {:?} s, {} events, {} recorded variables{})",
+            self.source,
+            self.sim.step.to_seconds(),
+            self.sim.duration.to_seconds(),
+            self.sim.events.len(),
+            self.sim.probes.len(),
+            if self.finished { ", finished" } else { "" }
+        )
+    }
+}
+
+/// Reads the scenario file ``path`` (a TOML scenario, ``docs/scenarios.md``) and builds its
+/// :class:`Simulation`. Raises ScenarioError naming the file: it cannot be read, it is
+/// malformed (``path:line:column: ...``), or an entry names something that does not exist
+/// or breaks an engine rule (``path: bodies[1] 'payload': ...``).
+#[pyfunction]
+pub fn load_scenario(py: Python<'_>, path: PathBuf) -> PyResult<PySimulation> {
+    let source = path.display().to_string();
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| scenario(&source, format!("cannot read the file: {e}")))?;
+    PySimulation::build(py, &text, &source)
+}
