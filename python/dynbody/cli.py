@@ -2,6 +2,8 @@
 
 Subcommands:
 
+- ``run SCENARIO [--out DIR] [--format parquet|csv] [--output FILE]``: runs a scenario
+  with a progress bar and writes its recording (Parquet by default).
 - ``demo [--output DIR] [--no-plots]``: the main demonstration, a docked tug and payload
   spun up and stopped by thruster burns, checked against the analytic answer, with plots
   (:mod:`dynbody.flight_demo`).
@@ -57,15 +59,17 @@ def _parser() -> argparse.ArgumentParser:
         help=f"epoch of the scenario, e.g. '2026-12-12T00:00:00 UTC' (default: {DEFAULT_EPOCH!r})",
     )
 
-    run = sub.add_parser("run", help="run a TOML scenario and write its recording as CSV")
+    run = sub.add_parser("run", help="run a TOML scenario and write its recording (Parquet or CSV)")
     run.add_argument("scenario", metavar="SCENARIO.toml", help="the scenario file")
     run.add_argument(
-        "--output",
-        "-o",
-        metavar="CSV",
-        help="where to write the recording (default: the scenario's [recording] file, "
-        "relative to the scenario's directory; nothing is written if neither is given)",
+        "--out",
+        metavar="DIR",
+        help="directory for the recording (default: the scenario's directory); the file is "
+        "named after the scenario's [recording] file, or the scenario, with the format's extension",
     )
+    run.add_argument("--format", choices=("parquet", "csv"), default="parquet", help="recording format (default: parquet)")
+    run.add_argument("--output", "-o", metavar="FILE", help="write the recording to exactly this file (overrides --out)")
+    run.add_argument("--no-progress", action="store_true", help="no progress bar")
     run.add_argument("--quiet", "-q", action="store_true", help="print nothing but errors")
 
     verify = sub.add_parser("verify", help="run verification cases (exit code 1 if one fails)")
@@ -86,21 +90,25 @@ def _fmt(x: float) -> str:
 
 def _run(args: argparse.Namespace) -> int:
     from ._core import load_scenario
+    from .output import write
 
     scenario = Path(args.scenario)
     sim = load_scenario(scenario)
     start = time.perf_counter()
-    sim.run()
+    _run_with_progress(sim, show=not (args.quiet or args.no_progress))
     wall = time.perf_counter() - start
     rec = sim.recording
+    suffix = "." + args.format
     if args.output is not None:
         output: Path | None = Path(args.output)
-    elif sim.recording_file is not None:
-        output = scenario.parent / sim.recording_file
-    else:
+    elif sim.interval is None:
         output = None
+    else:
+        stem = Path(sim.recording_file).stem if sim.recording_file else scenario.stem
+        directory = Path(args.out) if args.out is not None else scenario.parent
+        output = directory / (stem + suffix)
     if output is not None:
-        rec.to_csv(output)
+        write(rec, output, "csv" if output.suffix == ".csv" else args.format)
     if args.quiet:
         return 0
     world = sim.world
@@ -110,8 +118,6 @@ def _run(args: argparse.Namespace) -> int:
     )
     if output is not None:
         print(f"recording: {len(rec)} samples of {len(rec.variables)} variables -> {output}")
-    elif sim.interval is not None:
-        print(f"recording: {len(rec)} samples of {len(rec.variables)} variables (not written: no file)")
     if len(rec):
         t = rec.times[-1]
         print(f"final recorded states (t = {_fmt(t)} s):")
@@ -120,6 +126,24 @@ def _run(args: argparse.Namespace) -> int:
             values = ", ".join(f"{x:+.9e}" for x in rec.variable(v)[-1])
             print(f"  {v:<{width}}  [{values}]")
     return 0
+
+
+def _run_with_progress(sim, show: bool, chunks: int = 100) -> None:
+    """Runs ``sim`` to its end in ``chunks`` pieces with a tqdm bar on stderr (shown only
+    on a terminal; tqdm disables itself otherwise)."""
+    if not show:
+        sim.run()
+        return
+    from tqdm import tqdm
+
+    total = sim.duration
+    with tqdm(total=total, unit="s", desc="simulated", disable=None, leave=False) as bar:
+        done = 0.0
+        for k in range(1, chunks + 1):
+            sim.run_until(total * k / chunks)
+            bar.update(sim.time - done)
+            done = sim.time
+    sim.run()  # reaches the exact end whatever the chunk rounding
 
 
 def _verify(args: argparse.Namespace) -> int:
@@ -185,7 +209,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _verify(args)
         print(f"dynbody: error: unknown command {args.command!r}", file=sys.stderr)
         return 2
-    except (DynbodyError, VerifyError) as err:
+    except (DynbodyError, VerifyError, OSError, RuntimeError) as err:
         print(f"dynbody: error: {err}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into e.g. `head`

@@ -1,4 +1,5 @@
-"""The command line ``dynbody run SCENARIO.toml``: the CSV it writes, its summary, its errors."""
+"""The command line ``dynbody run SCENARIO.toml``: the Parquet or CSV it writes, its summary,
+its errors."""
 
 import csv
 import pathlib
@@ -37,7 +38,8 @@ def read_csv(path):
 
 
 def test_run_writes_the_scenarios_csv_next_to_it(example, tmp_path):
-    result = run("run", str(example), cwd=REPO)  # the file is relative to the scenario, not the cwd
+    # The file is relative to the scenario, not the cwd.
+    result = run("run", str(example), "--format", "csv", cwd=REPO)
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""
     out = tmp_path / "tumbling_tug.csv"
@@ -58,6 +60,21 @@ def test_run_writes_the_scenarios_csv_next_to_it(example, tmp_path):
     assert len(lines) == 3 + 5
 
 
+def test_default_is_parquet_in_the_out_directory(example, tmp_path):
+    import pyarrow.parquet as pq
+
+    out_dir = tmp_path / "results"
+    assert cli.main(["run", str(example), "--out", str(out_dir), "-q"]) == 0
+    table = pq.read_table(out_dir / "tumbling_tug.parquet")
+    reference = dynbody.load_scenario(EXAMPLE)
+    reference.run()
+    rec = reference.recording
+    assert table.column_names == ["time", *rec.columns]
+    np.testing.assert_array_equal(table.column("time").to_numpy(), rec.times)
+    for k, name in enumerate(rec.columns):
+        np.testing.assert_array_equal(table.column(name).to_numpy(), rec.values[:, k])
+
+
 def test_output_option_and_quiet(example, tmp_path):
     out = tmp_path / "elsewhere.csv"
     assert cli.main(["run", str(example), "--output", str(out), "--quiet"]) == 0
@@ -76,10 +93,11 @@ def test_scenario_without_a_recording_file(tmp_path, capsys):
     text = EXAMPLE.read_text(encoding="utf-8").replace('file = "tumbling_tug.csv"\n', "")
     path = tmp_path / "nofile.toml"
     path.write_text(text, encoding="utf-8")
-    assert cli.main(["run", str(path)]) == 0
+    assert cli.main(["run", str(path), "--no-progress"]) == 0
     out = capsys.readouterr().out
-    assert "not written: no file" in out
-    assert list(tmp_path.iterdir()) == [path]
+    # Named after the scenario when it names no file.
+    assert f"-> {tmp_path / 'nofile.parquet'}" in out
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["nofile.parquet", "nofile.toml"]
 
 
 def test_errors_are_one_line_with_exit_code_2(tmp_path):
@@ -88,13 +106,13 @@ def test_errors_are_one_line_with_exit_code_2(tmp_path):
     for args, start in [
         (["run", str(bad)], f"dynbody: error: {bad}:4:1: unknown field `steps`"),
         (["run", str(tmp_path / "missing.toml")], "dynbody: error: "),
-        (["run", str(EXAMPLE), "--output", str(tmp_path / "no" / "dir.csv")], "dynbody: error: "),
+        (["run", str(EXAMPLE), "--output", str(bad / "dir.csv")], "dynbody: error: "),
     ]:
         result = run(*args)
         assert result.returncode == 2, (args, result.stdout)
         assert result.stderr.startswith(start), result.stderr
         assert len(result.stderr.splitlines()) == 1 and "Traceback" not in result.stderr
-    assert not (tmp_path / "no").exists()
+    assert bad.is_file()
 
 
 def test_usage_errors():

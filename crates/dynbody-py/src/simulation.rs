@@ -252,6 +252,27 @@ impl PySimulation {
     }
 }
 
+impl PySimulation {
+    fn run_to(&mut self, py: Python<'_>, until: dynbody::time::Duration) -> PyResult<()> {
+        if self.finished {
+            return Ok(());
+        }
+        let mut world = self.world.bind(py).try_borrow_mut()?;
+        std::mem::swap(&mut self.sim.world, &mut world.world);
+        let sim = &mut self.sim;
+        let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| sim.run_until(until))));
+        std::mem::swap(&mut self.sim.world, &mut world.world);
+        let done = world.world.clock().elapsed() >= self.sim.duration;
+        drop(world);
+        match outcome {
+            Ok(result) => result.py()?,
+            Err(panic) => resume_unwind(panic),
+        }
+        self.finished = done;
+        Ok(())
+    }
+}
+
 #[pymethods]
 impl PySimulation {
     /// Builds a simulation from scenario text; ``source`` names it in error messages.
@@ -278,21 +299,19 @@ impl PySimulation {
     /// samples recorded so far are kept, and ``finished`` stays False: fix the World and
     /// ``run()`` again to resume from there.
     fn run(&mut self, py: Python<'_>) -> PyResult<()> {
-        if self.finished {
-            return Ok(());
-        }
-        let mut world = self.world.bind(py).try_borrow_mut()?;
-        std::mem::swap(&mut self.sim.world, &mut world.world);
-        let sim = &mut self.sim;
-        let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| sim.run())));
-        std::mem::swap(&mut self.sim.world, &mut world.world);
-        drop(world);
-        match outcome {
-            Ok(result) => result.py()?,
-            Err(panic) => resume_unwind(panic),
-        }
-        self.finished = true;
-        Ok(())
+        let end = self.sim.duration;
+        self.run_to(py, end)
+    }
+
+    /// Runs up to ``seconds`` from the start (clamped to the end), as ``run()`` does; call
+    /// it again with a later time to continue (e.g. in chunks, for a progress bar).
+    fn run_until(&mut self, py: Python<'_>, seconds: f64) -> PyResult<()> {
+        let until = if seconds <= 0.0 && seconds.is_finite() {
+            dynbody::time::Duration::ZERO
+        } else {
+            dynbody::time::duration_from_seconds(seconds, "argument 'seconds'").py()?
+        };
+        self.run_to(py, until)
     }
 
     /// The samples recorded so far (a snapshot :class:`Recording`).

@@ -222,3 +222,50 @@ fn dynbody_8_2_point_accelerations_match_finite_differences() {
         assert!((d.non_gravitational_acceleration.norm() - 0.0).abs() > 0.0);
     }
 }
+
+/// User states integrated in lockstep with the body (spec §3.1's associated integrable
+/// objects): y₀' = −0.1·y₀ (exact e^{−0.1t}) and y₁' = |ω| of the body (its accumulated
+/// rotation angle: a body spinning at constant rate about a principal axis gives |ω|·t).
+/// RK4 at h = 0.01 s over 100 s: global error ~ (0.1h)⁴·t ≈ 1e-14 relative for y₀; y₁'s
+/// integrand is constant, so y₁ is exact to round-off.
+#[test]
+fn user_states_integrate_in_lockstep() {
+    let inertia = Matrix3::from_diagonal(&Vector3::new(100.0, 200.0, 300.0));
+    let (mut w, _, b) = world_with_body(
+        IntegratedFrame::CompositeBody,
+        Vector3::zeros(),
+        inertia,
+        Matrix3::identity(),
+    );
+    let comp = w.body(b).unwrap().composite_body();
+    let s = FrameState::new(
+        Vector3::zeros(),
+        Vector3::zeros(),
+        LeftQuaternion::identity(),
+        Vector3::new(0.0, 0.0, 0.3),
+        || "s".into(),
+    )
+    .unwrap();
+    w.set_state(b, StateItems::ALL, &s, comp).unwrap();
+    w.propagate_full_state(b).unwrap();
+    let derivative: dynbody::sim::UserStateDerivative = std::sync::Arc::new(|_t, body, y, dy| {
+        dy[0] = -0.1 * y[0];
+        dy[1] = body.ang_vel.norm();
+    });
+    w.set_user_states(b, vec![2.0, 0.0], derivative.clone()).unwrap();
+    let step = duration_from_seconds(0.01, "step").unwrap();
+    for _ in 0..10_000 {
+        w.step(step).unwrap();
+    }
+    let y = w.user_states(b).unwrap();
+    let exact = 2.0 * (-0.1f64 * 100.0).exp();
+    assert!((y[0] - exact).abs() < 1e-12 * exact, "{} vs {exact}", y[0]);
+    assert!((y[1] - 30.0).abs() < 1e-11, "{}", y[1]);
+    // Bad input: non-finite values, or a body that is not a root.
+    assert!(w.set_user_states(b, vec![f64::NAN], derivative).is_err());
+    assert_eq!(
+        w.user_states(b).unwrap().len(),
+        2,
+        "a rejected call changes nothing"
+    );
+}

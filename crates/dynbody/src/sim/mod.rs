@@ -4,7 +4,9 @@
 
 mod simulation;
 mod step;
+mod user_states;
 pub(crate) mod world;
 
 pub use simulation::{Action, Probe, Recording, Simulation};
+pub use user_states::{UserStateDerivative, UserStates};
 pub use world::World;

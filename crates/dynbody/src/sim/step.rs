@@ -17,19 +17,23 @@ use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
 use crate::sim::World;
 use crate::time::Duration;
 
-/// The equations of motion of one root body, as the integrator sees them.
+/// The equations of motion of one root body (and its user states), as the integrator sees them.
 struct BodyDynamics<'a> {
     model: &'a RigidBodyModel,
+    user: Option<&'a super::UserStateDerivative>,
 }
 
 impl Dynamics for BodyDynamics<'_> {
     fn derivative(
         &mut self,
-        _t: f64,
+        t: f64,
         state: &RigidState,
-        _extra: &[f64],
-        _extra_derivative: &mut [f64],
+        extra: &[f64],
+        extra_derivative: &mut [f64],
     ) -> Result<RigidDerivative> {
+        if let Some(user) = self.user {
+            user(t, state, extra, extra_derivative);
+        }
         let t_ix = *state.attitude.to_rotation_matrix().matrix();
         let a = self.model.accelerations(&state.position, &t_ix, &state.ang_vel);
         Ok(RigidDerivative {
@@ -58,6 +62,7 @@ impl World {
                 .map(|(id, _)| id),
         );
         self.pending.clear();
+        self.pending_user_states.clear();
         for k in 0..self.roots.len() {
             let root = self.roots[k];
             let model = self.rigid_body_model(root)?;
@@ -70,17 +75,52 @@ impl World {
                 ang_vel: s.ang_vel,
             };
             let kind = self.integrator_kind;
+            let start = self.pending_user_states.len();
+            let user = match self.user_states.get(root) {
+                Some(u) => {
+                    self.pending_user_states.extend_from_slice(&u.values);
+                    match &u.derivative {
+                        Some(d) => Some(d),
+                        None => {
+                            return Err(Error::InvalidValue {
+                                what: format!("user states of body '{}'", self.bodies[root].name),
+                                rule: "their derivative was not restored with the World: set it again with set_user_states".into(),
+                            })
+                        }
+                    }
+                }
+                None => None,
+            };
+            let range = start..self.pending_user_states.len();
             let integrator = match self.integrators.get_mut(root) {
-                Some(i) if i.kind() == kind => i,
+                Some(i) if i.kind() == kind && i.extra_len() == range.len() => i,
                 _ => {
-                    self.integrators.insert(root, Integrator::new(kind, 0));
+                    self.integrators.insert(root, Integrator::new(kind, range.len()));
                     self.integrators.get_mut(root).ok_or_else(|| Error::StaleHandle {
                         kind: "integrator",
                         handle: format!("{root:?}"),
                     })?
                 }
             };
-            integrator.step(t, h, &mut state, &mut [], &mut BodyDynamics { model: &model })?;
+            integrator.step(
+                t,
+                h,
+                &mut state,
+                &mut self.pending_user_states[range.clone()],
+                &mut BodyDynamics { model: &model, user },
+            )?;
+            if !self.pending_user_states[range.clone()]
+                .iter()
+                .all(|x| x.is_finite())
+            {
+                return Err(Error::InvalidValue {
+                    what: format!(
+                        "user states of body '{}' after the step from t = {t} s",
+                        self.bodies[root].name
+                    ),
+                    rule: "they are not finite; the run stops with the last good state kept".into(),
+                });
+            }
             let finite = [state.position, state.velocity, state.ang_vel]
                 .iter()
                 .all(|v| v.iter().all(|x| x.is_finite()))
@@ -95,11 +135,14 @@ impl World {
                         .into(),
                 });
             }
-            self.pending.push((root, state, model));
+            self.pending.push((root, state, model, range));
         }
         // Commit.
         for k in 0..self.pending.len() {
-            let (root, state, model) = self.pending[k];
+            let (root, state, model, range) = self.pending[k].clone();
+            if let Some(u) = self.user_states.get_mut(root) {
+                u.values.copy_from_slice(&self.pending_user_states[range]);
+            }
             let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
             if let Some(target) = self.frames.state_mut(frame) {
                 target.position = state.position;

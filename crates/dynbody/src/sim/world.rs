@@ -38,9 +38,15 @@ pub struct World {
     /// Step scratch: the roots (reused, so the step loop allocates nothing after the first step).
     #[serde(skip)]
     pub(crate) roots: Vec<BodyId>,
-    /// Step scratch: new states before they are committed.
+    /// Step scratch: new states before they are committed (with the range of their user
+    /// states in `pending_user_states`).
     #[serde(skip)]
-    pub(crate) pending: Vec<(BodyId, RigidState, RigidBodyModel)>,
+    pub(crate) pending: Vec<(BodyId, RigidState, RigidBodyModel, std::ops::Range<usize>)>,
+    /// Step scratch: new user-state values, all roots in a row.
+    #[serde(skip)]
+    pub(crate) pending_user_states: Vec<f64>,
+    /// User states of root bodies.
+    pub(crate) user_states: SecondaryMap<BodyId, super::UserStates>,
 }
 
 impl Default for World {
@@ -66,6 +72,8 @@ impl Default for World {
             derivatives: Default::default(),
             roots: Vec::new(),
             pending: Vec::new(),
+            pending_user_states: Vec::new(),
+            user_states: Default::default(),
         }
     }
 }

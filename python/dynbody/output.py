@@ -1,0 +1,34 @@
+"""Writing recordings: Parquet (pyarrow) and CSV, one column per component.
+
+Columns: ``time`` (s from the start) then ``<variable>[k]`` for every recorded component,
+e.g. ``tug.composite_body.ang_vel[2]`` (units as in docs/scenarios.md: SI).
+"""
+
+from __future__ import annotations
+
+import pathlib
+
+FORMATS = ("parquet", "csv")
+
+
+def write(recording, path: str | pathlib.Path, fmt: str) -> pathlib.Path:
+    """Writes ``recording`` to ``path`` as ``fmt`` ("parquet" or "csv"); returns the path."""
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if fmt == "csv":
+        recording.to_csv(path)
+    elif fmt == "parquet":
+        try:
+            import pyarrow as pa
+            import pyarrow.parquet as pq
+        except ImportError as err:  # pragma: no cover - pyarrow is a dev requirement
+            raise RuntimeError("writing Parquet needs pyarrow (pip install pyarrow), or use --format csv") from err
+        values = recording.values
+        columns = {"time": recording.times}
+        for k, name in enumerate(recording.columns):
+            columns[name] = values[:, k]
+        table = pa.table(columns)
+        pq.write_table(table, path)
+    else:
+        raise ValueError(f"unknown format {fmt!r}: use one of {', '.join(FORMATS)}")
+    return path
