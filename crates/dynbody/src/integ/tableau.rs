@@ -325,7 +325,7 @@ mod tests {
 
     /// Checks the row-sum condition cᵢ = Σⱼ aᵢⱼ, every condition up to `order`, and that
     /// some condition of order `order + 1` fails (by far more than round-off).
-    fn check(name: &str, tab: &Tableau, b: &[f64], order: usize) {
+    fn assert_order(name: &str, tab: &Tableau, b: &[f64], order: usize) {
         assert_eq!(tab.a.len(), tab.stages(), "{name}: rows of A");
         assert_eq!(tab.c.len(), tab.stages(), "{name}: nodes");
         for (i, row) in tab.a.iter().enumerate() {
@@ -362,21 +362,21 @@ mod tests {
 
     #[test]
     fn low_order_methods_have_their_order() {
-        check("euler", &EULER, EULER.b, 1);
-        check("heun", &HEUN, HEUN.b, 2);
-        check("midpoint", &MIDPOINT, MIDPOINT.b, 2);
-        check("rk4", &RK4, RK4.b, 4);
+        assert_order("euler", &EULER, EULER.b, 1);
+        assert_order("heun", &HEUN, HEUN.b, 2);
+        assert_order("midpoint", &MIDPOINT, MIDPOINT.b, 2);
+        assert_order("rk4", &RK4, RK4.b, 4);
     }
 
     #[test]
     fn fehlberg_45_pair_has_orders_5_and_4() {
-        check("rkf45 (5th-order weights)", &RKF45, RKF45.b, 5);
-        check("rkf45 (4th-order weights)", &RKF45, RKF45_B4, 4);
+        assert_order("rkf45 (5th-order weights)", &RKF45, RKF45.b, 5);
+        assert_order("rkf45 (4th-order weights)", &RKF45, RKF45_B4, 4);
     }
 
     #[test]
     fn fehlberg_78_pair_has_orders_8_and_7() {
-        check("rkf78 (8th-order weights)", &RKF78, RKF78.b, 8);
-        check("rkf78 (7th-order weights)", &RKF78, RKF78_B7, 7);
+        assert_order("rkf78 (8th-order weights)", &RKF78, RKF78.b, 8);
+        assert_order("rkf78 (7th-order weights)", &RKF78, RKF78_B7, 7);
     }
 }
