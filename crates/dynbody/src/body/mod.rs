@@ -19,8 +19,10 @@
 //! `set_state.rs` (staged setters), `propagate.rs` (propagation), `frame_switch.rs`
 //! (integration frame), `attach_init.rs` (initialization-time attachment).
 
+mod attach;
 mod attach_init;
 mod create;
+mod detach;
 mod frame_switch;
 mod items;
 mod propagate;

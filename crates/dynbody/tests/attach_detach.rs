@@ -1,0 +1,287 @@
+//! Attaching and detaching DynBodies in flight (spec §3.3.1 eqs. 3.1–3.6, §3.4.5;
+//! DynBody_9.1): momentum conservation at attach, unchanged core states at detach, the
+//! root-tree rule, validation.
+
+mod common;
+
+use common::attitude_strategy;
+use dynbody::body::{AttachGeometry, BodyOptions, StateItems};
+use dynbody::frame::FrameState;
+use dynbody::handles::{BodyId, FrameId};
+use dynbody::mass::{MassPoint, MassProperties};
+use dynbody::math::{InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
+use dynbody::sim::World;
+use dynbody::Error;
+use proptest::prelude::*;
+
+fn vec3(bound: f64) -> impl Strategy<Value = Vector3> {
+    prop::array::uniform3(-bound..bound).prop_map(Vector3::from)
+}
+
+#[derive(Debug, Clone)]
+struct Spec {
+    mass: f64,
+    com: Vector3,
+    t_sb: LeftQuaternion,
+    moments: [f64; 3],
+    point: (Vector3, LeftQuaternion),
+    state: (Vector3, Vector3, LeftQuaternion, Vector3),
+}
+
+fn spec_strategy() -> impl Strategy<Value = Spec> {
+    (
+        (
+            1.0f64..1000.0,
+            vec3(3.0),
+            attitude_strategy(),
+            prop::array::uniform3(1.0f64..2.0),
+        ),
+        (vec3(5.0), attitude_strategy()),
+        (vec3(50.0), vec3(2.0), attitude_strategy(), vec3(0.3)),
+    )
+        .prop_map(|((mass, com, t_sb, m), point, state)| Spec {
+            mass,
+            com,
+            t_sb,
+            // Moments between 1 and 2 (times mass): the triangle inequality always holds.
+            moments: [m[0] * mass, m[1] * mass, m[2] * mass],
+            point,
+            state,
+        })
+}
+
+fn add(w: &mut World, name: &str, s: &Spec) -> BodyId {
+    let frame = w.frame_id("inertial").unwrap();
+    let inertia =
+        InertiaTensor::new(Matrix3::from_diagonal(&Vector3::from(s.moments)), || "i".into()).unwrap();
+    let core = MassProperties::new(s.mass, s.com, s.t_sb.matrix(), inertia, || name.into()).unwrap();
+    let id = w.add_body(name, core, frame, BodyOptions::default()).unwrap();
+    w.add_mass_point(
+        id,
+        MassPoint::from_quaternion("port", s.point.0, &s.point.1).unwrap(),
+    )
+    .unwrap();
+    id
+}
+
+fn set_full_state(w: &mut World, id: BodyId, s: &Spec) {
+    let comp = w.body(id).unwrap().composite_body();
+    let (r, v, q, omega) = s.state;
+    let st = FrameState::new(r, v, q, omega, || "s".into()).unwrap();
+    w.set_state(id, StateItems::ALL, &st, comp).unwrap();
+    w.propagate_full_state(id).unwrap();
+}
+
+/// Linear momentum and the angular momentum about `about` (moving at `v_about`), summed over
+/// bodies from their core body frames and core mass properties — independent of the
+/// composite bookkeeping the engine uses.
+fn momenta(w: &World, bodies: &[BodyId], about: Vector3, v_about: Vector3) -> (Vector3, Vector3) {
+    let frame = w.frame_id("inertial").unwrap();
+    let (mut p, mut l) = (Vector3::zeros(), Vector3::zeros());
+    for &b in bodies {
+        let core_frame: FrameId = w.body(b).unwrap().core_body();
+        let s = w.relative_state(core_frame, frame).unwrap();
+        let core = w.mass().get(w.body(b).unwrap().mass()).unwrap().core();
+        let m = core.mass();
+        p += s.velocity * m;
+        l += (s.position - about).cross(&(s.velocity - v_about)) * m
+            + s.matrix().tr_mul(&(core.inertia().matrix() * s.ang_vel));
+    }
+    (p, l)
+}
+
+fn system_com(w: &World, bodies: &[BodyId]) -> (Vector3, Vector3) {
+    let frame = w.frame_id("inertial").unwrap();
+    let (mut m, mut r, mut v) = (0.0, Vector3::zeros(), Vector3::zeros());
+    for &b in bodies {
+        let s = w.relative_state(w.body(b).unwrap().core_body(), frame).unwrap();
+        let mass = w.mass().get(w.body(b).unwrap().mass()).unwrap().core().mass();
+        m += mass;
+        r += s.position * mass;
+        v += s.velocity * mass;
+    }
+    (r / m, v / m)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(96))]
+
+    /// At attach, total linear momentum and the angular momentum about the post-attachment
+    /// composite CoM (moving with it) are conserved (eqs. 3.1–3.6); at detach no core state
+    /// changes (so momentum is conserved too).
+    #[test]
+    fn dynbody_9_1_attach_conserves_momentum_and_detach_keeps_core_states(
+        a in spec_strategy(), b in spec_strategy(), mated in any::<bool>(), pose_p in vec3(5.0), pose_q in attitude_strategy(),
+    ) {
+        let mut w = World::new();
+        w.add_frame("inertial", None, true).unwrap();
+        let (pa, pb) = (add(&mut w, "a", &a), add(&mut w, "b", &b));
+        set_full_state(&mut w, pa, &a);
+        set_full_state(&mut w, pb, &b);
+        let bodies = [pa, pb];
+        let p_before = momenta(&w, &bodies, Vector3::zeros(), Vector3::zeros()).0;
+        let geometry = if mated {
+            AttachGeometry::Points { child_point: "port", parent_point: "port" }
+        } else {
+            AttachGeometry::Pose(Pose::from_quaternion(pose_p, &pose_q, || "pose".into()).unwrap())
+        };
+        // Pre-attachment angular momentum is taken about the post-attachment CoM: attach a
+        // clone first to learn where that is (the same deterministic operation).
+        let mut probe = w.clone();
+        probe.attach(pb, pa, geometry).unwrap();
+        let (r_plus, v_plus) = system_com(&probe, &bodies);
+        let l_before = momenta(&w, &bodies, r_plus, v_plus).1;
+        w.attach(pb, pa, geometry).unwrap();
+        let (p_after, l_after) = momenta(&w, &bodies, r_plus, v_plus);
+        let p_scale = p_before.norm().max(1e-3 * (a.mass + b.mass));
+        prop_assert!((p_after - p_before).norm() <= 1e-12 * p_scale, "linear momentum {:e}", (p_after - p_before).norm() / p_scale);
+        // Scale: the angular momentum magnitudes in play (orbital terms ~ m·r·v).
+        let l_scale = l_before.norm().max(1e-9) + (a.mass + b.mass) * 100.0 * 4.0 * 1e-10;
+        prop_assert!((l_after - l_before).norm() <= 1e-12 * l_before.norm().max(l_scale), "angular momentum {:e} of {:e}", (l_after - l_before).norm(), l_before.norm());
+        prop_assert_eq!(w.body(pb).unwrap().parent(), Some(pa));
+
+        // Detach: every core state unchanged.
+        let frame = w.frame_id("inertial").unwrap();
+        let before: Vec<FrameState> = bodies.iter().map(|&x| w.relative_state(w.body(x).unwrap().core_body(), frame).unwrap()).collect();
+        w.detach(pb).unwrap();
+        for (k, &x) in bodies.iter().enumerate() {
+            let after = w.relative_state(w.body(x).unwrap().core_body(), frame).unwrap();
+            // Positions ~100 m and speeds up to ~|ω|·100 m/s through the same compositions.
+            prop_assert!((after.position - before[k].position).norm() < 1e-12);
+            prop_assert!((after.velocity - before[k].velocity).norm() < 1e-13 * (1.0 + 100.0 * before[k].ang_vel.norm()));
+            prop_assert!(after.attitude().angle_to(before[k].attitude()) < 1e-12);
+            // The rate goes through two rotations (core → composite → core), a few ulps each;
+            // relative to its size (snapping bodies tens of metres apart can spin the
+            // composite at ~10 rad/s): 1e-14 relative is ~50 ulps.
+            let scale = 1.0 + before[k].ang_vel.norm();
+            prop_assert!((after.ang_vel - before[k].ang_vel).norm() < 1e-14 * scale, "body {k}: rate {:?} vs {:?}", after.ang_vel, before[k].ang_vel);
+        }
+        prop_assert_eq!(w.body(pb).unwrap().parent(), None);
+        prop_assert_eq!(w.initialized_items(w.body(pa).unwrap().composite_body()).unwrap(), StateItems::ALL);
+    }
+}
+
+/// Attaching a body that already has a parent attaches its root's tree (spec §3.1.1.5,
+/// the attach_detach "complex" run): veh1 → veh2, then veh1 to veh3 gives veh1 → veh2 → veh3,
+/// with veh1's port on veh3's port.
+#[test]
+fn attaching_an_attached_body_attaches_its_root() {
+    let s = |mass: f64| Spec {
+        mass,
+        com: Vector3::new(5.0, 0.0, 0.0),
+        t_sb: LeftQuaternion::identity(),
+        moments: [10.0 * mass; 3],
+        point: (Vector3::new(10.0, 0.0, 0.0), LeftQuaternion::identity()),
+        state: (
+            Vector3::zeros(),
+            Vector3::zeros(),
+            LeftQuaternion::identity(),
+            Vector3::zeros(),
+        ),
+    };
+    let mut w = World::new();
+    w.add_frame("inertial", None, true).unwrap();
+    let (v1, v2, v3) = (
+        add(&mut w, "veh1", &s(1.0)),
+        add(&mut w, "veh2", &s(2.0)),
+        add(&mut w, "veh3", &s(3.0)),
+    );
+    w.attach(
+        v1,
+        v2,
+        AttachGeometry::Pose(
+            Pose::new(Vector3::new(20.0, 0.0, 0.0), Matrix3::identity(), || "p".into()).unwrap(),
+        ),
+    )
+    .unwrap();
+    w.attach(
+        v1,
+        v3,
+        AttachGeometry::Points {
+            child_point: "port",
+            parent_point: "port",
+        },
+    )
+    .unwrap();
+    assert_eq!(w.body(v1).unwrap().parent(), Some(v2));
+    assert_eq!(w.body(v2).unwrap().parent(), Some(v3));
+    assert_eq!(w.root_body(v1).unwrap(), v3);
+    let composite = w
+        .mass()
+        .get(w.body(v3).unwrap().mass())
+        .unwrap()
+        .composite()
+        .mass();
+    assert_eq!(composite, 6.0);
+    // veh1's port coincides with veh3's port, its point frame turned 180° about z.
+    let p1 = w
+        .mass()
+        .get(w.body(v1).unwrap().mass())
+        .unwrap()
+        .point("port")
+        .unwrap()
+        .pose()
+        .position();
+    let in_v3 = w
+        .mass()
+        .structure_pose_in(w.body(v1).unwrap().mass(), w.body(v3).unwrap().mass())
+        .unwrap();
+    assert!((in_v3.point_to_parent(p1) - Vector3::new(10.0, 0.0, 0.0)).norm() < 1e-12);
+}
+
+#[test]
+fn bad_attachments_and_detachments_are_rejected_and_nothing_changes() {
+    let s = Spec {
+        mass: 10.0,
+        com: Vector3::zeros(),
+        t_sb: LeftQuaternion::identity(),
+        moments: [10.0; 3],
+        point: (Vector3::x(), LeftQuaternion::identity()),
+        state: (
+            Vector3::zeros(),
+            Vector3::new(1.0, 0.0, 0.0),
+            LeftQuaternion::identity(),
+            Vector3::zeros(),
+        ),
+    };
+    let mut w = World::new();
+    w.add_frame("inertial", None, true).unwrap();
+    let (a, b, c) = (add(&mut w, "a", &s), add(&mut w, "b", &s), add(&mut w, "c", &s));
+    set_full_state(&mut w, a, &s);
+    set_full_state(&mut w, b, &s);
+    let snapshot = |w: &World| {
+        format!(
+            "{:?}",
+            w.frames().iter().map(|(_, f)| *f.state()).collect::<Vec<_>>()
+        )
+    };
+    let before = snapshot(&w);
+    let pose = AttachGeometry::Pose(Pose::identity());
+    assert!(matches!(w.attach(a, a, pose), Err(Error::Cycle { .. })));
+    // c has no state while a has: no momentum to conserve.
+    let err = w.attach(c, a, pose).unwrap_err();
+    assert!(
+        matches!(err, Error::InvalidValue { ref rule, .. } if rule.contains("full states")),
+        "{err}"
+    );
+    assert!(matches!(
+        w.attach(
+            b,
+            a,
+            AttachGeometry::Points {
+                child_point: "nose",
+                parent_point: "port"
+            }
+        ),
+        Err(Error::UnknownPoint { .. })
+    ));
+    assert!(matches!(w.detach(a), Err(Error::NotAttached { .. })));
+    assert_eq!(snapshot(&w), before);
+    w.attach(b, a, pose).unwrap();
+    assert!(
+        matches!(w.attach(a, b, pose), Err(Error::Cycle { .. })),
+        "same tree"
+    );
+    assert!(matches!(w.detach_from(b, c), Err(Error::InvalidValue { .. })));
+    w.detach_from(b, a).unwrap();
+}
