@@ -241,6 +241,18 @@ class World:
         child_point: str | None = None,
         parent_point: str | None = None,
     ) -> None: ...
+    def attach(
+        self,
+        child: str,
+        parent: str,
+        *,
+        position: ArrayLike | None = None,
+        matrix: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        child_point: str | None = None,
+        parent_point: str | None = None,
+    ) -> None: ...
+    def detach(self, child: str, parent: str | None = None) -> None: ...
     def set_position(self, body: str, frame: str, position: ArrayLike) -> None: ...
     def set_velocity(self, body: str, frame: str, velocity: ArrayLike) -> None: ...
     def set_attitude(

@@ -456,36 +456,52 @@ impl PyWorld {
         // geometry.
         let (child_mass, parent_mass) = (self.world.body(c).py()?.mass(), self.world.body(p).py()?.mass());
         self.world.mass().validate_attach(child_mass, parent_mass).py()?;
-        let geometry_what = || format!("geometry of the attachment of body '{child}' to '{parent}'");
-        let explicit = position.is_some() || matrix.is_some() || quaternion.is_some();
-        match (explicit, position, child_point, parent_point) {
-            (false, _, Some(child_point), Some(parent_point)) => self
-                .world
-                .attach_at_initialization(
-                    c,
-                    p,
-                    AttachGeometry::Points {
-                        child_point,
-                        parent_point,
-                    },
-                )
-                .py(),
-            (true, Some(position), None, None) => {
-                let pose_what = || format!("pose of body '{child}' in '{parent}'");
-                let pose = forms::pose(&pose_what, position, matrix, quaternion)?;
-                self.world
-                    .attach_at_initialization(c, p, AttachGeometry::Pose(pose))
-                    .py()
+        let geometry = attach_geometry(child, parent, position, matrix, quaternion, child_point, parent_point)?;
+        self.world.attach_at_initialization(c, p, geometry).py()
+    }
+
+    /// Attaches ``child`` to ``parent`` in flight (spec §3.3.1): same geometry arguments as
+    /// ``attach_at_initialization``. If ``child`` is attached already, its root's tree
+    /// attaches so that ``child`` lands at the geometry. When both trees have full states,
+    /// linear momentum and the angular momentum about the new composite CoM are conserved
+    /// (the parent's structure keeps its place, the child snaps into place); when neither
+    /// has any state, only mass properties change. Raises TopologyError (same tree),
+    /// InvalidValueError (only one tree with a full state, or a partial state; a bad
+    /// geometry), UnknownNameError, and the numeric errors; nothing changes on error.
+    #[pyo3(signature = (
+        child, parent, *, position=None, matrix=None, quaternion=None, child_point=None,
+        parent_point=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn attach(
+        &mut self,
+        child: &str,
+        parent: &str,
+        position: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        child_point: Option<&str>,
+        parent_point: Option<&str>,
+    ) -> PyResult<()> {
+        let c = self.body_id(child)?;
+        let p = self.body_id(parent)?;
+        let geometry = attach_geometry(child, parent, position, matrix, quaternion, child_point, parent_point)?;
+        self.world.attach(c, p, geometry).py()
+    }
+
+    /// Detaches ``child`` (with its subtree) from its parent body — from ``parent``
+    /// specifically when given. No body's core state changes; the child keeps the
+    /// integration frame. Raises TopologyError (not attached), InvalidValueError (``parent``
+    /// is not its parent), UnknownNameError.
+    #[pyo3(signature = (child, parent=None))]
+    fn detach(&mut self, child: &str, parent: Option<&str>) -> PyResult<()> {
+        let c = self.body_id(child)?;
+        match parent {
+            Some(parent) => {
+                let p = self.body_id(parent)?;
+                self.world.detach_from(c, p).py()
             }
-            (true, None, None, None) => Err(invalid_value(
-                geometry_what(),
-                "a matrix or quaternion needs the position of the child's structural origin too",
-            )),
-            _ => Err(invalid_value(
-                geometry_what(),
-                "give either position (with at most one of matrix, quaternion) or both child_point \
-                 and parent_point",
-            )),
+            None => self.world.detach(c).py(),
         }
     }
 
@@ -1190,5 +1206,36 @@ impl PyWorld {
             bodies.len(),
             listed.join(", ")
         ))
+    }
+}
+
+/// The attachment geometry from the keyword forms: an explicit pose (position, with at most
+/// one of matrix, quaternion) or both mated points.
+fn attach_geometry<'a>(
+    child: &str,
+    parent: &str,
+    position: Option<&Bound<'_, PyAny>>,
+    matrix: Option<&Bound<'_, PyAny>>,
+    quaternion: Option<&Bound<'_, PyAny>>,
+    child_point: Option<&'a str>,
+    parent_point: Option<&'a str>,
+) -> PyResult<AttachGeometry<'a>> {
+    let geometry_what = || format!("geometry of the attachment of body '{child}' to '{parent}'");
+    let explicit = position.is_some() || matrix.is_some() || quaternion.is_some();
+    match (explicit, position, child_point, parent_point) {
+        (false, _, Some(child_point), Some(parent_point)) => Ok(AttachGeometry::Points { child_point, parent_point }),
+        (true, Some(position), None, None) => {
+            let pose_what = || format!("pose of body '{child}' in '{parent}'");
+            Ok(AttachGeometry::Pose(forms::pose(&pose_what, position, matrix, quaternion)?))
+        }
+        (true, None, None, None) => Err(invalid_value(
+            geometry_what(),
+            "a matrix or quaternion needs the position of the child's structural origin too",
+        )),
+        _ => Err(invalid_value(
+            geometry_what(),
+            "give either position (with at most one of matrix, quaternion) or both child_point \
+             and parent_point",
+        )),
     }
 }
