@@ -35,7 +35,9 @@ def test_verify_json_parses_and_passes(tmp_path):
     assert result.returncode == 0, result.stderr
     doc = json.loads(result.stdout)
     assert set(doc) == {"cases"}
-    [case] = doc["cases"]
+    assert [c["name"] for c in doc["cases"]] == verify.case_names()
+    assert all(c["pass"] is True for c in doc["cases"])
+    [case] = [c for c in doc["cases"] if c["name"] == "torque_free"]
     assert set(case) == {"name", "pass", "metrics"}
     assert case["name"] == "torque_free" and case["pass"] is True
     assert [m["name"] for m in case["metrics"]] == METRICS
@@ -57,7 +59,7 @@ def test_verify_fails_with_exit_code_1_when_a_limit_is_not_met(monkeypatch, caps
         "quaternion_norm_error": True,
     }
     # The table says the same.
-    assert cli.main(["verify"]) == 1
+    assert cli.main(["verify", "torque_free"]) == 1
     out = capsys.readouterr().out.splitlines()
     assert out[0].split() == ["case", "metric", "value", "limit", "result"]
     energy = next(line for line in out if "energy_drift" in line).split()
@@ -70,7 +72,7 @@ def test_a_case_that_crashes_fails(monkeypatch, capsys):
         raise dynbody.InvalidValueError("state of body 'rigid' is not finite")
 
     monkeypatch.setattr(torque_free, "run", boom)
-    assert cli.main(["verify", "--json"]) == 1
+    assert cli.main(["verify", "torque_free", "--json"]) == 1
     captured = capsys.readouterr()
     [case] = json.loads(captured.out)["cases"]
     assert case == {
@@ -84,10 +86,11 @@ def test_a_case_that_crashes_fails(monkeypatch, capsys):
 def test_list_and_unknown_cases(capsys):
     assert cli.main(["verify", "--list"]) == 0
     out = capsys.readouterr().out
-    assert out.startswith("torque_free: torque-free body")
+    assert "\ntorque_free: torque-free body" in "\n" + out
+    assert "\nforce_torque: spec Test DynBody_3" in "\n" + out
     assert cli.main(["verify", "no_such_case"]) == 2
-    assert "unknown verification case 'no_such_case' (cases: torque_free)" in capsys.readouterr().err
-    assert verify.case_names() == ["torque_free"]
+    assert "unknown verification case 'no_such_case' (cases: force_torque, torque_free)" in capsys.readouterr().err
+    assert verify.case_names() == ["force_torque", "torque_free"]
 
 
 def test_scenarios_dir_is_found_and_can_be_given(tmp_path, monkeypatch, capsys):
@@ -101,7 +104,7 @@ def test_scenarios_dir_is_found_and_can_be_given(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv(verify.SCENARIOS_ENV, str(tmp_path))
     assert verify.scenarios_dir() == tmp_path
     # A directory without the case's scenario: a setup error (exit 2), not a failed case.
-    assert cli.main(["verify", "--scenarios", str(tmp_path)]) == 2
+    assert cli.main(["verify", "torque_free", "--scenarios", str(tmp_path)]) == 2
     assert "torque_free.toml does not exist" in capsys.readouterr().err
     assert cli.main(["verify", "--scenarios", str(tmp_path / "missing")]) == 2
     assert "is not a directory" in capsys.readouterr().err

@@ -456,7 +456,15 @@ impl PyWorld {
         // geometry.
         let (child_mass, parent_mass) = (self.world.body(c).py()?.mass(), self.world.body(p).py()?.mass());
         self.world.mass().validate_attach(child_mass, parent_mass).py()?;
-        let geometry = attach_geometry(child, parent, position, matrix, quaternion, child_point, parent_point)?;
+        let geometry = attach_geometry(
+            child,
+            parent,
+            position,
+            matrix,
+            quaternion,
+            child_point,
+            parent_point,
+        )?;
         self.world.attach_at_initialization(c, p, geometry).py()
     }
 
@@ -485,7 +493,15 @@ impl PyWorld {
     ) -> PyResult<()> {
         let c = self.body_id(child)?;
         let p = self.body_id(parent)?;
-        let geometry = attach_geometry(child, parent, position, matrix, quaternion, child_point, parent_point)?;
+        let geometry = attach_geometry(
+            child,
+            parent,
+            position,
+            matrix,
+            quaternion,
+            child_point,
+            parent_point,
+        )?;
         self.world.attach(c, p, geometry).py()
     }
 
@@ -1223,10 +1239,15 @@ fn attach_geometry<'a>(
     let geometry_what = || format!("geometry of the attachment of body '{child}' to '{parent}'");
     let explicit = position.is_some() || matrix.is_some() || quaternion.is_some();
     match (explicit, position, child_point, parent_point) {
-        (false, _, Some(child_point), Some(parent_point)) => Ok(AttachGeometry::Points { child_point, parent_point }),
+        (false, _, Some(child_point), Some(parent_point)) => Ok(AttachGeometry::Points {
+            child_point,
+            parent_point,
+        }),
         (true, Some(position), None, None) => {
             let pose_what = || format!("pose of body '{child}' in '{parent}'");
-            Ok(AttachGeometry::Pose(forms::pose(&pose_what, position, matrix, quaternion)?))
+            Ok(AttachGeometry::Pose(forms::pose(
+                &pose_what, position, matrix, quaternion,
+            )?))
         }
         (true, None, None, None) => Err(invalid_value(
             geometry_what(),

@@ -3,7 +3,7 @@
 //! engine's own error; the World is new, so nothing is left half-built.
 
 use super::schema::*;
-use crate::body::{AttachGeometry, BodyOptions, IntegratedFrame, StateItems};
+use crate::body::{BodyOptions, IntegratedFrame, StateItems};
 use crate::dynamics::GravityField;
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
@@ -12,7 +12,7 @@ use crate::integ::IntegratorKind;
 use crate::loads::{Load, LoadCategory};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
-use crate::sim::{Action, Probe, Simulation, World};
+use crate::sim::{Action, OwnedGeometry, Probe, Simulation, World};
 use crate::time::{duration_from_seconds, parse_epoch};
 
 fn v3(a: [f64; 3]) -> Vector3 {
@@ -260,34 +260,11 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
         let at = format!("attachments[{i}] '{}' to '{}'", a.child, a.parent);
         let child = located(source, &at, world.body_id(&a.child))?;
         let parent = located(source, &at, world.body_id(&a.parent))?;
-        let geometry = match (&a.child_point, &a.parent_point, a.position) {
-            (Some(c), Some(p), None) if a.orientation.is_none() => AttachGeometry::Points {
-                child_point: c,
-                parent_point: p,
-            },
-            (None, None, Some(position)) => {
-                let q = match &a.orientation {
-                    Some(o) => attitude(source, &at, o)?,
-                    None => LeftQuaternion::identity(),
-                };
-                AttachGeometry::Pose(located(
-                    source,
-                    &at,
-                    Pose::from_quaternion(v3(position), &q, || at.clone()),
-                )?)
-            }
-            _ => {
-                return Err(invalid(
-                    source,
-                    &at,
-                    "give child_point and parent_point, or position (with an optional orientation)",
-                ))
-            }
-        };
+        let geometry = owned_geometry(source, &at, a)?;
         located(
             source,
             &at,
-            world.attach_at_initialization(child, parent, geometry),
+            world.attach_at_initialization(child, parent, geometry.as_geometry()),
         )?;
     }
 
@@ -346,6 +323,42 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
                 ),
             ));
         }
+        if let Some(a) = &e.attach {
+            if e.set_load.is_some() || e.set_state.is_some() || e.detach.is_some() {
+                return Err(invalid(
+                    source,
+                    &at,
+                    "give exactly one of set_load, set_state, attach, detach",
+                ));
+            }
+            let child = located(source, &at, world.body_id(&a.child))?;
+            let parent = located(source, &at, world.body_id(&a.parent))?;
+            events.push((
+                time,
+                Action::Attach {
+                    child,
+                    parent,
+                    geometry: owned_geometry(source, &at, a)?,
+                },
+            ));
+            continue;
+        }
+        if let Some(d) = &e.detach {
+            if e.set_load.is_some() || e.set_state.is_some() {
+                return Err(invalid(
+                    source,
+                    &at,
+                    "give exactly one of set_load, set_state, attach, detach",
+                ));
+            }
+            let child = located(source, &at, world.body_id(&d.child))?;
+            let parent = match &d.parent {
+                Some(p) => Some(located(source, &at, world.body_id(p))?),
+                None => None,
+            };
+            events.push((time, Action::Detach { child, parent }));
+            continue;
+        }
         match (&e.set_load, &e.set_state) {
             (Some(s), None) => {
                 let body = located(source, &at, world.body_id(&s.body))?;
@@ -397,7 +410,13 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
                     },
                 ));
             }
-            _ => return Err(invalid(source, &at, "give exactly one of set_load or set_state")),
+            _ => {
+                return Err(invalid(
+                    source,
+                    &at,
+                    "give exactly one of set_load, set_state, attach, detach",
+                ))
+            }
         }
     }
 
@@ -426,6 +445,32 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
     Ok(simulation)
+}
+
+/// The geometry of an attachment entry: mated points, or a pose.
+fn owned_geometry(source: &str, at: &str, a: &AttachmentSpec) -> Result<OwnedGeometry> {
+    match (&a.child_point, &a.parent_point, a.position) {
+        (Some(c), Some(p), None) if a.orientation.is_none() => Ok(OwnedGeometry::Points {
+            child_point: c.clone(),
+            parent_point: p.clone(),
+        }),
+        (None, None, Some(position)) => {
+            let q = match &a.orientation {
+                Some(o) => attitude(source, at, o)?,
+                None => LeftQuaternion::identity(),
+            };
+            Ok(OwnedGeometry::Pose(located(
+                source,
+                at,
+                Pose::from_quaternion(v3(position), &q, || at.to_string()),
+            )?))
+        }
+        _ => Err(invalid(
+            source,
+            at,
+            "give child_point and parent_point, or position (with an optional orientation)",
+        )),
+    }
 }
 
 /// Resolves a recording variable (see [`RecordingSpec::variables`]).

@@ -216,6 +216,20 @@ pub struct EventSpec {
     pub set_load: Option<SetLoadSpec>,
     /// Override a state (then propagated).
     pub set_state: Option<StateSpec>,
+    /// Attach two bodies (in flight: momentum conserved).
+    pub attach: Option<AttachmentSpec>,
+    /// Detach a body from its parent (`{ child = "..." }`, optionally `parent = "..."`).
+    pub detach: Option<DetachSpec>,
+}
+
+/// A detachment event.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DetachSpec {
+    /// The body that detaches (with its subtree).
+    pub child: String,
+    /// Its parent, checked when given.
+    pub parent: Option<String>,
 }
 
 /// A load change.

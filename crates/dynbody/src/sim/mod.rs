@@ -7,6 +7,6 @@ mod step;
 mod user_states;
 pub(crate) mod world;
 
-pub use simulation::{Action, Probe, Recording, Simulation};
+pub use simulation::{Action, OwnedGeometry, Probe, Recording, Simulation};
 pub use user_states::{UserStateDerivative, UserStates};
 pub use world::World;

@@ -15,6 +15,22 @@ pub enum Action {
     SetLoad(LoadId, Load),
     /// Switch a load on or off.
     SetLoadActive(LoadId, bool),
+    /// Attach `child` to `parent` (in flight: momentum conserved).
+    Attach {
+        /// The child.
+        child: BodyId,
+        /// The parent.
+        parent: BodyId,
+        /// Where.
+        geometry: OwnedGeometry,
+    },
+    /// Detach `child` (from `parent` when given).
+    Detach {
+        /// The child.
+        child: BodyId,
+        /// Its expected parent.
+        parent: Option<BodyId>,
+    },
     /// Override state items of a body frame, then propagate.
     SetState {
         /// The body whose tree is set.
@@ -26,6 +42,36 @@ pub enum Action {
         /// Their values.
         state: FrameState,
     },
+}
+
+/// An attachment geometry that owns its point names (for events).
+#[derive(Debug, Clone, PartialEq)]
+pub enum OwnedGeometry {
+    /// Child structure in parent structure.
+    Pose(crate::math::Pose),
+    /// Mated points.
+    Points {
+        /// Child point.
+        child_point: String,
+        /// Parent point.
+        parent_point: String,
+    },
+}
+
+impl OwnedGeometry {
+    /// The borrowed form.
+    pub fn as_geometry(&self) -> crate::body::AttachGeometry<'_> {
+        match self {
+            OwnedGeometry::Pose(p) => crate::body::AttachGeometry::Pose(*p),
+            OwnedGeometry::Points {
+                child_point,
+                parent_point,
+            } => crate::body::AttachGeometry::Points {
+                child_point,
+                parent_point,
+            },
+        }
+    }
 }
 
 /// One recorded quantity.
@@ -180,6 +226,15 @@ impl Simulation {
                     self.world.set_state(body, items, &state, frame)?;
                     self.world.propagate_state(body)?;
                 }
+                Action::Attach {
+                    child,
+                    parent,
+                    geometry,
+                } => self.world.attach(child, parent, geometry.as_geometry())?,
+                Action::Detach { child, parent } => match parent {
+                    Some(p) => self.world.detach_from(child, p)?,
+                    None => self.world.detach(child)?,
+                },
             }
             self.next_event += 1;
             applied = true;
