@@ -505,6 +505,56 @@ impl PyWorld {
         self.world.attach(c, p, geometry).py()
     }
 
+    /// Holds ``body``'s tree rigidly to the frame ``frame`` (kinematic attachment, spec
+    /// §3.1.1.5): its body frame ``body_frame`` (default ``"<body>.structure"``) sits at
+    /// ``position`` (m, default zero) with ``matrix`` or ``quaternion`` (default aligned) in
+    /// ``frame``, or where it is now with ``here=True``. No conservation law is applied and
+    /// the mass tree is unchanged; the tree is not integrated while held. Raises
+    /// IncompleteStateError (no full state), TopologyError (already held, or ``frame``
+    /// moves with the tree), UnknownNameError.
+    #[pyo3(signature = (body, frame, *, body_frame=None, position=None, matrix=None, quaternion=None, here=false))]
+    #[allow(clippy::too_many_arguments)]
+    fn attach_to_frame(
+        &mut self,
+        py: Python<'_>,
+        body: &str,
+        frame: &str,
+        body_frame: Option<&str>,
+        position: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        here: bool,
+    ) -> PyResult<()> {
+        let b = self.body_id(body)?;
+        let reference = self.frame_id(frame)?;
+        let held_name = match body_frame {
+            Some(f) => f.to_string(),
+            None => format!("{body}.structure"),
+        };
+        let held = self.frame_id(&held_name)?;
+        if here {
+            if position.is_some() || matrix.is_some() || quaternion.is_some() {
+                return Err(invalid_value(
+                    format!("kinematic attachment of '{body}' to '{frame}'"),
+                    "give a pose or here=True, not both",
+                ));
+            }
+            return self.world.attach_to_frame_here(b, reference, held).py();
+        }
+        let what = || format!("pose of '{held_name}' in '{frame}'");
+        let zero = pyo3::types::PyList::new(py, [0.0, 0.0, 0.0])?;
+        let position = position.cloned().unwrap_or(zero.into_any());
+        let pose = forms::pose(&what, &position, matrix, quaternion)?;
+        self.world.attach_to_frame(b, reference, held, pose).py()
+    }
+
+    /// Releases ``body``'s kinematic attachment: the tree keeps the frame's motion at this
+    /// instant and is integrated again. Raises TopologyError when it is not held.
+    fn detach_from_frame(&mut self, body: &str) -> PyResult<()> {
+        let b = self.body_id(body)?;
+        self.world.detach_from_frame(b).py()
+    }
+
     /// Detaches ``child`` (with its subtree) from its parent body — from ``parent``
     /// specifically when given. No body's core state changes; the child keeps the
     /// integration frame. Raises TopologyError (not attached), InvalidValueError (``parent``

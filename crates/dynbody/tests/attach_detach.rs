@@ -285,3 +285,92 @@ fn bad_attachments_and_detachments_are_rejected_and_nothing_changes() {
     assert!(matches!(w.detach_from(b, c), Err(Error::InvalidValue { .. })));
     w.detach_from(b, a).unwrap();
 }
+
+/// Kinematic attachment (DynBody_9.2): a body held at an offset on a spinning frame follows
+/// it exactly (position, velocity with ω × r, attitude, rate), its mass tree unchanged; on
+/// release it keeps the frame's motion at that instant and flies straight on.
+#[test]
+fn dynbody_9_2_kinematic_attachment_holds_and_releases() {
+    let s = Spec {
+        mass: 50.0,
+        com: Vector3::new(0.5, 0.0, 0.0),
+        t_sb: LeftQuaternion::identity(),
+        moments: [60.0, 70.0, 80.0],
+        point: (Vector3::new(1.0, 0.0, 0.0), LeftQuaternion::identity()),
+        state: (
+            Vector3::new(9.0, 9.0, 9.0),
+            Vector3::new(1.0, 2.0, 3.0),
+            LeftQuaternion::identity(),
+            Vector3::new(0.1, 0.0, 0.0),
+        ),
+    };
+    let mut w = World::new();
+    let inertial = w.add_frame("inertial", None, true).unwrap();
+    let spin = w.add_frame("turntable", Some(inertial), false).unwrap();
+    let mut table = FrameState::identity();
+    table.position = Vector3::new(2.0, 0.0, 0.0);
+    table.ang_vel = Vector3::new(0.0, 0.0, 0.5);
+    w.set_frame_state(spin, table).unwrap();
+    let b = add(&mut w, "b", &s);
+    set_full_state(&mut w, b, &s);
+    w.register_vehicle_point(b, "port").unwrap();
+    let port = w.frame_id("b.port").unwrap();
+    let mass_before = *w.mass().get(w.body(b).unwrap().mass()).unwrap().composite();
+    let offset = Pose::new(Vector3::new(3.0, 0.0, 0.0), Matrix3::identity(), || {
+        "offset".into()
+    })
+    .unwrap();
+    w.attach_to_frame(b, spin, port, offset).unwrap();
+    let step = dynbody::time::duration_from_seconds(0.1, "step").unwrap();
+    for _ in 0..10 {
+        w.step(step).unwrap();
+    }
+    // The turntable itself does not move in this World (its state is fixed), so the port
+    // sits 3 m out on it and moves with the table's spin: v = ω × r = (0, 1.5, 0).
+    let held = w.relative_state(port, inertial).unwrap();
+    assert!(
+        (held.position - Vector3::new(5.0, 0.0, 0.0)).norm() < 1e-12,
+        "{:?}",
+        held.position
+    );
+    assert!(
+        (held.velocity - Vector3::new(0.0, 1.5, 0.0)).norm() < 1e-12,
+        "{:?}",
+        held.velocity
+    );
+    assert!((held.ang_vel - Vector3::new(0.0, 0.0, 0.5)).norm() < 1e-15);
+    assert_eq!(
+        *w.mass().get(w.body(b).unwrap().mass()).unwrap().composite(),
+        mass_before
+    );
+    assert!(w.kinematic_link(b).unwrap().is_some());
+    // Attaching a held body to another body is refused until it is released.
+    let other = add(&mut w, "other", &s);
+    set_full_state(&mut w, other, &s);
+    assert!(matches!(
+        w.attach(b, other, AttachGeometry::Pose(Pose::identity())),
+        Err(Error::InvalidValue { .. })
+    ));
+    // Release: free flight with the frame's motion at the instant (no loads: straight line
+    // for the CoM).
+    w.detach_from_frame(b).unwrap();
+    assert!(matches!(w.detach_from_frame(b), Err(Error::NotAttached { .. })));
+    let comp = w.body(b).unwrap().composite_body();
+    let c0 = w.relative_state(comp, inertial).unwrap();
+    for _ in 0..10 {
+        w.step(step).unwrap();
+    }
+    let c1 = w.relative_state(comp, inertial).unwrap();
+    assert!((c1.position - (c0.position + c0.velocity * 1.0)).norm() < 1e-12);
+    assert!((c1.velocity - c0.velocity).norm() < 1e-14);
+    // Held at its current pose to the inertial frame: static from then on.
+    w.attach_to_frame_here(b, inertial, comp).unwrap();
+    let here = w.relative_state(comp, inertial).unwrap();
+    w.step(step).unwrap();
+    let later = w.relative_state(comp, inertial).unwrap();
+    assert!(
+        (later.position - here.position).norm() < 1e-12
+            && later.velocity.norm() < 1e-15
+            && later.ang_vel.norm() < 1e-15
+    );
+}

@@ -34,6 +34,13 @@ impl World {
                 new_parent: parent_name,
             });
         }
+        if self.bodies[child_root].kinematic.is_some() || self.bodies[parent_root].kinematic.is_some() {
+            return Err(Error::InvalidValue {
+                what: format!("attachment of '{child_name}' to '{parent_name}'"),
+                rule: "a kinematically held tree must be released (detach_from_frame) before it attaches"
+                    .into(),
+            });
+        }
         let child_known = self.integrated_items(child_root);
         let parent_known = self.integrated_items(parent_root);
         let any_state = |w: &World, root: BodyId| {

@@ -63,6 +63,7 @@ impl World {
             tree: Vec::new(),
             sources: [None; 4],
             frame_offsets: None,
+            kinematic: None,
             loads: Default::default(),
             collected: Default::default(),
         });

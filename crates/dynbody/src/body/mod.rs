@@ -25,11 +25,13 @@ mod create;
 mod detach;
 mod frame_switch;
 mod items;
+mod kinematic;
 mod propagate;
 mod set_state;
 
 pub use attach_init::AttachGeometry;
 pub use items::{StateItem, StateItems};
+pub use kinematic::KinematicLink;
 
 use serde::{Deserialize, Serialize};
 
@@ -116,6 +118,8 @@ pub struct DynBody {
     /// made it stale (rebuilt on the next propagation).
     #[serde(skip)]
     pub(crate) frame_offsets: Option<Vec<(FrameId, BodyId, usize, crate::math::Pose)>>,
+    /// For a root: its kinematic attachment to a frame, if any (then it is not integrated).
+    pub(crate) kinematic: Option<KinematicLink>,
     /// The body's own loads (structural frame).
     pub(crate) loads: BodyLoads,
     /// The last collection of its loads and its children's (structural frame, about the

@@ -323,6 +323,61 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
                 ),
             ));
         }
+        let forms = [
+            e.set_load.is_some(),
+            e.set_state.is_some(),
+            e.attach.is_some(),
+            e.detach.is_some(),
+            e.attach_to_frame.is_some(),
+            e.detach_from_frame.is_some(),
+        ];
+        if forms.iter().filter(|f| **f).count() != 1 {
+            return Err(invalid(
+                source,
+                &at,
+                "give exactly one of set_load, set_state, attach, detach, attach_to_frame, detach_from_frame",
+            ));
+        }
+        if let Some(k) = &e.attach_to_frame {
+            let body = located(source, &at, world.body_id(&k.body))?;
+            let reference = located(source, &at, world.frame_id(&k.frame))?;
+            let body_frame = body_frame(
+                &world,
+                source,
+                &at,
+                body,
+                k.body_frame.as_deref().unwrap_or("structure"),
+            )?;
+            let offset = if k.here {
+                None
+            } else {
+                let q = match &k.orientation {
+                    Some(o) => attitude(source, &at, o)?,
+                    None => LeftQuaternion::identity(),
+                };
+                let position = v3(k.position.unwrap_or_default());
+                Some(located(
+                    source,
+                    &at,
+                    Pose::from_quaternion(position, &q, || at.clone()),
+                )?)
+            };
+            events.push((
+                time,
+                Action::AttachToFrame {
+                    body,
+                    reference,
+                    body_frame,
+                    offset,
+                },
+            ));
+            continue;
+        }
+        if let Some(k) = &e.detach_from_frame {
+            let body = located(source, &at, world.body_id(&k.body))?;
+            events.push((time, Action::DetachFromFrame(body)));
+            continue;
+        }
         if let Some(a) = &e.attach {
             if e.set_load.is_some() || e.set_state.is_some() || e.detach.is_some() {
                 return Err(invalid(

@@ -220,6 +220,37 @@ pub struct EventSpec {
     pub attach: Option<AttachmentSpec>,
     /// Detach a body from its parent (`{ child = "..." }`, optionally `parent = "..."`).
     pub detach: Option<DetachSpec>,
+    /// Hold a body's tree rigidly to a frame (kinematic attachment).
+    pub attach_to_frame: Option<AttachToFrameSpec>,
+    /// Release a kinematic attachment (`{ body = "..." }`).
+    pub detach_from_frame: Option<BodyRef>,
+}
+
+/// A kinematic attachment event.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AttachToFrameSpec {
+    /// The body (its whole tree is held).
+    pub body: String,
+    /// The frame it is held to (any frame, e.g. `"central_point.inertial"` or `"veh1.node13"`).
+    pub frame: String,
+    /// The body frame that is held (short or full name; default `"structure"`).
+    pub body_frame: Option<String>,
+    /// Its position in `frame`, m (default zero). Ignored with `here = true`.
+    pub position: Option<[f64; 3]>,
+    /// Its orientation relative to `frame` (default aligned).
+    pub orientation: Option<AttitudeSpec>,
+    /// Hold it where it is now.
+    #[serde(default)]
+    pub here: bool,
+}
+
+/// `{ body = "..." }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyRef {
+    /// The body.
+    pub body: String,
 }
 
 /// A detachment event.

@@ -31,6 +31,20 @@ pub enum Action {
         /// Its expected parent.
         parent: Option<BodyId>,
     },
+    /// Hold `body`'s tree to `reference` (kinematic attachment), at `offset`, or where it is
+    /// when `offset` is `None`.
+    AttachToFrame {
+        /// The body.
+        body: BodyId,
+        /// The frame held to.
+        reference: FrameId,
+        /// The held body frame.
+        body_frame: FrameId,
+        /// Its pose in `reference` (`None`: its current pose).
+        offset: Option<crate::math::Pose>,
+    },
+    /// Release a kinematic attachment.
+    DetachFromFrame(BodyId),
     /// Override state items of a body frame, then propagate.
     SetState {
         /// The body whose tree is set.
@@ -235,6 +249,16 @@ impl Simulation {
                     Some(p) => self.world.detach_from(child, p)?,
                     None => self.world.detach(child)?,
                 },
+                Action::AttachToFrame {
+                    body,
+                    reference,
+                    body_frame,
+                    offset,
+                } => match offset {
+                    Some(offset) => self.world.attach_to_frame(body, reference, body_frame, offset)?,
+                    None => self.world.attach_to_frame_here(body, reference, body_frame)?,
+                },
+                Action::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
             }
             self.next_event += 1;
             applied = true;

@@ -58,7 +58,7 @@ impl World {
         self.roots.extend(
             self.bodies
                 .iter()
-                .filter(|(_, b)| b.parent.is_none())
+                .filter(|(_, b)| b.parent.is_none() && b.kinematic.is_none())
                 .map(|(id, _)| id),
         );
         self.pending.clear();
@@ -153,7 +153,23 @@ impl World {
             self.propagate_items_from_integrated(root, StateItems::ALL);
             self.compute_point_derivatives(root, &model);
         }
-        self.clock.advance(step)
+        // Kinematically held trees follow their frames (in a few passes, so that a tree held
+        // to another held tree's frame sees that tree's new state).
+        self.clock.advance(step)?;
+        self.roots.clear();
+        self.roots.extend(
+            self.bodies
+                .iter()
+                .filter(|(_, b)| b.kinematic.is_some())
+                .map(|(id, _)| id),
+        );
+        for _ in 0..self.roots.len() {
+            for k in 0..self.roots.len() {
+                let root = self.roots[k];
+                self.apply_kinematic(root)?;
+            }
+        }
+        Ok(())
     }
 
     /// The model of `root`'s integrated frame from its composite mass properties and its
