@@ -374,3 +374,153 @@ fn dynbody_9_2_kinematic_attachment_holds_and_releases() {
             && later.ang_vel.norm() < 1e-15
     );
 }
+
+/// One operation of a random sequence.
+#[derive(Debug, Clone)]
+enum Op {
+    Attach {
+        child: usize,
+        parent: usize,
+        mated: bool,
+        position: Vector3,
+        attitude: LeftQuaternion,
+    },
+    Detach(usize),
+}
+
+fn op_strategy() -> impl Strategy<Value = Op> {
+    prop_oneof![
+        (
+            0usize..6,
+            0usize..6,
+            any::<bool>(),
+            vec3(4.0),
+            attitude_strategy()
+        )
+            .prop_map(|(child, parent, mated, position, attitude)| Op::Attach {
+                child,
+                parent,
+                mated,
+                position,
+                attitude
+            }),
+        (0usize..6).prop_map(Op::Detach),
+    ]
+}
+
+/// Every body's core state relative to the inertial frame.
+fn core_states(w: &World, ids: &[BodyId]) -> Vec<FrameState> {
+    let frame = w.frame_id("inertial").unwrap();
+    ids.iter()
+        .map(|&b| w.relative_state(w.body(b).unwrap().core_body(), frame).unwrap())
+        .collect()
+}
+
+/// The composite of `root` by a direct sum over the bodies of its tree, from their core
+/// properties and their structure poses in the root's structure.
+fn direct_composite(w: &World, ids: &[BodyId], root: BodyId) -> (f64, Vector3) {
+    let root_mass = w.body(root).unwrap().mass();
+    let (mut m, mut moment) = (0.0, Vector3::zeros());
+    for &b in ids {
+        if w.root_body(b).unwrap() != root {
+            continue;
+        }
+        let node = w.mass().get(w.body(b).unwrap().mass()).unwrap();
+        let pose = w
+            .mass()
+            .structure_pose_in(w.body(b).unwrap().mass(), root_mass)
+            .unwrap();
+        m += node.core().mass();
+        moment += pose.point_to_parent(node.core().position()) * node.core().mass();
+    }
+    (m, moment / m)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Random sequences of attach/detach among 6 bodies with random states and geometry: the
+    /// trees stay acyclic, every composite equals the direct sum, momentum is conserved at
+    /// every attach, core states are unchanged at every detach, and a rejected operation
+    /// changes nothing.
+    #[test]
+    fn random_attach_detach_sequences_keep_the_invariants(
+        specs in prop::collection::vec(spec_strategy(), 6),
+        ops in prop::collection::vec(op_strategy(), 1..12),
+    ) {
+        let mut w = World::new();
+        w.add_frame("inertial", None, true).unwrap();
+        let ids: Vec<BodyId> = specs.iter().enumerate().map(|(i, s)| add(&mut w, &format!("v{i}"), s)).collect();
+        for (i, s) in specs.iter().enumerate() {
+            set_full_state(&mut w, ids[i], s);
+        }
+        for op in &ops {
+            let before = core_states(&w, &ids);
+            let (p_total_before, _) = momenta(&w, &ids, Vector3::zeros(), Vector3::zeros());
+            let snapshot = format!("{before:?}");
+            match op {
+                Op::Attach { child, parent, mated, position, attitude } => {
+                    let geometry = if *mated {
+                        AttachGeometry::Points { child_point: "port", parent_point: "port" }
+                    } else {
+                        AttachGeometry::Pose(Pose::from_quaternion(*position, attitude, || "pose".into()).unwrap())
+                    };
+                    let (c, p) = (ids[*child], ids[*parent]);
+                    let mut probe = w.clone();
+                    match probe.attach(c, p, geometry) {
+                        Err(_) => {
+                            prop_assert!(w.attach(c, p, geometry).is_err());
+                            prop_assert_eq!(format!("{:?}", core_states(&w, &ids)), snapshot, "a rejected attach changed states");
+                            continue;
+                        }
+                        Ok(()) => {}
+                    }
+                    // The two joining trees' momentum about the new composite CoM.
+                    let joined: Vec<BodyId> = ids.iter().copied().filter(|&b| probe.root_body(b).unwrap() == probe.root_body(p).unwrap()).collect();
+                    let (r_plus, v_plus) = system_com(&probe, &joined);
+                    let (pj_before, lj_before) = momenta(&w, &joined, r_plus, v_plus);
+                    w.attach(c, p, geometry).unwrap();
+                    let (pj_after, lj_after) = momenta(&w, &joined, r_plus, v_plus);
+                    let p_scale = pj_before.norm() + 1e-9;
+                    prop_assert!((pj_after - pj_before).norm() <= 1e-12 * p_scale + 1e-12);
+                    let l_scale = lj_before.norm() + joined.iter().map(|&b| w.mass().get(w.body(b).unwrap().mass()).unwrap().core().mass()).sum::<f64>() * 1e-6;
+                    prop_assert!((lj_after - lj_before).norm() <= 1e-12 * l_scale, "angular momentum {:e} of {:e}", (lj_after - lj_before).norm(), lj_before.norm());
+                }
+                Op::Detach(i) => {
+                    let b = ids[*i];
+                    if w.body(b).unwrap().parent().is_none() {
+                        let rejected = matches!(w.detach(b), Err(Error::NotAttached { .. }));
+                        prop_assert!(rejected);
+                        prop_assert_eq!(format!("{:?}", core_states(&w, &ids)), snapshot);
+                        continue;
+                    }
+                    w.detach(b).unwrap();
+                    for (k, s) in core_states(&w, &ids).iter().enumerate() {
+                        let scale = 1.0 + before[k].ang_vel.norm() * 100.0;
+                        prop_assert!((s.position - before[k].position).norm() < 1e-11 * scale);
+                        prop_assert!((s.velocity - before[k].velocity).norm() < 1e-12 * scale);
+                        prop_assert!((s.ang_vel - before[k].ang_vel).norm() < 1e-13 * scale);
+                    }
+                }
+            }
+            // Invariants after every successful operation.
+            let (p_total_after, _) = momenta(&w, &ids, Vector3::zeros(), Vector3::zeros());
+            prop_assert!((p_total_after - p_total_before).norm() <= 1e-12 * (p_total_before.norm() + 1.0));
+            for &b in &ids {
+                let mut depth = 0;
+                let mut cursor = b;
+                while let Some(p) = w.body(cursor).unwrap().parent() {
+                    cursor = p;
+                    depth += 1;
+                    prop_assert!(depth < 6, "a cycle in the body tree");
+                }
+                if w.body(b).unwrap().parent().is_none() {
+                    let comp = *w.mass().get(w.body(b).unwrap().mass()).unwrap().composite();
+                    let (m, com) = direct_composite(&w, &ids, b);
+                    prop_assert!((comp.mass() - m).abs() <= 1e-12 * m);
+                    prop_assert!((comp.position() - com).norm() <= 1e-12 * (1.0 + com.norm() + 50.0));
+                }
+            }
+        }
+    }
+}
