@@ -83,3 +83,24 @@ def test_attach_and_detach_errors_change_nothing():
     with pytest.raises(dynbody.InvalidValueError, match="give either"):
         w.attach("visitor", "station", child_point="dock")
     assert [w.state(f).position.tolist() for f in w.frame_names()] == snapshot
+
+
+def test_a_payload_mass_body_appears_on_a_flying_body_without_moving_its_structure():
+    w = world()
+    before = w.relative_state("station.structure", "inertial")
+    w.add_mass_body("tank", mass=200.0, center_of_mass=[0.0, 0.0, 0.5], principal_moments=[20.0, 20.0, 10.0])
+    w.add_mass_body_point("tank", "flange", position=[0.0, 0.0, 0.0])
+    w.attach_mass_body("tank", "station", child_point="flange", parent_point="port")
+    after = w.relative_state("station.structure", "inertial")
+    np.testing.assert_allclose(after.position, before.position, atol=1e-12)
+    np.testing.assert_allclose(after.velocity, before.velocity, atol=1e-12)
+    assert w.composite("station").mass == 4200.0
+    # The composite CoM moved towards the tank at the port (5, 0, 0.5): (4000·0.5 + 200·5)/4200 in x.
+    np.testing.assert_allclose(w.composite("station").center_of_mass, [(4000 * 0.5 + 200 * 5.0) / 4200, 0.0, 200 * 0.5 / 4200], atol=1e-12)
+    with pytest.raises(dynbody.InvalidValueError, match="DynBody's mass"):
+        w.attach_mass_body("visitor", "station", position=[0, 0, 0])
+    with pytest.raises(dynbody.TopologyError):
+        w.remove_mass_body("tank")
+    w.detach_mass_body("tank")
+    w.remove_mass_body("tank")
+    assert w.composite("station").mass == 4000.0

@@ -373,6 +373,115 @@ impl PyWorld {
         self.world.add_mass_point(id, point).py()
     }
 
+    /// Adds a pure mass body (a payload or tank: mass without a state of its own), free, with
+    /// the mass keywords of ``add_body``. Mass-body names share a name space with bodies.
+    #[pyo3(signature = (
+        name, *, mass, center_of_mass, inertia=None, principal_moments=None, principal_axes=None,
+        inertia_about_structure_origin=None, t_struct_body=None, body_euler=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn add_mass_body(
+        &mut self,
+        name: &str,
+        mass: f64,
+        center_of_mass: &Bound<'_, PyAny>,
+        inertia: Option<&Bound<'_, PyAny>>,
+        principal_moments: Option<&Bound<'_, PyAny>>,
+        principal_axes: Option<&Bound<'_, PyAny>>,
+        inertia_about_structure_origin: Option<&Bound<'_, PyAny>>,
+        t_struct_body: Option<&Bound<'_, PyAny>>,
+        body_euler: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let core = PropertiesArgs {
+            mass,
+            center_of_mass,
+            inertia,
+            principal_moments,
+            principal_axes,
+            inertia_about_structure_origin,
+            t_struct_body,
+            body_euler,
+        }
+        .build(name)?;
+        self.world.add_mass_body(name, core).py()?;
+        Ok(())
+    }
+
+    /// Adds a mass point to a pure mass body (the forms of ``add_mass_point``).
+    #[pyo3(signature = (mass_body, name, *, position, matrix=None, quaternion=None, euler=None))]
+    fn add_mass_body_point(
+        &mut self,
+        mass_body: &str,
+        name: &str,
+        position: &Bound<'_, PyAny>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        euler: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.world.mass().id(mass_body).py()?;
+        let point = forms::mass_point(mass_body, name, position, matrix, quaternion, euler)?;
+        self.world.add_mass_body_point(id, point).py()
+    }
+
+    /// Attaches the pure mass body ``mass_body`` under ``parent`` (a body's name — its mass —
+    /// or another mass body's), at an explicit pose or by mated points (the geometry keywords
+    /// of ``attach``). On a body with a state, the body's structure keeps its state and every
+    /// frame is propagated from it (spec §3.4.5): no momentum is conserved, the mass appears.
+    #[pyo3(signature = (
+        mass_body, parent, *, position=None, matrix=None, quaternion=None, child_point=None,
+        parent_point=None
+    ))]
+    #[allow(clippy::too_many_arguments)]
+    fn attach_mass_body(
+        &mut self,
+        mass_body: &str,
+        parent: &str,
+        position: Option<&Bound<'_, PyAny>>,
+        matrix: Option<&Bound<'_, PyAny>>,
+        quaternion: Option<&Bound<'_, PyAny>>,
+        child_point: Option<&str>,
+        parent_point: Option<&str>,
+    ) -> PyResult<()> {
+        let child = self.world.mass().id(mass_body).py()?;
+        let parent_id = self.world.mass().id(parent).py()?;
+        let geometry = attach_geometry(
+            mass_body,
+            parent,
+            position,
+            matrix,
+            quaternion,
+            child_point,
+            parent_point,
+        )?;
+        match geometry {
+            AttachGeometry::Pose(pose) => self.world.attach_mass_body(child, parent_id, pose, None).py(),
+            AttachGeometry::Points {
+                child_point,
+                parent_point,
+            } => self
+                .world
+                .attach_mass_body(
+                    child,
+                    parent_id,
+                    dynbody::math::Pose::identity(),
+                    Some((child_point, parent_point)),
+                )
+                .py(),
+        }
+    }
+
+    /// Detaches a pure mass body; a body it was on keeps its structural state.
+    fn detach_mass_body(&mut self, mass_body: &str) -> PyResult<()> {
+        let id = self.world.mass().id(mass_body).py()?;
+        self.world.detach_mass_body(id).py()
+    }
+
+    /// Removes a pure mass body that is attached to nothing.
+    fn remove_mass_body(&mut self, mass_body: &str) -> PyResult<()> {
+        let id = self.world.mass().id(mass_body).py()?;
+        self.world.remove_mass_body(id).py()
+    }
+
     /// Registers the mass point ``point`` of ``body`` as a vehicle point: a new body frame
     /// ``<body>.<point>`` (returned) at the point's pose. If the body's tree already has
     /// initialized state, the new frame receives every item the integrated frame knows.

@@ -524,3 +524,91 @@ proptest! {
         }
     }
 }
+
+/// A pure mass body attached to a flying DynBody (spec §3.4.5): it appears with no change to
+/// the body's structural (and core) state; the composite frame moves to the new composite
+/// CoM; detaching and removing it restores the composite exactly; a DynBody's own mass is
+/// refused by these calls.
+#[test]
+fn mass_bodies_appear_without_changing_the_structure_state() {
+    let s = Spec {
+        mass: 100.0,
+        com: Vector3::new(1.0, 0.0, 0.0),
+        t_sb: LeftQuaternion::identity(),
+        moments: [100.0, 150.0, 180.0],
+        point: (Vector3::new(2.0, 0.0, 0.0), LeftQuaternion::identity()),
+        state: (
+            Vector3::new(10.0, 0.0, 0.0),
+            Vector3::new(0.0, 3.0, 0.0),
+            LeftQuaternion::identity(),
+            Vector3::new(0.0, 0.0, 0.1),
+        ),
+    };
+    let mut w = World::new();
+    let inertial = w.add_frame("inertial", None, true).unwrap();
+    let b = add(&mut w, "bus", &s);
+    set_full_state(&mut w, b, &s);
+    let structure = w.body(b).unwrap().structure();
+    let core_frame = w.body(b).unwrap().core_body();
+    let comp_frame = w.body(b).unwrap().composite_body();
+    let before = (
+        w.relative_state(structure, inertial).unwrap(),
+        w.relative_state(core_frame, inertial).unwrap(),
+    );
+    let composite_before = *w.mass().get(w.body(b).unwrap().mass()).unwrap().composite();
+    let tank_props = MassProperties::aligned(
+        25.0,
+        Vector3::new(0.0, 0.0, 0.5),
+        Matrix3::from_diagonal_element(4.0),
+        || "tank".into(),
+    )
+    .unwrap();
+    let tank = w.add_mass_body("tank", tank_props).unwrap();
+    w.add_mass_body_point(
+        tank,
+        MassPoint::new("flange", Vector3::zeros(), Matrix3::identity()).unwrap(),
+    )
+    .unwrap();
+    w.attach_mass_body(
+        tank,
+        w.body(b).unwrap().mass(),
+        Pose::identity(),
+        Some(("flange", "port")),
+    )
+    .unwrap();
+    for (frame, was) in [(structure, &before.0), (core_frame, &before.1)] {
+        let now = w.relative_state(frame, inertial).unwrap();
+        assert!((now.position - was.position).norm() < 1e-13 && (now.velocity - was.velocity).norm() < 1e-13);
+        assert!(
+            now.attitude().angle_to(was.attitude()) < 1e-15 && (now.ang_vel - was.ang_vel).norm() < 1e-16
+        );
+    }
+    let composite = *w.mass().get(w.body(b).unwrap().mass()).unwrap().composite();
+    assert_eq!(composite.mass(), 125.0);
+    // The tank's CoM: the flange on the port at (2, 0, 0), its point frame turned 180° about
+    // z, so the tank's +z is the bus's +z: (2, 0, 0.5). Composite CoM = (100·(1,0,0) + 25·(2,0,0.5))/125.
+    let expected = (Vector3::new(100.0, 0.0, 0.0) + Vector3::new(50.0, 0.0, 12.5)) / 125.0;
+    assert!(
+        (composite.position() - expected).norm() < 1e-14,
+        "{:?}",
+        composite.position()
+    );
+    let comp_in_structure = w.relative_state(comp_frame, structure).unwrap();
+    assert!((comp_in_structure.position - expected).norm() < 1e-13);
+    // Refusals, nothing changed: the bus's own mass, removing an attached tank.
+    let bus_mass = w.body(b).unwrap().mass();
+    assert!(matches!(
+        w.attach_mass_body(bus_mass, tank, Pose::identity(), None),
+        Err(Error::InvalidValue { .. })
+    ));
+    assert!(matches!(
+        w.remove_mass_body(tank),
+        Err(Error::StillAttached { .. })
+    ));
+    w.detach_mass_body(tank).unwrap();
+    assert!(matches!(w.detach_mass_body(tank), Err(Error::NotAttached { .. })));
+    assert_eq!(*w.mass().get(bus_mass).unwrap().composite(), composite_before);
+    w.remove_mass_body(tank).unwrap();
+    let now = w.relative_state(structure, inertial).unwrap();
+    assert!((now.position - before.0.position).norm() < 1e-13);
+}

@@ -148,20 +148,9 @@ impl World {
         let root = self.root_body(body)?;
         // Items set but not yet propagated are propagated first, so the mass change does not
         // drop them.
-        if self.bodies[root].sources.iter().any(Option::is_some) {
-            self.propagate_state(root)?;
-        }
-        let known = self.integrated_items(root);
+        self.propagate_pending(root)?;
         self.mass.set_core_properties(mass, core)?;
-        self.bodies[root].frame_offsets = None;
-        if !known.is_empty() {
-            let structure = self.bodies[root].structure();
-            for item in known.iter() {
-                self.bodies[root].sources[item.index()] = Some(structure);
-            }
-            self.propagate_state(root)?;
-        }
-        Ok(())
+        self.refresh_after_mass_change(Some(root))
     }
 
     pub(crate) fn check_integration_frame(&self, body: &str, frame: FrameId) -> Result<()> {

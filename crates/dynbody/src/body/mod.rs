@@ -26,6 +26,7 @@ mod detach;
 mod frame_switch;
 mod items;
 mod kinematic;
+mod mass_bodies;
 mod propagate;
 mod set_state;
 
