@@ -467,13 +467,10 @@ proptest! {
                     };
                     let (c, p) = (ids[*child], ids[*parent]);
                     let mut probe = w.clone();
-                    match probe.attach(c, p, geometry) {
-                        Err(_) => {
-                            prop_assert!(w.attach(c, p, geometry).is_err());
-                            prop_assert_eq!(format!("{:?}", core_states(&w, &ids)), snapshot, "a rejected attach changed states");
-                            continue;
-                        }
-                        Ok(()) => {}
+                    if probe.attach(c, p, geometry).is_err() {
+                        prop_assert!(w.attach(c, p, geometry).is_err());
+                        prop_assert_eq!(format!("{:?}", core_states(&w, &ids)), snapshot, "a rejected attach changed states");
+                        continue;
                     }
                     // The two joining trees' momentum about the new composite CoM.
                     let joined: Vec<BodyId> = ids.iter().copied().filter(|&b| probe.root_body(b).unwrap() == probe.root_body(p).unwrap()).collect();
