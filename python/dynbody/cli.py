@@ -4,9 +4,10 @@ Subcommands:
 
 - ``run SCENARIO [--out DIR] [--format parquet|csv] [--output FILE]``: runs a scenario
   with a progress bar and writes its recording (Parquet by default).
-- ``demo [--output DIR] [--no-plots]``: the main demonstration, a docked tug and payload
-  spun up and stopped by thruster burns, checked against the analytic answer, with plots
-  (:mod:`dynbody.flight_demo`).
+- ``demo [--output DIR] [--no-plots] [--tug]``: the main demonstration, a visiting vehicle
+  docking to a station and undocking, with a conservation report per event and plots
+  (:mod:`dynbody.docking_demo`); ``--tug``: a docked tug and payload spun up and stopped by
+  thruster burns, checked against the analytic answer (:mod:`dynbody.flight_demo`).
 - ``frames-demo [--epoch TEXT]``: the reference-frame demonstration (:mod:`dynbody.demo`).
 - ``run SCENARIO.toml [--output CSV] [--quiet]``: runs a TOML scenario
   (``docs/scenarios.md``), writes its recording as CSV to ``--output`` or to the scenario's
@@ -50,6 +51,7 @@ def _parser() -> argparse.ArgumentParser:
     flight = sub.add_parser("demo", help="a dynamics scenario with analytic checks and plots")
     flight.add_argument("--output", default="demo_output", help="directory for the plots (default: demo_output)")
     flight.add_argument("--no-plots", action="store_true", help="skip the plots (no matplotlib needed)")
+    flight.add_argument("--tug", action="store_true", help="the tug-and-payload spin demo instead of the docking")
     demo = sub.add_parser("frames-demo", help="reference-frame demonstration with a self-check")
     from .demo import DEFAULT_EPOCH
 
@@ -196,9 +198,13 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         if args.command == "demo":
-            from . import flight_demo
+            if args.tug:
+                from . import flight_demo
 
-            return 0 if flight_demo.run(args.output, plots=not args.no_plots) else 1
+                return 0 if flight_demo.run(args.output, plots=not args.no_plots) else 1
+            from . import docking_demo
+
+            return 0 if docking_demo.run(args.output, plots=not args.no_plots) else 1
         if args.command == "frames-demo":
             from . import demo
 

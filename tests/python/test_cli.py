@@ -13,8 +13,23 @@ def run(*args):
     )
 
 
-def test_flight_demo_passes_its_checks_and_writes_plots(tmp_path):
+def test_docking_demo_reports_conservation_and_writes_plots(tmp_path):
     result = run("demo", "--output", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    assert out.rstrip().endswith("PASS"), out
+    assert "docking at 695 s" in out and "undocking at 1500 s" in out
+    # The angular momentum about the system CoM is the reduced mass times v·d, analytically:
+    # μ = 8000·100000/108000 kg, v = 0.05 m/s, d = 5 m.
+    mu = 8000.0 * 100000.0 / 108000.0
+    assert f"|L| = {mu * 0.05 * 5.0:.6e}" in out
+    for name in ("docking_approach.png", "composite_attitude.png"):
+        data = (tmp_path / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000, name
+
+
+def test_flight_demo_passes_its_checks_and_writes_plots(tmp_path):
+    result = run("demo", "--tug", "--output", str(tmp_path))
     assert result.returncode == 0, result.stderr
     assert result.stdout.rstrip().endswith("PASS"), result.stdout
     # Two non-empty PNG files.

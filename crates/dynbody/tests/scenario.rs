@@ -1,6 +1,7 @@
 //! Scenario files (issue 5): a scenario with timed load events runs; bad files give
 //! located errors.
 
+use dynbody::math::Vector3;
 use dynbody::scenario;
 use dynbody::Error;
 
@@ -147,4 +148,28 @@ fn unknown_names_name_the_entry() {
         message.contains("loads[0]") && message.contains("thruster"),
         "{message}"
     );
+}
+
+/// The docking example: attach and detach events work from a scenario; the visitor's dock
+/// touches the station's port exactly at the docking time (0.005 m at 0.05 m/s one step before).
+#[test]
+fn docking_scenario_docks_and_undocks() {
+    let text = include_str!("../../../scenarios/examples/docking.toml");
+    let mut sim = scenario::load(text, "docking.toml").unwrap();
+    let (station, visitor) = (
+        sim.world.body_id("station").unwrap(),
+        sim.world.body_id("visitor").unwrap(),
+    );
+    let at = |t: f64| dynbody::time::duration_from_seconds(t, "t").unwrap();
+    sim.run_until(at(694.9)).unwrap();
+    let dock = sim.world.frame_id("visitor.dock").unwrap();
+    let port_frame = sim.world.frame_id("station.structure").unwrap();
+    let gap = sim.world.relative_state(dock, port_frame).unwrap().position - Vector3::new(20.0, 5.0, 0.0);
+    assert!((gap.norm() - 0.005).abs() < 1e-9, "{gap:?}");
+    sim.run_until(at(695.0)).unwrap();
+    assert_eq!(sim.world.body(visitor).unwrap().parent(), Some(station));
+    sim.run_until(at(1500.0)).unwrap();
+    assert_eq!(sim.world.body(visitor).unwrap().parent(), None);
+    sim.run().unwrap();
+    assert_eq!(sim.world.clock().elapsed_seconds(), 2000.0);
 }
