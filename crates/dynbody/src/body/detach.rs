@@ -45,17 +45,24 @@ impl World {
         Ok(())
     }
 
-    /// Detaches `child` from `parent` specifically: an error unless `parent` is the child's
-    /// parent body.
-    pub fn detach_from(&mut self, child: BodyId, parent: BodyId) -> Result<()> {
-        let b = self.body(child)?;
-        let p = self.body(parent)?;
-        if b.parent != Some(parent) {
-            return Err(Error::InvalidValue {
-                what: format!("detachment of '{}' from '{}'", b.name, p.name),
-                rule: format!("'{}' is not attached to '{}'", b.name, p.name),
-            });
+    /// Detaches `body` from `other` specifically: when `other` is `body`'s parent, `body`
+    /// detaches; when `other` is a further ancestor, the branch under `other` that carries
+    /// `body` detaches (its body whose parent is `other`), as in JEOD's attach/detach runs
+    /// ("veh1 detaches specifically from veh3" with veh1 → veh2 → veh3). An error unless
+    /// `other` is an ancestor of `body`.
+    pub fn detach_from(&mut self, body: BodyId, other: BodyId) -> Result<()> {
+        let b = self.body(body)?;
+        let o = self.body(other)?;
+        let mut cursor = body;
+        while let Some(parent) = self.bodies[cursor].parent {
+            if parent == other {
+                return self.detach(cursor);
+            }
+            cursor = parent;
         }
-        self.detach(child)
+        Err(Error::InvalidValue {
+            what: format!("detachment of '{}' from '{}'", b.name, o.name),
+            rule: format!("'{}' is not attached to '{}' (directly or through other bodies)", b.name, o.name),
+        })
     }
 }

@@ -553,13 +553,13 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
     let derivative = |item| -> Result<Probe> {
         let is_point = world
             .body_frame_owner(frame)
-            .and_then(|(body, index)| world.body(body).ok().map(|b| b.frames()[index].kind))
-            .is_some_and(|kind| matches!(kind, crate::body::BodyFrameKind::Point(_)));
+            .and_then(|(body, index)| world.body(body).ok().map(|b| (b.frames()[index].kind, b.options().compute_point_derivatives)))
+            .is_some_and(|(kind, all)| all || matches!(kind, crate::body::BodyFrameKind::Point(_)));
         if !is_point {
             return Err(invalid(
                 source,
                 &at,
-                "accelerations are computed for vehicle points only (spec §3.4.17): register a mass point as a vehicle point and record that",
+                "accelerations are computed for vehicle points (spec §3.4.17), and for every frame of a body with compute_point_derivatives = true",
             ));
         }
         Ok(Probe::Derivative { frame, item })

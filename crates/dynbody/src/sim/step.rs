@@ -220,16 +220,15 @@ impl World {
         })
     }
 
-    /// Vehicle-point derivatives (spec §3.4.17: for the registered vehicle points) of the
-    /// root body, and of child bodies where their `compute_point_derivatives` flag is set,
+    /// Vehicle-point derivatives (spec §3.4.17): for the registered vehicle points of the root
+    /// body, and for every frame (CoM frames included) of any body of the tree whose
+    /// `compute_point_derivatives` flag is set,
     /// from the equations of motion at the committed state. Nothing is evaluated for a tree
     /// without such points.
     fn compute_point_derivatives(&mut self, root: BodyId, model: &RigidBodyModel) {
         let wanted = |b: &crate::body::DynBody, is_root: bool| {
-            (is_root || b.options.compute_point_derivatives)
-                && b.frames
-                    .iter()
-                    .any(|f| matches!(f.kind, crate::body::BodyFrameKind::Point(_)))
+            b.options.compute_point_derivatives
+                || (is_root && b.frames.iter().any(|f| matches!(f.kind, crate::body::BodyFrameKind::Point(_))))
         };
         let any = self.bodies[root]
             .tree
@@ -253,11 +252,9 @@ impl World {
             if body != root && !self.bodies[body].options.compute_point_derivatives {
                 continue;
             }
+            let all_frames = self.bodies[body].options.compute_point_derivatives;
             for index in 0..self.bodies[body].frames.len() {
-                if !matches!(
-                    self.bodies[body].frames[index].kind,
-                    crate::body::BodyFrameKind::Point(_)
-                ) {
+                if !all_frames && !matches!(self.bodies[body].frames[index].kind, crate::body::BodyFrameKind::Point(_)) {
                     continue;
                 }
                 let offset = pose_x_inverse.then(&self.pose_in_root_structure(root, body, index));
