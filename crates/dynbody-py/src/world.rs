@@ -482,6 +482,15 @@ impl PyWorld {
         self.world.remove_mass_body(id).py()
     }
 
+    /// Removes the body ``name``: a kinematic hold is released, its children are detached
+    /// (each keeps its state), it is detached from its parent, payload mass bodies on it are
+    /// set free, and its frames, mass and name are removed. Raises TopologyError when a frame
+    /// other than its body frames hangs under one of them.
+    fn remove_body(&mut self, name: &str) -> PyResult<()> {
+        let id = self.body_id(name)?;
+        self.world.remove_body(id).py()
+    }
+
     /// Registers the mass point ``point`` of ``body`` as a vehicle point: a new body frame
     /// ``<body>.<point>`` (returned) at the point's pose. If the body's tree already has
     /// initialized state, the new frame receives every item the integrated frame knows.

@@ -124,7 +124,10 @@ fn unknown_names_name_the_entry() {
         "\"tug.imu.non_grav_acceleration\"",
         "\"tug.composite_body.acceleration\"",
     ));
-    assert!(message.contains("vehicle points") && message.contains("compute_point_derivatives"), "{message}");
+    assert!(
+        message.contains("vehicle points") && message.contains("compute_point_derivatives"),
+        "{message}"
+    );
     let (_, _, message) = scenario_error(&EXAMPLE.replace("time = 50.0", "time = 61.0"));
     assert!(
         message.contains("events[3]") && message.contains("after the end"),
@@ -134,7 +137,10 @@ fn unknown_names_name_the_entry() {
         "\"tug.imu.non_grav_acceleration\"",
         "\"tug.composite_body.acceleration\"",
     ));
-    assert!(message.contains("vehicle points") && message.contains("compute_point_derivatives"), "{message}");
+    assert!(
+        message.contains("vehicle points") && message.contains("compute_point_derivatives"),
+        "{message}"
+    );
     let (_, _, message) = scenario_error(&EXAMPLE.replace("interval = 1.0", "interval = 0.015"));
     assert!(message.contains("multiple of simulation.step"), "{message}");
     let (_, _, message) = scenario_error(&EXAMPLE.replace("integrator = \"rk4\"", "integrator = \"rk5\""));

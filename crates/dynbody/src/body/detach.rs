@@ -62,7 +62,10 @@ impl World {
         }
         Err(Error::InvalidValue {
             what: format!("detachment of '{}' from '{}'", b.name, o.name),
-            rule: format!("'{}' is not attached to '{}' (directly or through other bodies)", b.name, o.name),
+            rule: format!(
+                "'{}' is not attached to '{}' (directly or through other bodies)",
+                b.name, o.name
+            ),
         })
     }
 }

@@ -28,6 +28,7 @@ mod items;
 mod kinematic;
 mod mass_bodies;
 mod propagate;
+mod remove;
 mod set_state;
 
 pub use attach_init::AttachGeometry;

@@ -553,7 +553,12 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
     let derivative = |item| -> Result<Probe> {
         let is_point = world
             .body_frame_owner(frame)
-            .and_then(|(body, index)| world.body(body).ok().map(|b| (b.frames()[index].kind, b.options().compute_point_derivatives)))
+            .and_then(|(body, index)| {
+                world
+                    .body(body)
+                    .ok()
+                    .map(|b| (b.frames()[index].kind, b.options().compute_point_derivatives))
+            })
             .is_some_and(|(kind, all)| all || matches!(kind, crate::body::BodyFrameKind::Point(_)));
         if !is_point {
             return Err(invalid(

@@ -228,7 +228,10 @@ impl World {
     fn compute_point_derivatives(&mut self, root: BodyId, model: &RigidBodyModel) {
         let wanted = |b: &crate::body::DynBody, is_root: bool| {
             b.options.compute_point_derivatives
-                || (is_root && b.frames.iter().any(|f| matches!(f.kind, crate::body::BodyFrameKind::Point(_))))
+                || (is_root
+                    && b.frames
+                        .iter()
+                        .any(|f| matches!(f.kind, crate::body::BodyFrameKind::Point(_))))
         };
         let any = self.bodies[root]
             .tree
@@ -254,7 +257,12 @@ impl World {
             }
             let all_frames = self.bodies[body].options.compute_point_derivatives;
             for index in 0..self.bodies[body].frames.len() {
-                if !all_frames && !matches!(self.bodies[body].frames[index].kind, crate::body::BodyFrameKind::Point(_)) {
+                if !all_frames
+                    && !matches!(
+                        self.bodies[body].frames[index].kind,
+                        crate::body::BodyFrameKind::Point(_)
+                    )
+                {
                     continue;
                 }
                 let offset = pose_x_inverse.then(&self.pose_in_root_structure(root, body, index));
