@@ -733,3 +733,59 @@ fn removing_an_attached_body_is_clean() {
     w.step(dynbody::time::duration_from_seconds(0.1, "step").unwrap())
         .unwrap_err(); // the new b has no state yet
 }
+
+/// Kinematic attachment rules: a frame of the same tree cannot be the reference (it would
+/// follow itself), a tree without a full state cannot be held, a held tree cannot be held
+/// twice; each refused with nothing changed.
+#[test]
+fn kinematic_attachment_rules() {
+    let s = Spec {
+        mass: 5.0,
+        com: Vector3::zeros(),
+        t_sb: LeftQuaternion::identity(),
+        moments: [5.0, 6.0, 7.0],
+        point: (Vector3::x(), LeftQuaternion::identity()),
+        state: (
+            Vector3::zeros(),
+            Vector3::x(),
+            LeftQuaternion::identity(),
+            Vector3::zeros(),
+        ),
+    };
+    let mut w = World::new();
+    let inertial = w.add_frame("inertial", None, true).unwrap();
+    let a = add(&mut w, "a", &s);
+    let b = add(&mut w, "b", &s);
+    set_full_state(&mut w, a, &s);
+    let structure = w.body(a).unwrap().structure();
+    let composite = w.body(a).unwrap().composite_body();
+    let snapshot = |w: &World| {
+        format!(
+            "{:?}",
+            w.frames().iter().map(|(_, f)| *f.state()).collect::<Vec<_>>()
+        )
+    };
+    let before = snapshot(&w);
+    assert!(matches!(
+        w.attach_to_frame(a, composite, structure, Pose::identity()),
+        Err(Error::Cycle { .. })
+    ));
+    let b_structure = w.body(b).unwrap().structure();
+    assert!(matches!(
+        w.attach_to_frame(b, inertial, b_structure, Pose::identity()),
+        Err(Error::IncompleteState { .. })
+    ));
+    assert!(matches!(
+        w.attach_to_frame(a, inertial, b_structure, Pose::identity()),
+        Err(Error::FrameNotOfBody { .. })
+    ));
+    assert_eq!(snapshot(&w), before);
+    assert!(w.kinematic_link(a).unwrap().is_none());
+    w.attach_to_frame_here(a, inertial, structure).unwrap();
+    let held = snapshot(&w);
+    assert!(matches!(
+        w.attach_to_frame(a, inertial, structure, Pose::identity()),
+        Err(Error::AlreadyAttached { .. })
+    ));
+    assert_eq!(snapshot(&w), held);
+}
