@@ -119,7 +119,15 @@ pub struct DynBody {
     /// index and fixed pose in the integrated frame; `None` when a topology or mass change
     /// made it stale (rebuilt on the next propagation).
     #[serde(skip)]
-    pub(crate) frame_offsets: Option<Vec<(FrameId, BodyId, usize, crate::math::Pose)>>,
+    pub(crate) frame_offsets: Option<
+        Vec<(
+            FrameId,
+            BodyId,
+            usize,
+            crate::math::Pose,
+            crate::math::LeftQuaternion,
+        )>,
+    >,
     /// For a root: its kinematic attachment to a frame, if any (then it is not integrated).
     pub(crate) kinematic: Option<KinematicLink>,
     /// The body's own loads (structural frame).

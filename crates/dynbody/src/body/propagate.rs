@@ -13,7 +13,7 @@ use super::{BodyFrameKind, IntegratedFrame, StateItem, StateItems, COMPOSITE_BOD
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
-use crate::math::Pose;
+use crate::math::{LeftQuaternion, Pose};
 use crate::sim::World;
 
 impl World {
@@ -90,8 +90,8 @@ impl World {
         let Some(offsets) = self.bodies[root].frame_offsets.take() else {
             return;
         };
-        for (frame, body, index, offset) in &offsets {
-            let computed = state_integrated.offset_by(offset);
+        for (frame, body, index, offset, q_offset) in &offsets {
+            let computed = state_integrated.offset_by_known(offset, q_offset);
             if let Some(target) = self.frames.state_mut(*frame) {
                 target.copy_items(&computed, items);
             }
@@ -103,7 +103,7 @@ impl World {
 
     /// Every body frame of `root`'s tree but the integrated one, with its pose in the
     /// integrated frame: `P_I⁻¹ ∘ P_F`.
-    fn frame_offsets(&self, root: BodyId) -> Vec<(FrameId, BodyId, usize, Pose)> {
+    fn frame_offsets(&self, root: BodyId) -> Vec<(FrameId, BodyId, usize, Pose, LeftQuaternion)> {
         let integrated = self.integrated_index(root);
         let pose_integrated_inverse = self.pose_in_root_structure(root, root, integrated).inverse();
         let mut out = Vec::new();
@@ -113,7 +113,8 @@ impl World {
                     continue;
                 }
                 let offset = pose_integrated_inverse.then(&self.pose_in_root_structure(root, body, index));
-                out.push((self.bodies[body].frames[index].frame, body, index, offset));
+                let q = LeftQuaternion::from_matrix_unchecked(offset.matrix());
+                out.push((self.bodies[body].frames[index].frame, body, index, offset, q));
             }
         }
         out

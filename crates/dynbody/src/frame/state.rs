@@ -138,6 +138,26 @@ impl FrameState {
         k.into_state()
     }
 
+    /// [`Self::offset_by`] when the offset's quaternion `q_b_c` is known (cached): the
+    /// attitude is the quaternion product, not an extraction from the composed matrix.
+    #[inline]
+    pub(crate) fn offset_by_known(&self, c_in_b: &Pose, q_b_c: &LeftQuaternion) -> FrameState {
+        let mut k = Kinematics {
+            position: *c_in_b.position(),
+            velocity: Vector3::zeros(),
+            t_parent_this: *c_in_b.matrix(),
+            ang_vel: Vector3::zeros(),
+        };
+        k.prepend(&self.position, &self.velocity, &self.t_parent_this, &self.ang_vel);
+        FrameState {
+            position: k.position,
+            velocity: k.velocity,
+            attitude: self.attitude.then(q_b_c),
+            t_parent_this: k.t_parent_this,
+            ang_vel: k.ang_vel,
+        }
+    }
+
     /// Copies the given items from `other` (the rest of `self` is unchanged).
     pub(crate) fn copy_items(&mut self, other: &FrameState, items: crate::body::StateItems) {
         use crate::body::StateItems;
