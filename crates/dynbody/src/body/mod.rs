@@ -99,6 +99,22 @@ pub struct BodyFrame {
     pub items: StateItems,
 }
 
+/// A body frame's fixed placement in its tree's integrated frame (cached for propagation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct FrameOffset {
+    /// The frame.
+    pub frame: FrameId,
+    /// Its body.
+    pub body: BodyId,
+    /// Its index in the body's frame list.
+    pub index: usize,
+    /// Its pose in the integrated frame.
+    pub pose: crate::math::Pose,
+    /// The same orientation as a quaternion (so propagation multiplies quaternions instead of
+    /// extracting one from a matrix).
+    pub quaternion: crate::math::LeftQuaternion,
+}
+
 /// A dynamic body (see the module doc).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct DynBody {
@@ -119,15 +135,7 @@ pub struct DynBody {
     /// index and fixed pose in the integrated frame; `None` when a topology or mass change
     /// made it stale (rebuilt on the next propagation).
     #[serde(skip)]
-    pub(crate) frame_offsets: Option<
-        Vec<(
-            FrameId,
-            BodyId,
-            usize,
-            crate::math::Pose,
-            crate::math::LeftQuaternion,
-        )>,
-    >,
+    pub(crate) frame_offsets: Option<Vec<FrameOffset>>,
     /// For a root: its kinematic attachment to a frame, if any (then it is not integrated).
     pub(crate) kinematic: Option<KinematicLink>,
     /// The body's own loads (structural frame).

@@ -9,10 +9,10 @@
 //! ([`FrameState::offset_by`], eqs. 3.20–3.23; going the other way, from a source frame to
 //! I, is the same with the inverted pose, eqs. 3.24–3.27).
 
-use super::{BodyFrameKind, IntegratedFrame, StateItem, StateItems, COMPOSITE_BODY, STRUCTURE};
+use super::{BodyFrameKind, FrameOffset, IntegratedFrame, StateItem, StateItems, COMPOSITE_BODY, STRUCTURE};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
-use crate::handles::{BodyId, FrameId};
+use crate::handles::BodyId;
 use crate::math::{LeftQuaternion, Pose};
 use crate::sim::World;
 
@@ -90,12 +90,12 @@ impl World {
         let Some(offsets) = self.bodies[root].frame_offsets.take() else {
             return;
         };
-        for (frame, body, index, offset, q_offset) in &offsets {
-            let computed = state_integrated.offset_by_known(offset, q_offset);
-            if let Some(target) = self.frames.state_mut(*frame) {
+        for o in &offsets {
+            let computed = state_integrated.offset_by_known(&o.pose, &o.quaternion);
+            if let Some(target) = self.frames.state_mut(o.frame) {
                 target.copy_items(&computed, items);
             }
-            let f = &mut self.bodies[*body].frames[*index];
+            let f = &mut self.bodies[o.body].frames[o.index];
             f.items = f.items.with(items);
         }
         self.bodies[root].frame_offsets = Some(offsets);
@@ -103,7 +103,7 @@ impl World {
 
     /// Every body frame of `root`'s tree but the integrated one, with its pose in the
     /// integrated frame: `P_I⁻¹ ∘ P_F`.
-    fn frame_offsets(&self, root: BodyId) -> Vec<(FrameId, BodyId, usize, Pose, LeftQuaternion)> {
+    fn frame_offsets(&self, root: BodyId) -> Vec<FrameOffset> {
         let integrated = self.integrated_index(root);
         let pose_integrated_inverse = self.pose_in_root_structure(root, root, integrated).inverse();
         let mut out = Vec::new();
@@ -113,8 +113,15 @@ impl World {
                     continue;
                 }
                 let offset = pose_integrated_inverse.then(&self.pose_in_root_structure(root, body, index));
-                let q = LeftQuaternion::from_matrix_unchecked(offset.matrix());
-                out.push((self.bodies[body].frames[index].frame, body, index, offset, q));
+                let quaternion = LeftQuaternion::from_matrix_unchecked(offset.matrix());
+                let frame = self.bodies[body].frames[index].frame;
+                out.push(FrameOffset {
+                    frame,
+                    body,
+                    index,
+                    pose: offset,
+                    quaternion,
+                });
             }
         }
         out
