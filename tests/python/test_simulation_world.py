@@ -385,3 +385,39 @@ def test_world_documents_the_new_api():
         assert len(getattr(dynbody.World, name).__doc__ or "") > 40, name
     assert "structural frame" in dynbody.World.add_force.__doc__
     assert "Time steps" in dynbody.World.__doc__
+
+
+def test_user_states_integrate_with_the_body_and_exceptions_surface():
+    """A user ODE in lockstep (spec §3.1): y0' = -0.1 y0 (exact 2 e^{-0.1 t}) and y1' = |ω|
+    (the accumulated rotation angle of a body spinning at 0.3 rad/s about a principal axis:
+    0.3 t). RK4 at 0.01 s over 10 s: errors at round-off level (1e-12 is generous)."""
+    import math
+
+    import numpy as np
+
+    import dynbody
+
+    w = dynbody.World()
+    w.add_frame("inertial", inertial=True)
+    w.add_body("b", integration_frame="inertial", mass=10.0, center_of_mass=[0, 0, 0], principal_moments=[1.0, 2.0, 3.0])
+    w.set_state("b", "b.composite_body", ["position", "velocity", "attitude", "rate"],
+                position=[0, 0, 0], velocity=[0, 0, 0], quaternion=[1, 0, 0, 0], ang_vel=[0, 0, 0.3])
+    w.propagate_full_state("b")
+    w.set_user_states("b", [2.0, 0.0], lambda t, r, v, q, omega, y: [-0.1 * y[0], float(np.linalg.norm(omega))])
+    w.run(10.0, 0.01)
+    y = w.user_states("b")
+    assert abs(y[0] - 2.0 * math.exp(-1.0)) < 1e-12
+    assert abs(y[1] - 3.0) < 1e-12
+
+    def broken(t, r, v, q, omega, y):
+        raise ZeroDivisionError("bad model")
+
+    w.set_user_states("b", [1.0], broken)
+    before = w.state("b.structure").position.copy(), w.time
+    with pytest.raises(ZeroDivisionError, match="bad model"):
+        w.step(0.01)
+    assert w.time == before[1] and (w.state("b.structure").position == before[0]).all()
+    assert w.user_states("b") == [1.0]
+    w.set_user_states("b", [1.0], lambda *args: [1.0, 2.0])
+    with pytest.raises(dynbody.InvalidValueError, match="has 2 values"):
+        w.step(0.01)

@@ -1,6 +1,8 @@
 //! `World`: the frames, mass bodies and DynBodies of `dynbody::sim::World`, addressed by
 //! frame and body name.
 
+use std::sync::{Arc, Mutex};
+
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList, PyString};
@@ -193,12 +195,23 @@ fn step_towards(
 #[pyclass(name = "World", module = "dynbody")]
 pub struct PyWorld {
     pub(crate) world: World,
+    /// The first exception raised by a Python user-state derivative during a step; re-raised
+    /// by the step (which then fails with nothing changed).
+    user_state_error: Arc<Mutex<Option<PyErr>>>,
 }
 
 impl PyWorld {
     /// Wraps a world (a simulation's).
     pub(crate) fn from_world(world: World) -> Self {
-        Self { world }
+        Self { world, user_state_error: Arc::default() }
+    }
+
+    /// The stashed user-state exception if there is one, else `error` as a Python exception.
+    fn step_error(&self, error: dynbody::Error) -> PyErr {
+        match self.user_state_error.lock().ok().and_then(|mut e| e.take()) {
+            Some(e) => e,
+            None => crate::errors::to_py(error),
+        }
     }
 
     fn add_load(&mut self, body: &str, name: &str, category: &str, load: Load) -> PyResult<()> {
@@ -244,7 +257,7 @@ impl PyWorld {
     /// An empty world.
     #[new]
     fn new() -> Self {
-        Self { world: World::new() }
+        Self::from_world(World::new())
     }
 
     // --- frames --------------------------------------------------------------------------
@@ -1035,7 +1048,62 @@ impl PyWorld {
     /// clock stay as they were.
     fn step(&mut self, seconds: f64) -> PyResult<()> {
         let step = duration_from_seconds(seconds, "argument 'seconds'").py()?;
-        self.world.step(step).py()
+        self.world.step(step).map_err(|e| self.step_error(e))
+    }
+
+    /// Attaches user states to the root body ``body``: values ``initial`` (floats) integrated
+    /// with the body by the same integrator, at the same stages (spec §3.1's associated
+    /// integrable objects). ``derivative(t, position, velocity, quaternion, ang_vel, values)``
+    /// gets the stage time (s), the body's integrated-frame state at that stage (numpy-free
+    /// lists: m, m/s, left quaternion, rad/s in body axes) and the values, and returns their
+    /// time derivatives (a sequence of the same length). An exception it raises is re-raised
+    /// by the step, which then changes nothing. Replaces any user states the body had.
+    fn set_user_states(&mut self, body: &str, initial: Vec<f64>, derivative: Py<PyAny>) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        let stash = self.user_state_error.clone();
+        let f: dynbody::sim::UserStateDerivative = Arc::new(move |t, state, y, dy| {
+            Python::attach(|py| {
+                let q = state.attitude.quaternion();
+                let n = dy.len();
+                let call = || -> PyResult<Vec<f64>> {
+                    let out = derivative.call1(
+                        py,
+                        (
+                            t,
+                            [state.position.x, state.position.y, state.position.z],
+                            [state.velocity.x, state.velocity.y, state.velocity.z],
+                            [q.w, q.i, q.j, q.k],
+                            [state.ang_vel.x, state.ang_vel.y, state.ang_vel.z],
+                            y.to_vec(),
+                        ),
+                    )?;
+                    let values: Vec<f64> = out.extract(py)?;
+                    if values.len() != n {
+                        return Err(invalid_value(
+                            "the user-state derivative's result".to_string(),
+                            format!("has {} values, the user states have {n}", values.len()),
+                        ));
+                    }
+                    Ok(values)
+                };
+                match call() {
+                    Ok(values) => dy.copy_from_slice(&values),
+                    Err(e) => {
+                        dy.fill(f64::NAN);
+                        if let Ok(mut slot) = stash.lock() {
+                            slot.get_or_insert(e);
+                        }
+                    }
+                }
+            })
+        });
+        self.world.set_user_states(id, initial, f).py()
+    }
+
+    /// The current user-state values of ``body`` (None when it has none).
+    fn user_states(&self, body: &str) -> PyResult<Option<Vec<f64>>> {
+        let id = self.body_id(body)?;
+        Ok(self.world.user_states(id).map(<[f64]>::to_vec))
     }
 
     /// Runs for ``duration`` (s) from the current time with steps of ``step`` (s); the last
@@ -1059,7 +1127,7 @@ impl PyWorld {
             let world = &mut self.world;
             let (taken, result, done) = py.detach(|| step_towards(world, end, step, RUN_CHUNK));
             total += taken;
-            result.py()?;
+            result.map_err(|e| self.step_error(e))?;
             if done {
                 return Ok(total);
             }
