@@ -13,6 +13,8 @@
 //! - [`body`]: DynBody: body frames, vehicle points, staged state setting and
 //!   propagation, the integration frame and its switch, initialization-time attachment;
 //! - [`loads`]: forces, torques and wrenches in three categories, collected across a tree;
+//! - [`env`]: the environment — so far spherical-harmonic gravity fields (potential,
+//!   acceleration, gradient) read from the shipped tables;
 //! - [`dynamics`]: equations of motion (composite- or structure-integrated), gravity hook,
 //!   vehicle-point accelerations;
 //! - [`integ`]: fixed-step integrators of a body's translational and rotational state;
@@ -41,6 +43,7 @@
 
 pub mod body;
 pub mod dynamics;
+pub mod env;
 pub mod error;
 pub mod frame;
 pub mod handles;
