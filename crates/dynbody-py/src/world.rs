@@ -203,7 +203,10 @@ pub struct PyWorld {
 impl PyWorld {
     /// Wraps a world (a simulation's).
     pub(crate) fn from_world(world: World) -> Self {
-        Self { world, user_state_error: Arc::default() }
+        Self {
+            world,
+            user_state_error: Arc::default(),
+        }
     }
 
     /// The stashed user-state exception if there is one, else `error` as a Python exception.

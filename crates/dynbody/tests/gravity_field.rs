@@ -237,7 +237,10 @@ fn acceleration_and_gradient_match_finite_differences_at_degree_36() {
             "EGM2008 36x36 r = {r} m: worst FD error / tolerance: accel {:.3}, gradient {:.3}",
             worst.0, worst.1
         );
-        assert!(worst.0 <= 1.0 && worst.1 <= 1.0, "finite-difference error above its tolerance: {worst:?}");
+        assert!(
+            worst.0 <= 1.0 && worst.1 <= 1.0,
+            "finite-difference error above its tolerance: {worst:?}"
+        );
     }
 }
 
