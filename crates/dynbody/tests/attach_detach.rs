@@ -789,3 +789,45 @@ fn kinematic_attachment_rules() {
     ));
     assert_eq!(snapshot(&w), held);
 }
+
+/// Removing a body that another tree is held to releases that hold (the other tree keeps
+/// flying with the motion it had) instead of leaving a hold on a removed frame.
+#[test]
+fn removing_a_reference_body_releases_holds_on_it() {
+    let s = Spec {
+        mass: 5.0,
+        com: Vector3::zeros(),
+        t_sb: LeftQuaternion::identity(),
+        moments: [5.0, 6.0, 7.0],
+        point: (Vector3::x(), LeftQuaternion::identity()),
+        state: (
+            Vector3::zeros(),
+            Vector3::x(),
+            LeftQuaternion::identity(),
+            Vector3::zeros(),
+        ),
+    };
+    let mut w = World::new();
+    w.add_frame("inertial", None, true).unwrap();
+    let (a, b) = (add(&mut w, "a", &s), add(&mut w, "b", &s));
+    set_full_state(&mut w, a, &s);
+    set_full_state(&mut w, b, &s);
+    let a_structure = w.body(a).unwrap().structure();
+    let b_structure = w.body(b).unwrap().structure();
+    w.attach_to_frame(
+        b,
+        a_structure,
+        b_structure,
+        Pose::new(Vector3::new(0.0, 2.0, 0.0), Matrix3::identity(), || "o".into()).unwrap(),
+    )
+    .unwrap();
+    w.remove_body(a).unwrap();
+    assert!(w.kinematic_link(b).unwrap().is_none());
+    w.step(dynbody::time::duration_from_seconds(0.1, "step").unwrap())
+        .unwrap();
+    let v = w.frames().get(b_structure).unwrap().state().velocity;
+    assert!(
+        (v - Vector3::x()).norm() < 1e-14,
+        "b keeps the motion it had: {v:?}"
+    );
+}

@@ -6,7 +6,8 @@ use crate::handles::BodyId;
 use crate::sim::World;
 
 impl World {
-    /// Removes `body`: a kinematic hold is released, its child bodies are detached (each
+    /// Removes `body`: a kinematic hold is released (its own, and those of trees held to
+    /// one of its frames), its child bodies are detached (each
     /// keeps its state and becomes a root), it is detached from its parent (which keeps its
     /// core state), pure mass bodies on it are detached (they stay in the mass tree, free),
     /// and its frames, mass and name are removed.
@@ -28,6 +29,18 @@ impl World {
         }
         if self.bodies[body].kinematic.is_some() {
             self.detach_from_frame(body)?;
+        }
+        // Trees held kinematically to one of its frames are released (with that frame's
+        // motion at this instant, which they already have).
+        let own: Vec<_> = self.bodies[body].frames.iter().map(|f| f.frame).collect();
+        let held: Vec<BodyId> = self
+            .bodies
+            .iter()
+            .filter(|(_, b)| b.kinematic.is_some_and(|k| own.contains(&k.reference)))
+            .map(|(id, _)| id)
+            .collect();
+        for other in held {
+            self.detach_from_frame(other)?;
         }
         for child in self.bodies[body].children.clone() {
             self.detach(child)?;
