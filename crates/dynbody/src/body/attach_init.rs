@@ -78,16 +78,7 @@ impl World {
                 .mated_points_pose(child_mass, child_point, parent_mass, parent_point)?,
         };
         // All checks passed.
-        self.mass.attach(child_mass, parent_mass, pose)?;
-        self.bodies[child].parent = Some(parent);
-        self.bodies[parent].children.push(child);
-        self.bodies[child].tree.clear();
-        self.bodies[child].sources = [None; 4];
-        let root = self.root_body(parent)?;
-        let integration_frame = self.bodies[root].integration_frame;
-        self.rebuild_tree(root);
-        self.set_integration_frame_without_preserving_state(root, integration_frame)?;
-        Ok(())
+        self.link_bodies(child, parent, pose)
     }
 
     /// Recomputes the pre-order member list of a root's tree.

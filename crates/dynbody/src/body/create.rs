@@ -1,6 +1,6 @@
 //! Creating DynBodies and registering vehicle points (spec §3.4.2, §3.4.4; DynBody_4.2, _8.1).
 
-use super::{BodyFrame, BodyFrameKind, BodyOptions, DynBody, StateItems, COMPOSITE_BODY};
+use super::{BodyFrame, BodyFrameKind, BodyOptions, DynBody, StateItems};
 use crate::error::{Error, Result};
 use crate::handles::{BodyId, FrameId};
 use crate::mass::{MassPoint, MassProperties};
@@ -172,11 +172,6 @@ impl World {
 
     /// The items known at the root's integrated frame.
     pub(crate) fn integrated_items(&self, root: BodyId) -> StateItems {
-        let b = &self.bodies[root];
-        let index = match b.options.integrated {
-            super::IntegratedFrame::CompositeBody => COMPOSITE_BODY,
-            super::IntegratedFrame::Structure => super::STRUCTURE,
-        };
-        b.frames[index].items
+        self.bodies[root].frames[self.integrated_index(root)].items
     }
 }
