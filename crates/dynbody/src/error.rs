@@ -279,6 +279,26 @@ pub enum Error {
         message: String,
     },
 
+    /// A data file (ephemeris, gravity table, Earth-orientation table) is missing,
+    /// unreadable or corrupt.
+    #[error("data file '{path}': {reason}")]
+    DataFile {
+        /// The file (path as given).
+        path: String,
+        /// What is wrong: missing, unreadable, or which structural rule the content breaks.
+        reason: String,
+    },
+
+    /// An ephemeris or Earth-orientation query cannot be answered: an unknown body, a pair
+    /// of bodies no segment chain connects, or an epoch outside the data's time span.
+    #[error("ephemeris: {what}: {reason}")]
+    Ephemeris {
+        /// The query (body, pair, epoch).
+        what: String,
+        /// Why it cannot be answered.
+        reason: String,
+    },
+
     /// An epoch string could not be parsed, or a time computation overflowed.
     #[error("time: {what}: {reason}")]
     Time {
