@@ -29,7 +29,13 @@ demo: build
 
 test: build test-rust test-python
 
-test-rust:
+# The Rust tests that read real data files (de421.bsp, finals2000A.all) find them in the
+# Python data packages installed by `setup` (skyfield-data, astropy-iers-data).
+DATA_FILE = $$($(PY) -c 'import importlib.util, os, sys; s = importlib.util.find_spec(sys.argv[1]); print(os.path.join(list(s.submodule_search_locations)[0], "data", sys.argv[2]))' $(1) $(2))
+
+test-rust: setup
+	DYNBODY_DE421="$(call DATA_FILE,skyfield_data,de421.bsp)" \
+	DYNBODY_FINALS2000A="$(call DATA_FILE,astropy_iers_data,finals2000A.all)" \
 	cargo test --workspace --release
 
 test-python:

@@ -61,6 +61,7 @@ impl World {
         self.mass.remove_body(mass)?;
         self.integrators.remove(body);
         self.user_states.remove(body);
+        self.body_gravity.remove(body);
         let name = self.bodies[body].name.clone();
         self.body_names.remove(&name);
         self.bodies.remove(body);

@@ -60,13 +60,49 @@ pub struct Accelerations {
     pub gravitational_at_com: Vector3,
 }
 
+/// Terms from the environment at one instant, added to the model's own: apparent gravity at
+/// the composite CoM (m/s², integration-frame axes) and gravity-gradient torque about the
+/// composite CoM (N·m, X axes).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EnvironmentTerms {
+    /// Apparent gravitational acceleration of the composite CoM, m/s², integration-frame axes.
+    pub gravity: Vector3,
+    /// Extra torque about the composite CoM (gravity gradient), N·m, X axes.
+    pub torque: Vector3,
+}
+
 impl RigidBodyModel {
+    /// Position of the composite CoM (m, integration frame) when X's origin is at `r` with
+    /// attitude `t_ix`.
+    #[inline]
+    pub fn center_of_mass_position(&self, r: &Vector3, t_ix: &Matrix3) -> Vector3 {
+        if self.center_of_mass == Vector3::zeros() {
+            *r
+        } else {
+            r + t_ix.tr_mul(&self.center_of_mass)
+        }
+    }
+
     /// The accelerations at position `r` (m, of X's origin in the integration frame),
-    /// attitude `t_ix`, angular velocity `omega` (rad/s, X axes).
+    /// attitude `t_ix`, angular velocity `omega` (rad/s, X axes), with the model's gravity
+    /// hook only.
     #[inline]
     pub fn accelerations(&self, r: &Vector3, t_ix: &Matrix3, omega: &Vector3) -> Accelerations {
+        self.accelerations_with(r, t_ix, omega, &EnvironmentTerms::default())
+    }
+
+    /// [`Self::accelerations`] with environment terms added (gravity at the CoM to the hook's,
+    /// torque to the collected torque).
+    #[inline]
+    pub fn accelerations_with(
+        &self,
+        r: &Vector3,
+        t_ix: &Matrix3,
+        omega: &Vector3,
+        environment: &EnvironmentTerms,
+    ) -> Accelerations {
         let angular = if self.rotational {
-            self.inverse_inertia * (self.torque - omega.cross(&(self.inertia * omega)))
+            self.inverse_inertia * (self.torque + environment.torque - omega.cross(&(self.inertia * omega)))
         } else {
             Vector3::zeros()
         };
@@ -80,11 +116,12 @@ impl RigidBodyModel {
         let non_gravitational_at_com = t_ix.tr_mul(&self.force) / self.mass;
         // A composite-integrated body has c = 0: no rigid-body terms, gravity at X's origin.
         let at_origin = *c == Vector3::zeros();
-        let gravitational_at_com = match self.gravity {
+        let hook = match self.gravity {
             GravityField::None => Vector3::zeros(),
             g if at_origin => g.acceleration(r),
             g => g.acceleration(&(r + t_ix.tr_mul(c))),
         };
+        let gravitational_at_com = hook + environment.gravity;
         let mut linear = non_gravitational_at_com + gravitational_at_com;
         if !at_origin {
             linear -= t_ix.tr_mul(&(angular.cross(c) + omega.cross(&omega.cross(c))));

@@ -80,7 +80,7 @@ enum Axis {
 
 /// A spherical-harmonic gravity field with fully normalized coefficients (4π geodesy
 /// normalization, no Condon–Shortley phase), expressed in the central body's body-fixed frame.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct SphericalHarmonicField {
     /// Name (file stem or the name given to [`Self::from_table`]).
     name: String,
@@ -403,6 +403,21 @@ impl SphericalHarmonicField {
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
         Self::from_table(&text, &name)
+    }
+
+    /// Names of the tables shipped inside the library (copies of `data/gravity/`).
+    pub const BUILTIN: [&'static str; 3] =
+        ["earth_egm2008_36x36", "earth_jgm3_36x36", "moon_grgm1200a_36x36"];
+
+    /// A table shipped inside the library by name (see [`Self::BUILTIN`]), or `None`.
+    pub fn builtin(name: &str) -> Option<Result<Self>> {
+        let text = match name {
+            "earth_egm2008_36x36" => include_str!("../../../../data/gravity/earth_egm2008_36x36.txt"),
+            "earth_jgm3_36x36" => include_str!("../../../../data/gravity/earth_jgm3_36x36.txt"),
+            "moon_grgm1200a_36x36" => include_str!("../../../../data/gravity/moon_grgm1200a_36x36.txt"),
+            _ => return None,
+        };
+        Some(Self::from_table(text, name))
     }
 
     /// The field's name.

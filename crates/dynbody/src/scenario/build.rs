@@ -131,7 +131,8 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
     let mut world = World::new();
     let sim = &file.simulation;
     if let Some(epoch) = &sim.epoch {
-        world.set_epoch(located(source, "simulation.epoch", parse_epoch(epoch))?);
+        let epoch = located(source, "simulation.epoch", parse_epoch(epoch))?;
+        located(source, "simulation.epoch", world.set_epoch(epoch))?;
     }
     let step = located(
         source,
@@ -157,6 +158,10 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
             GravitySpec::PointMass { mu } => GravityField::PointMass { mu: *mu },
         };
         located(source, "simulation.gravity", world.set_gravity(field))?;
+    }
+
+    if let Some(environment) = &file.environment {
+        super::environment::build_environment(&mut world, environment, source)?;
     }
 
     for (i, f) in file.frames.iter().enumerate() {
@@ -238,6 +243,15 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
         };
         let frame = located(source, &at, world.frame_id(&b.integration_frame))?;
         let id = located(source, &at, world.add_body(&b.name, core, frame, options))?;
+        let torque = b.gravity_gradient_torque.unwrap_or(false);
+        if !b.gravity.is_empty() || torque {
+            let controls = b
+                .gravity
+                .iter()
+                .map(super::environment::gravity_control)
+                .collect();
+            located(source, &at, world.set_gravity_controls(id, controls, torque))?;
+        }
         for (k, p) in b.points.iter().enumerate() {
             let at = format!("{at} points[{k}] '{}'", p.name);
             let q = match &p.orientation {
@@ -330,13 +344,34 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
             e.detach.is_some(),
             e.attach_to_frame.is_some(),
             e.detach_from_frame.is_some(),
+            e.set_gravity.is_some(),
+            e.switch_frame.is_some(),
         ];
         if forms.iter().filter(|f| **f).count() != 1 {
             return Err(invalid(
                 source,
                 &at,
-                "give exactly one of set_load, set_state, attach, detach, attach_to_frame, detach_from_frame",
+                "give exactly one of set_load, set_state, attach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame",
             ));
+        }
+        if let Some(g) = &e.set_gravity {
+            let body = located(source, &at, world.body_id(&g.body))?;
+            let control = super::environment::set_gravity_control(g);
+            // Validate now (against a copy), so a bad event fails at load time.
+            let mut probe_world = world.clone();
+            located(
+                source,
+                &at,
+                probe_world.set_gravity_control(body, control.clone()),
+            )?;
+            events.push((time, Action::SetGravity { body, control }));
+            continue;
+        }
+        if let Some(w) = &e.switch_frame {
+            let body = located(source, &at, world.body_id(&w.body))?;
+            let frame = located(source, &at, world.frame_id(&w.frame))?;
+            events.push((time, Action::SwitchFrame { body, frame }));
+            continue;
         }
         if let Some(k) = &e.attach_to_frame {
             let body = located(source, &at, world.body_id(&k.body))?;
@@ -497,7 +532,9 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
             (Some(interval), probes)
         }
     };
+    let frame_switches = super::environment::frame_switches(&world, &file.frame_switches, source)?;
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
+    simulation.frame_switches = frame_switches;
     simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
     Ok(simulation)
 }

@@ -6,7 +6,10 @@
 //! into a *new* World, so a scenario that fails anywhere leaves nothing half-applied.
 
 mod build;
+mod environment;
 mod schema;
+
+pub use environment::{data_path, resolve_data_file};
 
 pub use schema::*;
 

@@ -11,6 +11,8 @@ use serde::Deserialize;
 pub struct ScenarioFile {
     /// Run settings.
     pub simulation: SimulationSpec,
+    /// Planets, ephemeris and planetary frames (absent: no planets).
+    pub environment: Option<EnvironmentFileSpec>,
     /// Reference frames that are not body frames, parents before children.
     #[serde(default)]
     pub frames: Vec<FrameSpec>,
@@ -31,6 +33,108 @@ pub struct ScenarioFile {
     pub events: Vec<EventSpec>,
     /// What to record.
     pub recording: Option<RecordingSpec>,
+    /// Distance-triggered integration-frame switches.
+    #[serde(default)]
+    pub frame_switches: Vec<FrameSwitchSpec>,
+}
+
+/// `[environment]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvironmentFileSpec {
+    /// JPL SPK file (types 2/3), e.g. `"de421.bsp"`: a path (relative to the scenario file)
+    /// or a file name found in a directory of `$DYNBODY_DATA_PATH`. Absent: planets at fixed
+    /// positions.
+    pub ephemeris: Option<String>,
+    /// Seconds between recomputations of the slow Earth-orientation terms (default 60).
+    pub orientation_update_interval: Option<f64>,
+    /// The planets.
+    #[serde(default)]
+    pub planets: Vec<PlanetFileSpec>,
+}
+
+/// `[[environment.planets]]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlanetFileSpec {
+    /// NAIF name (`"Sun"`, `"Earth"`, `"Moon"`, `"Mars"`, …) or, without an ephemeris, any name.
+    pub name: String,
+    /// GM, m³/s² (default: the field's, else DE421's).
+    pub mu: Option<f64>,
+    /// Spherical-harmonic field: a shipped table (`"earth_egm2008_36x36"`,
+    /// `"earth_jgm3_36x36"`, `"moon_grgm1200a_36x36"`), or a table / ICGEM `.gfc` file.
+    pub gravity_field: Option<String>,
+    /// `"iau2006"` (Earth default), `"rotation_angle_only"`, `"iau_moon"` (Moon default),
+    /// `"none"`.
+    pub rotation: Option<String>,
+    /// IERS `finals2000A.all` for the Earth's polar motion, UT1 and pole offsets.
+    pub eop: Option<String>,
+    /// Fixed position relative to the barycentre, m (without an ephemeris; default origin).
+    pub position: Option<[f64; 3]>,
+}
+
+/// `{ source = "Earth", degree = 8, order = 8, gradient = true }`: one gravity control.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GravityControlSpec {
+    /// The planet.
+    pub source: String,
+    /// Default true.
+    pub active: Option<bool>,
+    /// Point mass only (default false).
+    pub spherical: Option<bool>,
+    /// Degree (default: the field's maximum; 0 without a field).
+    pub degree: Option<usize>,
+    /// Order (default: the degree).
+    pub order: Option<usize>,
+    /// Compute the gravity gradient (default false; needed by gravity-gradient torque).
+    pub gradient: Option<bool>,
+}
+
+/// A gravity-control change event: `{ body = "...", source = "Earth", active = false }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SetGravitySpec {
+    /// The body.
+    pub body: String,
+    /// The planet (the body's control of it is replaced).
+    pub source: String,
+    /// Default true.
+    pub active: Option<bool>,
+    /// Point mass only (default false).
+    pub spherical: Option<bool>,
+    /// Degree (default: the field's maximum).
+    pub degree: Option<usize>,
+    /// Order (default: the degree).
+    pub order: Option<usize>,
+    /// Compute the gravity gradient (default false).
+    pub gradient: Option<bool>,
+}
+
+/// A timed integration-frame switch: `{ body = "...", frame = "Moon.inertial" }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SwitchFrameSpec {
+    /// The body (its whole tree switches).
+    pub body: String,
+    /// The new (inertial) integration frame.
+    pub frame: String,
+}
+
+/// `[[frame_switches]]`: switch when the body comes within (or goes beyond) a distance.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrameSwitchSpec {
+    /// The body.
+    pub body: String,
+    /// The new integration frame.
+    pub frame: String,
+    /// Measure the distance from this frame's origin (default: `frame`).
+    pub reference: Option<String>,
+    /// Distance, m.
+    pub distance: f64,
+    /// `"approach"` (default) or `"departure"`.
+    pub when: Option<String>,
 }
 
 /// `[simulation]`.
@@ -133,6 +237,11 @@ pub struct BodySpec {
     /// Mass points.
     #[serde(default)]
     pub points: Vec<PointSpec>,
+    /// Gravity controls (needs `[environment]`).
+    #[serde(default)]
+    pub gravity: Vec<GravityControlSpec>,
+    /// Gravity-gradient torque (default false; needs a control with `gradient = true`).
+    pub gravity_gradient_torque: Option<bool>,
 }
 
 /// `[[bodies.points]]`.
@@ -224,6 +333,10 @@ pub struct EventSpec {
     pub attach_to_frame: Option<AttachToFrameSpec>,
     /// Release a kinematic attachment (`{ body = "..." }`).
     pub detach_from_frame: Option<BodyRef>,
+    /// Change one gravity control of a body.
+    pub set_gravity: Option<SetGravitySpec>,
+    /// Switch a body's integration frame.
+    pub switch_frame: Option<SwitchFrameSpec>,
 }
 
 /// A kinematic attachment event.

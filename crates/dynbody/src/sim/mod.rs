@@ -2,11 +2,12 @@
 //! DynBody, addressed by handles and, at the edge, by names; its time step; and runs with
 //! timed events and recording.
 
+mod environment;
 mod simulation;
 mod step;
 mod user_states;
 pub(crate) mod world;
 
-pub use simulation::{Action, OwnedGeometry, Probe, Recording, Simulation};
+pub use simulation::{Action, FrameSwitchTrigger, OwnedGeometry, Probe, Recording, Simulation, SwitchSense};
 pub use user_states::{UserStateDerivative, UserStates};
 pub use world::World;

@@ -45,6 +45,20 @@ pub enum Action {
     },
     /// Release a kinematic attachment.
     DetachFromFrame(BodyId),
+    /// Switch the integration frame of a body's tree (state preserved, spec §3.4.4).
+    SwitchFrame {
+        /// The body.
+        body: BodyId,
+        /// The new integration frame.
+        frame: FrameId,
+    },
+    /// Add or replace one gravity control of a body.
+    SetGravity {
+        /// The body.
+        body: BodyId,
+        /// The control.
+        control: crate::env::GravityControl,
+    },
     /// Override state items of a body frame, then propagate.
     SetState {
         /// The body whose tree is set.
@@ -86,6 +100,34 @@ impl OwnedGeometry {
             },
         }
     }
+}
+
+/// When a distance-triggered frame switch fires.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SwitchSense {
+    /// When the body comes within the distance.
+    Approach,
+    /// When the body goes beyond the distance.
+    Departure,
+}
+
+/// A frame switch that fires once, at the end of the first step after which the body's
+/// composite CoM is within (approach) or beyond (departure) `distance` of `reference`'s
+/// origin (JEOD's frame-switch body action; spec Test DynBody_4).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameSwitchTrigger {
+    /// The body whose tree switches.
+    pub body: BodyId,
+    /// The new integration frame.
+    pub frame: FrameId,
+    /// The frame whose origin the distance is measured from.
+    pub reference: FrameId,
+    /// The distance, m.
+    pub distance: f64,
+    /// Approach or departure.
+    pub sense: SwitchSense,
+    /// Elapsed time (s) at which it fired, once it has.
+    pub fired_at: Option<f64>,
 }
 
 /// One recorded quantity.
@@ -153,6 +195,8 @@ pub struct Simulation {
     pub recording_file: Option<String>,
     /// Steps taken so far.
     pub steps_taken: u64,
+    /// Distance-triggered frame switches (checked after every step).
+    pub frame_switches: Vec<FrameSwitchTrigger>,
     next_event: usize,
 }
 
@@ -184,6 +228,7 @@ impl Simulation {
             },
             recording_file: None,
             steps_taken: 0,
+            frame_switches: Vec::new(),
             next_event: 0,
         }
     }
@@ -215,6 +260,7 @@ impl Simulation {
             self.world.step(stop - now)?;
             self.steps_taken += 1;
             self.apply_due_events()?;
+            self.apply_frame_switches()?;
             self.record_if_due()?;
         }
         Ok(())
@@ -259,11 +305,44 @@ impl Simulation {
                     None => self.world.attach_to_frame_here(body, reference, body_frame)?,
                 },
                 Action::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
+                Action::SwitchFrame { body, frame } => self.world.switch_integration_frame(body, frame)?,
+                Action::SetGravity { body, control } => self.world.set_gravity_control(body, control)?,
             }
             self.next_event += 1;
             applied = true;
         }
         if applied {
+            self.world.reset_integrators();
+        }
+        Ok(())
+    }
+
+    /// Fires the distance-triggered frame switches whose condition now holds.
+    fn apply_frame_switches(&mut self) -> Result<()> {
+        let mut fired = false;
+        for k in 0..self.frame_switches.len() {
+            let trigger = self.frame_switches[k].clone();
+            if trigger.fired_at.is_some() {
+                continue;
+            }
+            let root = self.world.root_body(trigger.body)?;
+            let composite = self.world.body(root)?.frames[crate::body::COMPOSITE_BODY].frame;
+            let distance = self
+                .world
+                .relative_state(composite, trigger.reference)?
+                .position
+                .norm();
+            let due = match trigger.sense {
+                SwitchSense::Approach => distance < trigger.distance,
+                SwitchSense::Departure => distance > trigger.distance,
+            };
+            if due {
+                self.world.switch_integration_frame(trigger.body, trigger.frame)?;
+                self.frame_switches[k].fired_at = Some(self.world.clock.elapsed_seconds());
+                fired = true;
+            }
+        }
+        if fired {
             self.world.reset_integrators();
         }
         Ok(())

@@ -9,18 +9,73 @@
 //! clock advances by the exact step. A failure leaves every state and the clock as they were.
 
 use crate::body::{IntegratedFrame, StateItems};
-use crate::dynamics::{Accelerations, FrameDerivatives, RigidBodyModel};
+use crate::dynamics::{Accelerations, EnvironmentTerms, FrameDerivatives, RigidBodyModel};
+use crate::env::{
+    gravity_gradient_torque, BodyGravity, Environment, EnvironmentTime, IntegrationOrigin, NodeSnapshot,
+};
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
 use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
+use crate::sim::environment::SlowTerms;
 use crate::sim::World;
 use crate::time::Duration;
+
+/// The environment as one root body sees it during a step.
+struct BodyEnvironment<'a> {
+    environment: &'a Environment,
+    gravity: &'a BodyGravity,
+    origin: IntegrationOrigin,
+    /// Time arguments at the step's start and the step's start in elapsed seconds.
+    start: EnvironmentTime,
+    start_elapsed: f64,
+    slow: &'a [SlowTerms],
+    snapshot: &'a mut [NodeSnapshot],
+}
+
+impl BodyEnvironment<'_> {
+    /// Apparent gravity (and gravity-gradient torque, X axes) at elapsed time `t` for the
+    /// integrated frame at `r` with attitude `t_ix`.
+    fn terms(
+        &mut self,
+        model: &RigidBodyModel,
+        t: f64,
+        r: &Vector3,
+        t_ix: &Matrix3,
+    ) -> Result<(EnvironmentTerms, Matrix3)> {
+        let time = self.start.plus_seconds(t - self.start_elapsed);
+        self.environment
+            .snapshot(&time, self.slow, self.gravity.rotation_mask(), self.snapshot)?;
+        let r_cm = model.center_of_mass_position(r, t_ix);
+        let torque = self.gravity.gradient_torque() && model.rotational;
+        let g = self.environment.apparent_gravity(
+            self.gravity,
+            &self.origin,
+            self.snapshot,
+            &r_cm,
+            torque || self.gravity.wants_gradient(),
+        )?;
+        let torque = if torque {
+            let g_x = t_ix * g.gradient * t_ix.transpose();
+            gravity_gradient_torque(&g_x, &model.inertia)
+        } else {
+            Vector3::zeros()
+        };
+        Ok((
+            EnvironmentTerms {
+                gravity: g.acceleration,
+                torque,
+            },
+            g.gradient,
+        ))
+    }
+}
 
 /// The equations of motion of one root body (and its user states), as the integrator sees them.
 struct BodyDynamics<'a> {
     model: &'a RigidBodyModel,
     user: Option<&'a super::UserStateDerivative>,
+    environment: Option<BodyEnvironment<'a>>,
 }
 
 impl Dynamics for BodyDynamics<'_> {
@@ -35,7 +90,13 @@ impl Dynamics for BodyDynamics<'_> {
             user(t, state, extra, extra_derivative);
         }
         let t_ix = *state.attitude.to_rotation_matrix().matrix();
-        let a = self.model.accelerations(&state.position, &t_ix, &state.ang_vel);
+        let terms = match &mut self.environment {
+            Some(e) => e.terms(self.model, t, &state.position, &t_ix)?.0,
+            None => EnvironmentTerms::default(),
+        };
+        let a = self
+            .model
+            .accelerations_with(&state.position, &t_ix, &state.ang_vel, &terms);
         Ok(RigidDerivative {
             acceleration: a.linear,
             angular_acceleration: a.angular,
@@ -63,9 +124,19 @@ impl World {
         );
         self.pending.clear();
         self.pending_user_states.clear();
+        // The environment's time arguments (only with planets: the TDB conversion costs).
+        let step_start = match self.environment {
+            Some(_) => {
+                let time = EnvironmentTime::of(&self.clock.now());
+                self.refresh_slow_terms(&time)?;
+                Some(time)
+            }
+            None => None,
+        };
         for k in 0..self.roots.len() {
             let root = self.roots[k];
             let model = self.rigid_body_model(root)?;
+            let origin = self.integration_origin(root)?;
             let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
             let s = *self.frames.get(frame)?.state();
             let mut state = RigidState {
@@ -102,12 +173,28 @@ impl World {
                     })?
                 }
             };
+            let environment = match (origin, &self.environment, self.body_gravity.get(root), step_start) {
+                (Some(origin), Some(environment), Some(gravity), Some(step_start)) => Some(BodyEnvironment {
+                    environment,
+                    gravity,
+                    origin,
+                    start: step_start,
+                    start_elapsed: t,
+                    slow: &self.environment_slow,
+                    snapshot: &mut self.environment_snapshot,
+                }),
+                _ => None,
+            };
             integrator.step(
                 t,
                 h,
                 &mut state,
                 &mut self.pending_user_states[range.clone()],
-                &mut BodyDynamics { model: &model, user },
+                &mut BodyDynamics {
+                    model: &model,
+                    user,
+                    environment,
+                },
             )?;
             if !self.pending_user_states[range.clone()]
                 .iter()
@@ -137,9 +224,19 @@ impl World {
             }
             self.pending.push((root, state, model, range));
         }
+        // The planets at the step's end (before anything is committed: an ephemeris error
+        // leaves the World as it was).
+        if let (Some(environment), Some(step_start)) = (&self.environment, step_start) {
+            environment.snapshot(
+                &step_start.plus_seconds(h),
+                &self.environment_slow,
+                u64::MAX,
+                &mut self.environment_snapshot,
+            )?;
+        }
         // Commit.
         for k in 0..self.pending.len() {
-            let (root, state, model, range) = self.pending[k].clone();
+            let (root, state, _, range) = self.pending[k].clone();
             if let Some(u) = self.user_states.get_mut(root) {
                 u.values.copy_from_slice(&self.pending_user_states[range]);
             }
@@ -151,11 +248,15 @@ impl World {
                 target.ang_vel = state.ang_vel;
             }
             self.propagate_items_from_integrated(root, StateItems::ALL);
+        }
+        self.clock.advance(step)?;
+        self.set_environment_frames_from_snapshot();
+        for k in 0..self.pending.len() {
+            let (root, _, model, _) = self.pending[k].clone();
             self.compute_point_derivatives(root, &model);
         }
         // Kinematically held trees follow their frames (in a few passes, so that a tree held
         // to another held tree's frame sees that tree's new state).
-        self.clock.advance(step)?;
         self.roots.clear();
         self.roots.extend(
             self.bodies
@@ -246,9 +347,17 @@ impl World {
             return;
         };
         let t_ix: Matrix3 = *s.matrix();
-        let acc: Accelerations = model.accelerations(&s.position, &t_ix, &s.ang_vel);
         let r_cm = s.position + t_ix.tr_mul(&model.center_of_mass);
-        let gradient = model.gravity.gradient(&r_cm);
+        // Environment terms at the committed state; the planets are at the step's end. (The
+        // last stage evaluated gravity near this point, so an evaluation error here is not
+        // expected; if one occurs the derivatives are left out rather than half-committed.)
+        let (terms, environment_gradient) = match self.environment_terms_now(root, model, &s.position, &t_ix)
+        {
+            Ok(x) => x,
+            Err(_) => return,
+        };
+        let acc: Accelerations = model.accelerations_with(&s.position, &t_ix, &s.ang_vel, &terms);
+        let gradient = model.gravity.gradient(&r_cm) + environment_gradient;
         let pose_x_inverse: Pose = self.pose_in_root_structure(root, root, integrated).inverse();
         for k in 0..self.bodies[root].tree.len() {
             let body = self.bodies[root].tree[k];

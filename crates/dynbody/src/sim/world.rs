@@ -47,6 +47,20 @@ pub struct World {
     pub(crate) pending_user_states: Vec<f64>,
     /// User states of root bodies.
     pub(crate) user_states: SecondaryMap<BodyId, super::UserStates>,
+    /// The planets, if installed ([`World::set_environment`]).
+    pub(crate) environment: Option<crate::env::Environment>,
+    /// Gravity controls per body.
+    pub(crate) body_gravity: SecondaryMap<BodyId, crate::env::BodyGravity>,
+    /// Environment scratch: slow Earth-orientation terms of the current step.
+    #[serde(skip)]
+    pub(crate) environment_slow: Vec<super::environment::SlowTerms>,
+    /// Environment scratch: where the planets are (at the clock's time between steps, at
+    /// the stage time inside a step).
+    #[serde(skip)]
+    pub(crate) environment_snapshot: Vec<crate::env::NodeSnapshot>,
+    /// When the slow Earth-orientation terms were last computed.
+    #[serde(skip)]
+    pub(crate) environment_slow_time: Option<crate::env::EnvironmentTime>,
 }
 
 impl Default for World {
@@ -74,6 +88,11 @@ impl Default for World {
             pending: Vec::new(),
             pending_user_states: Vec::new(),
             user_states: Default::default(),
+            environment: None,
+            body_gravity: Default::default(),
+            environment_slow: Vec::new(),
+            environment_snapshot: Vec::new(),
+            environment_slow_time: None,
         }
     }
 }
@@ -91,9 +110,17 @@ impl World {
         &self.clock
     }
 
-    /// Restarts the clock at `epoch` (before a run).
-    pub fn set_epoch(&mut self, epoch: Epoch) {
+    /// Restarts the clock at `epoch` (before a run) and moves the planets there. Fails
+    /// (changing nothing) when the epoch is outside the ephemeris or Earth-orientation data.
+    pub fn set_epoch(&mut self, epoch: Epoch) -> Result<()> {
+        let previous = self.clock;
         self.clock = SimClock::new(epoch);
+        if let Err(e) = self.update_environment_frames() {
+            self.clock = previous;
+            self.update_environment_frames()?;
+            return Err(e);
+        }
+        Ok(())
     }
 
     /// Chooses the integration method (every root body; multi-step histories restart).
