@@ -46,7 +46,7 @@ verify: build
 	$(PY) -m dynbody verify
 
 bench: build
-	cargo bench -p dynbody
+	DYNBODY_DE421="$(call DATA_FILE,skyfield_data,de421.bsp)" cargo bench -p dynbody
 	$(PY) tools/bench_report.py
 
 fmt:

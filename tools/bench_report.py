@@ -18,6 +18,11 @@ RATIOS = [
     ("integrator_rk4_step", "engine_rk4_step", "baseline_rk4_step"),
     ("world_step", "engine_one_body_rk4", "baseline_rk4_rigid_body"),
     ("world_step", "engine_chain_10_bodies_rk4", "baseline_rk4_rigid_body"),
+    ("gravity_field", "engine_egm2008_8x8", "baseline_classical_8x8"),
+    ("gravity_field", "engine_egm2008_8x8_with_gradient", "baseline_classical_8x8"),
+    ("gravity_field", "engine_egm2008_36x36", "baseline_classical_36x36"),
+    ("gravity_field", "engine_egm2008_36x36_with_gradient", "baseline_classical_36x36"),
+    ("leo_body_step", "engine_egm2008_8x8_sun_moon_rk4", "baseline_hand_written_rk4_same_physics"),
 ]
 
 

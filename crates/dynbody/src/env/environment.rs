@@ -204,14 +204,28 @@ pub(crate) struct EnvironmentTime {
 }
 
 impl EnvironmentTime {
-    /// The arguments of `epoch` (exact TT from the epoch's integer nanoseconds).
+    /// The arguments of `epoch`: TT exactly from the epoch's integer nanoseconds past J2000
+    /// TT, and TDB = TT + (TDB − TT) with the periodic term of the SPICE/hifitime model,
+    /// `1.658 ms · sin(g + 0.0167 sin g)`, `g = 357.528° + 1.9909100181e-7 rad/s · t_TDB`
+    /// (the implicit equation solved by two fixed-point steps, whose contraction factor is
+    /// 3.3e-10: exact to 1e-18 s; hifitime's own TT → TDB iteration stops at 1 ns). Costs
+    /// ~60 ns instead of ~200 ns for hifitime's conversion, every step.
     pub(crate) fn of(epoch: &Epoch) -> Self {
-        let j2000_tt = Epoch::from_gregorian_hms(2000, 1, 1, 12, 0, 0, TimeScale::TT);
-        let ns = (*epoch - j2000_tt).total_nanoseconds();
+        static J2000_TT: std::sync::OnceLock<Epoch> = std::sync::OnceLock::new();
+        let j2000 = J2000_TT.get_or_init(|| Epoch::from_gregorian_hms(2000, 1, 1, 12, 0, 0, TimeScale::TT));
+        let ns = (*epoch - *j2000).total_nanoseconds();
+        let whole_seconds = ns.div_euclid(1_000_000_000);
+        let fraction = ns.rem_euclid(1_000_000_000) as f64 * 1e-9;
+        let tt = whole_seconds as f64 + fraction;
+        let periodic = |tdb: f64| {
+            let g = 357.528f64.to_radians() + 1.990_910_018_065_731e-7 * tdb;
+            1.658e-3 * (g + 1.67e-2 * g.sin()).sin()
+        };
+        let delta = periodic(tt + periodic(tt));
         let whole_days = ns.div_euclid(86_400_000_000_000);
         let rest = ns.rem_euclid(86_400_000_000_000) as f64 * 1e-9 / 86_400.0;
         Self {
-            tdb: TdbSeconds::from_epoch(epoch),
+            tdb: TdbSeconds::from_parts(whole_seconds as f64, fraction + delta),
             tt_jd1: 2_451_545.0,
             tt_jd2: whole_days as f64 + rest,
         }
@@ -302,6 +316,19 @@ impl Environment {
         }
     }
 
+    /// Bit mask of the nodes an evaluation needs for a body whose integration frame is at
+    /// `origin`: its active sources, the origin's node and, for a barycentre, its members.
+    pub(crate) fn position_mask(&self, sources: u64, origin: Option<usize>) -> u64 {
+        let mut mask = sources;
+        if let Some(k) = origin.filter(|&k| k < 64) {
+            mask |= 1u64 << k;
+            for &(m, _) in &self.nodes[k].members {
+                mask |= 1u64 << m;
+            }
+        }
+        mask
+    }
+
     /// Number of nodes (planets and barycentres): the length of a snapshot.
     pub(crate) fn node_count(&self) -> usize {
         self.nodes.len()
@@ -323,18 +350,23 @@ impl Environment {
         Ok(())
     }
 
-    /// Positions, velocities and planet-fixed attitudes (of the nodes whose bit is set in
-    /// `rotations`; the others get the identity) of every node at `time`, into `out` (length
-    /// [`Self::node_count`]). `slow` holds the Earth terms from
+    /// Positions and velocities of the nodes whose bit is set in `positions`, with the
+    /// planet-fixed attitudes of those also set in `rotations` (the others get the identity),
+    /// at `time`, into `out` (length [`Self::node_count`]; unselected nodes are left as they
+    /// were). `slow` holds the Earth terms from
     /// [`Self::slow_terms`] at a nearby time. Allocates nothing.
     pub(crate) fn snapshot(
         &self,
         time: &EnvironmentTime,
         slow: &[Option<EarthSlowTerms>],
+        positions: u64,
         rotations: u64,
         out: &mut [NodeSnapshot],
     ) -> Result<()> {
         for (k, node) in self.nodes.iter().enumerate() {
+            if k >= 64 || positions & (1u64 << k) == 0 {
+                continue;
+            }
             let (position, velocity) = match (&self.ephemeris, &node.chain) {
                 (EphemerisSource::Spk(file), Some(chain)) => file.0.chain_state(chain, time.tdb)?,
                 _ => (node.fixed_position, Vector3::zeros()),
@@ -595,4 +627,33 @@ fn segment_pair(file: &SpkFile, body: i32) -> (Option<i32>, Option<i32>) {
         .find(|s| s.target == body)
         .map(|s| s.center);
     (center, Some(body))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed-form TDB equals hifitime's TT → TDB conversion to its iteration tolerance
+    /// (hifitime stops iterating below 1 ns; both use the same periodic term), at epochs
+    /// over 1900–2100, and the TT Julian date is exact.
+    #[test]
+    fn environment_time_matches_hifitime() {
+        for k in 0..=40 {
+            let seconds = -3.1e9 + k as f64 * 1.55e8 + 0.123_456_789;
+            let epoch = Epoch::from_gregorian_hms(2000, 1, 1, 12, 0, 0, TimeScale::TT)
+                + hifitime::Duration::from_seconds(seconds);
+            let t = EnvironmentTime::of(&epoch);
+            let reference = TdbSeconds::from_epoch(&epoch);
+            let difference = (t.tdb.whole - reference.whole) + (t.tdb.fraction - reference.fraction);
+            assert!(difference.abs() < 2e-9, "{seconds}: {difference:e} s");
+            let jd_seconds = (t.tt_jd2 * 86_400.0 - seconds).abs();
+            // tt_jd2 is days as one f64 (1e-16 relative of ~4e4 days ≈ 0.3 µs).
+            assert!(jd_seconds < 1e-6 * (1.0 + seconds.abs() / 3e9), "{jd_seconds:e}");
+            let later = t.plus_seconds(30.5);
+            let exact = EnvironmentTime::of(&(epoch + hifitime::Duration::from_seconds(30.5)));
+            // TDB − TT changes by < 3.3e-10 s/s: over 30.5 s, 1e-8 s.
+            let drift = (later.tdb.whole - exact.tdb.whole) + (later.tdb.fraction - exact.tdb.fraction);
+            assert!(drift.abs() < 1.1e-8, "{drift:e}");
+        }
+    }
 }

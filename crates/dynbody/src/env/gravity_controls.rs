@@ -107,6 +107,14 @@ impl BodyGravity {
     pub(crate) fn wants_gradient(&self) -> bool {
         self.resolved.iter().any(|c| c.active && c.gradient)
     }
+    /// Bit mask of the active sources' nodes.
+    pub(crate) fn source_mask(&self) -> u64 {
+        self.resolved
+            .iter()
+            .filter(|c| c.active && c.node < 64)
+            .fold(0, |m, c| m | (1u64 << c.node))
+    }
+
     /// Bit mask of the nodes whose planet-fixed attitude the evaluation needs (active
     /// sources evaluated with harmonics).
     pub(crate) fn rotation_mask(&self) -> u64 {

@@ -29,7 +29,7 @@ impl World {
         let mut snapshot = vec![NodeSnapshot::default(); n];
         let time = EnvironmentTime::of(&self.clock.now());
         environment.slow_terms(&time, &mut slow)?;
-        environment.snapshot(&time, &slow, u64::MAX, &mut snapshot)?;
+        environment.snapshot(&time, &slow, u64::MAX, u64::MAX, &mut snapshot)?;
         for (frame, state) in environment.frame_states(&snapshot) {
             frames.set_state(frame, state)?;
         }
@@ -111,6 +111,7 @@ impl World {
             environment.snapshot(
                 &time,
                 &self.environment_slow,
+                u64::MAX,
                 u64::MAX,
                 &mut self.environment_snapshot,
             )?;

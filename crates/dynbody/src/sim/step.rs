@@ -26,6 +26,8 @@ struct BodyEnvironment<'a> {
     environment: &'a Environment,
     gravity: &'a BodyGravity,
     origin: IntegrationOrigin,
+    /// The nodes whose positions the evaluation needs.
+    positions: u64,
     /// Time arguments at the step's start and the step's start in elapsed seconds.
     start: EnvironmentTime,
     start_elapsed: f64,
@@ -44,8 +46,13 @@ impl BodyEnvironment<'_> {
         t_ix: &Matrix3,
     ) -> Result<(EnvironmentTerms, Matrix3)> {
         let time = self.start.plus_seconds(t - self.start_elapsed);
-        self.environment
-            .snapshot(&time, self.slow, self.gravity.rotation_mask(), self.snapshot)?;
+        self.environment.snapshot(
+            &time,
+            self.slow,
+            self.positions,
+            self.gravity.rotation_mask(),
+            self.snapshot,
+        )?;
         let r_cm = model.center_of_mass_position(r, t_ix);
         let torque = self.gravity.gradient_torque() && model.rotational;
         let g = self.environment.apparent_gravity(
@@ -178,6 +185,7 @@ impl World {
                     environment,
                     gravity,
                     origin,
+                    positions: environment.position_mask(gravity.source_mask(), origin.node),
                     start: step_start,
                     start_elapsed: t,
                     slow: &self.environment_slow,
@@ -230,6 +238,7 @@ impl World {
             environment.snapshot(
                 &step_start.plus_seconds(h),
                 &self.environment_slow,
+                u64::MAX,
                 u64::MAX,
                 &mut self.environment_snapshot,
             )?;
