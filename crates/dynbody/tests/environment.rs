@@ -468,3 +468,97 @@ fn controls_on_a_body_outside_the_environment_are_an_error_at_the_step() {
     assert!(matches!(e, Error::NotConnected { .. }), "{e}");
     assert_eq!(w.clock().elapsed_seconds(), 0.0);
 }
+
+/// Vehicle-point accelerations with environment gravity (EGM2008 8×8 in the rotating Earth
+/// frame, gradient on): the point's acceleration equals centred finite differences of its
+/// velocity, and its non-gravitational acceleration equals the total minus the field
+/// evaluated independently at the point (Tᵀ·field(T·r_P), T the Earth.pfix attitude), up to
+/// the gradient linearization over the 3.7 m offset (|ρ|²·|∂²g| ≈ 14·3μ/r⁴ ≈ 7e-12 m/s²).
+#[test]
+fn point_accelerations_use_the_environment_gradient() {
+    use dynbody::loads::{Load, LoadCategory};
+    use dynbody::mass::MassPoint;
+    let mut w = World::new();
+    w.set_epoch(dynbody::time::parse_epoch("2026-03-01T00:00:00 UTC").unwrap())
+        .unwrap();
+    let field = SphericalHarmonicField::builtin("earth_egm2008_36x36")
+        .unwrap()
+        .unwrap();
+    let mut earth = PlanetSpec::new("Earth");
+    earth.field = Some(field.clone());
+    w.set_environment(EnvironmentSpec {
+        ephemeris: EphemerisSource::Fixed,
+        planets: vec![earth],
+    })
+    .unwrap();
+    w.set_orientation_update_interval(0.0).unwrap();
+    let inertia = Matrix3::new(120.0, 5.0, -3.0, 5.0, 180.0, 2.0, -3.0, 2.0, 240.0);
+    let b = add_body(
+        &mut w,
+        "sat",
+        "Earth.inertial",
+        inertia,
+        Vector3::new(0.5, 0.2, -0.4),
+    );
+    w.add_mass_point(
+        b,
+        MassPoint::new("imu", Vector3::new(3.0, -2.0, 1.0), Matrix3::identity()).unwrap(),
+    )
+    .unwrap();
+    let imu = w.register_vehicle_point(b, "imu").unwrap();
+    set_state(
+        &mut w,
+        b,
+        Vector3::new(4.0e6, 3.0e6, 4.5e6),
+        Vector3::new(-5.0e3, 5.5e3, 0.8e3),
+        LeftQuaternion::identity(),
+        Vector3::new(0.3, -0.2, 0.4),
+    );
+    let mut c = GravityControl::new("Earth");
+    c.degree = Some(8);
+    c.order = Some(8);
+    c.gradient = true;
+    w.set_gravity_controls(b, vec![c], true).unwrap();
+    w.add_load(
+        b,
+        "thrust",
+        LoadCategory::Effector,
+        Load::Force(Vector3::new(5.0, -2.0, 1.0)),
+    )
+    .unwrap();
+    let h = 1e-3;
+    let step = Duration::from_seconds(h);
+    for _ in 0..5 {
+        w.step(step).unwrap();
+    }
+    let before = *w.frames().get(imu).unwrap().state();
+    w.step(step).unwrap();
+    let now = *w.frames().get(imu).unwrap().state();
+    let d = w.frame_derivatives(imu).unwrap();
+    let pfix = w.frame_id("Earth.pfix").unwrap();
+    let t = *w
+        .relative_state(pfix, w.frame_id("Earth.inertial").unwrap())
+        .unwrap()
+        .matrix();
+    w.step(step).unwrap();
+    let after = *w.frames().get(imu).unwrap().state();
+    // Centred differences: truncation h²/6·|jerk| (|jerk| ≲ |ρ|ω³ + orbital ≈ 0.1 m/s³:
+    // 2e-8 m/s²), round-off ε|v|/h ≈ 2e-9 m/s², against |a| ≈ 8 m/s²: 1e-6 relative.
+    let fd = (after.velocity - before.velocity) / (2.0 * h);
+    assert!(
+        (fd - d.acceleration).norm() < 1e-6 * d.acceleration.norm(),
+        "{fd} vs {}",
+        d.acceleration
+    );
+    let gravity_at_point = t.transpose()
+        * field
+            .evaluate(&(t * now.position), 8, 8, false)
+            .unwrap()
+            .acceleration;
+    let expected = d.acceleration - gravity_at_point;
+    assert!(
+        (d.non_gravitational_acceleration - expected).norm() < 1e-10,
+        "{:e}",
+        (d.non_gravitational_acceleration - expected).norm()
+    );
+}

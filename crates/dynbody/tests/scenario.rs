@@ -179,3 +179,71 @@ fn docking_scenario_docks_and_undocks() {
     sim.run().unwrap();
     assert_eq!(sim.world.clock().elapsed_seconds(), 2000.0);
 }
+
+/// The `[environment]` table: a fixed-mode scenario with a point-mass Earth runs a circular
+/// orbit (radius kept to RK4 accuracy), and every environment rule gives a located error.
+#[test]
+fn environment_tables_build_and_their_errors_name_the_entry() {
+    let base = r#"
+[simulation]
+duration = 600.0
+step = 1.0
+
+[environment]
+[[environment.planets]]
+name = "Earth"
+mu = 3.986004418e14
+rotation = "none"
+
+[[bodies]]
+name = "sat"
+integration_frame = "Earth.inertial"
+mass = 100.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [10.0, 12.0, 14.0]
+gravity = [{ source = "Earth" }]
+
+[[states]]
+body = "sat"
+frame = "composite_body"
+position = [7000000.0, 0.0, 0.0]
+velocity = [0.0, 7546.053290107541, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+"#;
+    let mut sim = scenario::load(base, "env.toml").unwrap();
+    sim.run().unwrap();
+    let comp = sim.world.frame_id("sat.composite_body").unwrap();
+    let r = sim.world.frames().get(comp).unwrap().state().position.norm();
+    // Circular speed √(μ/r): RK4 at 1 s over 600 s keeps the radius to ~1e-6 m; 1e-3 m
+    // allows for the rounding of the speed in the text (1e-15 relative → 1e-8 m) with margin.
+    assert!((r - 7.0e6).abs() < 1e-3, "radius {r}");
+
+    let cases = [
+        (base.replace(r#"rotation = "none""#, r#"rotation = "spinning""#), "rotation must be"),
+        (base.replace(r#"mu = 3.986004418e14"#, "mu = -1.0"), "must be > 0"),
+        (base.replace(r#"[environment]"#, "[environment]\nephemeris = \"no_such_file.bsp\""), "not found"),
+        (base.replace(r#"rotation = "none""#, "gravity_field = \"no_such_table.gfc\""), "not found"),
+        (base.replace(r#"{ source = "Earth" }"#, r#"{ source = "Mars" }"#), "Mars"),
+        (base.replace(r#"{ source = "Earth" }"#, r#"{ source = "Earth", degree = 2 }"#), "needs a spherical-harmonic field"),
+        (base.replace(r#"gravity = [{ source = "Earth" }]"#, "gravity = [{ source = \"Earth\" }]\ngravity_gradient_torque = true"), "gradient = true"),
+        (format!("{base}\n[[frame_switches]]\nbody = \"sat\"\nframe = \"Earth.inertial\"\ndistance = -5.0\n"), "distance must be"),
+        (format!("{base}\n[[frame_switches]]\nbody = \"sat\"\nframe = \"Earth.inertial\"\ndistance = 5.0\nwhen = \"soon\"\n"), "approach"),
+        (format!("{base}\n[[events]]\ntime = 10.0\nset_gravity = {{ body = \"sat\", source = \"Earth\", degree = 3 }}\n"), "events[0]"),
+    ];
+    for (text, expected) in cases {
+        let (_, _, message) = scenario_error(&text);
+        assert!(message.contains(expected), "expected '{expected}' in: {message}");
+    }
+    // Events that switch frames and change gravity are accepted and applied.
+    let text = format!(
+        "{base}\n[[frames]]\nname = \"other.inertial\"\nparent = \"Earth.inertial\"\ninertial = true\nposition = [1.0, 0.0, 0.0]\n\n[[events]]\ntime = 10.0\nswitch_frame = {{ body = \"sat\", frame = \"other.inertial\" }}\n\n[[events]]\ntime = 20.0\nset_gravity = {{ body = \"sat\", source = \"Earth\", active = false }}\n"
+    );
+    let mut sim = scenario::load(&text, "env.toml").unwrap();
+    sim.run_until(dynbody::time::Duration::from_seconds(30.0))
+        .unwrap();
+    let sat = sim.world.body_id("sat").unwrap();
+    let other = sim.world.frame_id("other.inertial").unwrap();
+    assert_eq!(sim.world.body(sat).unwrap().integration_frame(), other);
+    assert!(!sim.world.gravity_controls(sat).unwrap().controls()[0].active);
+}
