@@ -18,6 +18,11 @@
     ├── IncompleteStateError               an operation needs state items (position,
     │                                      velocity, attitude, rate) not yet initialized
     ├── TimeError              ValueError  unparsable epoch, invalid clock step
+    ├── DataFileError          OSError     a data file (SPK ephemeris, EOP table) missing,
+    │                                      unreadable or corrupt (the broken rule named)
+    ├── EphemerisError         ValueError  an ephemeris / Earth-orientation query that cannot
+    │                                      be answered: unknown body, bodies not connected,
+    │                                      epoch outside the data's span
     └── ScenarioError          ValueError  a scenario file that cannot be read, is malformed
                                            (unknown key, wrong type, missing field) or names
                                            something that does not exist; attributes
@@ -30,8 +35,10 @@ that cannot be converted to a float array at all raises the built-in ``TypeError
 """
 
 from ._core import (
+    DataFileError,
     DuplicateNameError,
     DynbodyError,
+    EphemerisError,
     IncompleteStateError,
     InvalidInertiaError,
     InvalidMatrixError,
@@ -56,5 +63,7 @@ __all__ = [
     "TopologyError",
     "IncompleteStateError",
     "TimeError",
+    "DataFileError",
+    "EphemerisError",
     "ScenarioError",
 ]

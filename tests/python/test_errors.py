@@ -9,8 +9,10 @@ import pytest
 
 import dynbody
 from dynbody import (
+    DataFileError,
     DuplicateNameError,
     DynbodyError,
+    EphemerisError,
     InvalidInertiaError,
     InvalidMatrixError,
     InvalidQuaternionError,
@@ -31,6 +33,8 @@ ALL_ERRORS = [
     DuplicateNameError,
     TopologyError,
     TimeError,
+    DataFileError,
+    EphemerisError,
 ]
 
 
@@ -88,6 +92,10 @@ def test_hierarchy():
     for cls in [NonFiniteError, InvalidQuaternionError, InvalidMatrixError, InvalidValueError, InvalidInertiaError]:
         assert issubclass(cls, ValueError)
     assert issubclass(UnknownNameError, LookupError)
+    assert issubclass(EphemerisError, ValueError)
+    assert issubclass(DataFileError, OSError) and not issubclass(DataFileError, ValueError)
+    err = pickle.loads(pickle.dumps(DataFileError("data file 'x.bsp': not found")))
+    assert type(err) is DataFileError and str(err) == "data file 'x.bsp': not found"
     assert not issubclass(TopologyError, ValueError)
     err = pickle.loads(pickle.dumps(UnknownNameError("unknown frame 'x'")))
     assert type(err) is UnknownNameError and str(err) == "unknown frame 'x'"

@@ -20,6 +20,11 @@
 //!     ├── IncompleteStateError                    an operation needs state items (position,
 //!     │                                           velocity, attitude, rate) not initialized
 //!     ├── TimeError               (+ValueError)   unparsable epoch, bad clock step
+//!     ├── DataFileError           (+OSError)      a data file (ephemeris, EOP table) that is
+//!     │                                           missing, unreadable or corrupt
+//!     ├── EphemerisError          (+ValueError)   an ephemeris / Earth-orientation query that
+//!     │                                           cannot be answered: unknown body, bodies not
+//!     │                                           connected, epoch outside the data
 //!     └── ScenarioError           (+ValueError)   a scenario file that cannot be read, is
 //!                                                 malformed (unknown key, wrong type, missing
 //!                                                 field) or names something that does not
@@ -32,7 +37,7 @@
 //! `Display` text, which names the offending object — except a `ScenarioError` whose location
 //! is unknown (line 0), whose message is `file: message` instead of `file:0:0: message`.
 
-use pyo3::exceptions::{PyException, PyLookupError, PyValueError};
+use pyo3::exceptions::{PyException, PyLookupError, PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyTuple, PyType};
@@ -50,6 +55,8 @@ pub struct Exceptions {
     pub topology: Py<PyType>,
     pub incomplete_state: Py<PyType>,
     pub time: Py<PyType>,
+    pub data_file: Py<PyType>,
+    pub ephemeris: Py<PyType>,
     pub scenario: Py<PyType>,
 }
 
@@ -70,6 +77,8 @@ enum Kind {
     Topology,
     IncompleteState,
     Time,
+    DataFile,
+    Ephemeris,
     Scenario,
 }
 
@@ -96,6 +105,8 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         | E::DynBodyUnderMassBody { .. } => Kind::Topology,
         E::IncompleteState { .. } => Kind::IncompleteState,
         E::Time { .. } => Kind::Time,
+        E::DataFile { .. } => Kind::DataFile,
+        E::Ephemeris { .. } => Kind::Ephemeris,
         E::Scenario { .. } => Kind::Scenario,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,
@@ -179,6 +190,20 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
             "TimeError",
             "An epoch could not be parsed, or a clock step is invalid.",
         )?,
+        data_file: new_class(
+            py,
+            "DataFileError",
+            "A data file (a JPL SPK ephemeris, an IERS EOP table) is missing, cannot be read or \
+             is corrupt; the message names the file and the structural rule its content \
+             breaks. Also an OSError.",
+            &[b, &py.get_type::<PyOSError>()],
+        )?,
+        ephemeris: v(
+            "EphemerisError",
+            "An ephemeris or Earth-orientation query cannot be answered: an unknown body (the \
+             message lists the file's bodies), bodies that no chain of segments connects, or an \
+             epoch outside the span of the data (the message names the epoch and the span).",
+        )?,
         scenario: v(
             "ScenarioError",
             "A scenario file could not be read, is malformed (an unknown key, a wrong type, a \
@@ -212,6 +237,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         &e.topology,
         &e.incomplete_state,
         &e.time,
+        &e.data_file,
+        &e.ephemeris,
         &e.scenario,
     ] {
         let class = class.bind(py);
@@ -273,6 +300,8 @@ pub fn to_py(err: dynbody::Error) -> PyErr {
             Kind::Topology => &e.topology,
             Kind::IncompleteState => &e.incomplete_state,
             Kind::Time => &e.time,
+            Kind::DataFile => &e.data_file,
+            Kind::Ephemeris => &e.ephemeris,
             Kind::Scenario => &e.scenario,
         };
         PyErr::from_type(class.bind(py).clone(), (err.to_string(),))

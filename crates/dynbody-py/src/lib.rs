@@ -13,12 +13,16 @@
 //! - [`world`]: `World` (frames, DynBodies, staged states, propagation, loads, time
 //!   steps);
 //! - [`simulation`]: `Simulation`, `Recording`, `load_scenario` (TOML scenario runs);
+//! - [`environment`]: `Ephemeris`, `EopTable`, `EarthOrientation`, `GravityField`, the NAIF
+//!   names and the Earth/Moon orientation functions (the planets of a World are installed
+//!   with `World.set_environment`);
 //! - [`math`]: quaternions, Euler sequences, inertia tensors;
 //! - [`time`]: `Epoch`, `SimClock`.
 
 use pyo3::prelude::*;
 
 mod convert;
+mod environment;
 mod errors;
 mod forms;
 mod frames;
@@ -40,6 +44,15 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<simulation::PyRecording>()?;
     m.add_function(wrap_pyfunction!(simulation::load_scenario, m)?)?;
+    m.add_class::<environment::PyEphemeris>()?;
+    m.add_class::<environment::PyEopTable>()?;
+    m.add_class::<environment::PyEarthOrientation>()?;
+    m.add_class::<environment::PyGravityField>()?;
+    m.add_function(wrap_pyfunction!(environment::py_naif_id, m)?)?;
+    m.add_function(wrap_pyfunction!(environment::py_naif_name, m)?)?;
+    m.add_function(wrap_pyfunction!(environment::earth_rotation_angle, m)?)?;
+    m.add_function(wrap_pyfunction!(environment::gmst_2006, m)?)?;
+    m.add_function(wrap_pyfunction!(environment::moon_iau_transform, m)?)?;
     m.add_class::<time::PyEpoch>()?;
     m.add_class::<time::PySimClock>()?;
     m.add_function(wrap_pyfunction!(math::left_quaternion_from_matrix, m)?)?;

@@ -22,9 +22,9 @@ use pyo3::exceptions::PyImportError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use dynbody::sim::Simulation;
+use dynbody::sim::{FrameSwitchTrigger, Simulation, SwitchSense};
 
-use crate::errors::{scenario, to_py, IntoPyResult};
+use crate::errors::{invalid_value, scenario, to_py, IntoPyResult};
 use crate::world::PyWorld;
 
 /// Recorded samples of a run (a snapshot: later steps do not change it).
@@ -230,6 +230,10 @@ impl PyRecording {
 /// integrators restart), and samples are recorded at every multiple of ``interval``. A
 /// second ``run()`` after a complete one does nothing. ``recording`` is a snapshot of the
 /// samples so far.
+///
+/// Distance-triggered frame switches (the scenario's ``[[frame_switches]]``, or
+/// ``add_frame_switch``) are checked after every step; ``frame_switches`` lists them with the
+/// time each one fired.
 #[pyclass(name = "Simulation", module = "dynbody")]
 pub struct PySimulation {
     /// The schedule; its `world` field is a placeholder except during `run()`.
@@ -367,6 +371,102 @@ impl PySimulation {
     #[getter]
     fn finished(&self) -> bool {
         self.finished
+    }
+
+    /// Adds a distance-triggered frame switch (JEOD's frame-switch body action): at the end
+    /// of the first step after which the composite centre of mass of ``body``'s tree is
+    /// within (``when="approach"``) or beyond (``"departure"``) ``distance`` (m) of the origin
+    /// of ``reference`` (a frame name; default ``frame``), the tree switches to the
+    /// integration frame ``frame`` (inertial), keeping its state relative to the rest of the
+    /// world, and the multistep integrators restart. Each trigger fires once; see
+    /// ``frame_switches``.
+    ///
+    /// Raises UnknownNameError (body, frame, reference), TopologyError (``frame`` not
+    /// inertial), InvalidValueError (``distance`` not > 0, ``when``), NonFiniteError.
+    #[pyo3(signature = (body, frame, distance, *, reference=None, when="approach"))]
+    fn add_frame_switch(
+        &mut self,
+        py: Python<'_>,
+        body: &str,
+        frame: &str,
+        distance: f64,
+        reference: Option<&str>,
+        when: &str,
+    ) -> PyResult<()> {
+        let world = self.world.bind(py).try_borrow()?;
+        let w = &world.world;
+        let body_id = w.body_id(body).py()?;
+        let frame_id = w.frame_id(frame).py()?;
+        if !w.frames().get(frame_id).py()?.is_inertial() {
+            return Err(to_py(dynbody::Error::NotInertial {
+                frame: frame.to_owned(),
+                purpose: format!("the integration frame of a frame switch of body '{body}'"),
+            }));
+        }
+        let reference_id = match reference {
+            Some(r) => w.frame_id(r).py()?,
+            None => frame_id,
+        };
+        let what = || format!("distance of the frame switch of body '{body}' to '{frame}'");
+        dynbody::Error::check_finite(what, &[distance]).py()?;
+        if distance <= 0.0 {
+            return Err(invalid_value(what(), format!("must be > 0 m, got {distance:?}")));
+        }
+        let sense = match when {
+            "approach" => SwitchSense::Approach,
+            "departure" => SwitchSense::Departure,
+            _ => {
+                return Err(invalid_value(
+                    "argument 'when'".into(),
+                    format!("must be \"approach\" or \"departure\", got '{when}'"),
+                ))
+            }
+        };
+        drop(world);
+        self.sim.frame_switches.push(FrameSwitchTrigger {
+            body: body_id,
+            frame: frame_id,
+            reference: reference_id,
+            distance,
+            sense,
+            fired_at: None,
+        });
+        Ok(())
+    }
+
+    /// Removes every frame-switch trigger (those of the scenario's ``[[frame_switches]]``
+    /// too).
+    fn clear_frame_switches(&mut self) {
+        self.sim.frame_switches.clear();
+    }
+
+    /// The frame-switch triggers, in the order added: dicts with ``body``, ``frame``,
+    /// ``reference`` (names; None for one removed from the World since), ``distance`` (m),
+    /// ``when`` (``"approach"`` or ``"departure"``) and ``fired_at`` (the simulation time, s,
+    /// at which it fired; None until it has).
+    #[getter]
+    fn frame_switches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let world = self.world.bind(py).try_borrow()?;
+        let w = &world.world;
+        let frame_name = |id| w.frames().name(id).ok().map(str::to_owned);
+        let out = PyList::empty(py);
+        for t in &self.sim.frame_switches {
+            let d = PyDict::new(py);
+            d.set_item("body", w.body(t.body).ok().map(|b| b.name().to_owned()))?;
+            d.set_item("frame", frame_name(t.frame))?;
+            d.set_item("reference", frame_name(t.reference))?;
+            d.set_item("distance", t.distance)?;
+            d.set_item(
+                "when",
+                match t.sense {
+                    SwitchSense::Approach => "approach",
+                    SwitchSense::Departure => "departure",
+                },
+            )?;
+            d.set_item("fired_at", t.fired_at)?;
+            out.append(d)?;
+        }
+        Ok(out)
     }
 
     /// The name the scenario was loaded under (its path, or ``from_toml``'s ``source``).

@@ -391,11 +391,22 @@ fn bad_input_is_rejected() {
     // Degree above MAX_DEGREE.
     let m = msg(&format!("{header}65 0 0.0 0.0\n"));
     assert!(m.contains("line 3"), "{m}");
-    // Missing file.
-    assert!(matches!(
-        SphericalHarmonicField::load(&table("no_such_field.txt")),
-        Err(Error::UnknownName { .. })
-    ));
+    // Missing and corrupt files: DataFile errors naming the path (and the rule).
+    let missing = SphericalHarmonicField::load(&table("no_such_field.txt")).unwrap_err();
+    assert!(
+        matches!(&missing, Error::DataFile { path, reason } if path.contains("no_such_field.txt") && reason == "not found"),
+        "{missing}"
+    );
+    let dir = std::env::temp_dir().join(format!("dynbody_gravity_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let corrupt = dir.join("corrupt_field.txt");
+    std::fs::write(&corrupt, format!("{header}2 0 oops 0.0\n")).unwrap();
+    let e = SphericalHarmonicField::load(&corrupt).unwrap_err();
+    assert!(
+        matches!(&e, Error::DataFile { reason, .. } if reason.contains("line 3")),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

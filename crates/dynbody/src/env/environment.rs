@@ -198,7 +198,8 @@ impl Default for NodeSnapshot {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct EnvironmentTime {
     pub(crate) tdb: TdbSeconds,
-    /// TT Julian date = `tt_jd1 + tt_jd2` (jd1 = 2451545.0, jd2 = TT days past J2000).
+    /// TT Julian date = `tt_jd1 + tt_jd2` (jd1 = 2451545.0 + whole TT days past J2000,
+    /// jd2 = the fraction of the day, as SOFA recommends for precision).
     pub(crate) tt_jd1: f64,
     pub(crate) tt_jd2: f64,
 }
@@ -226,8 +227,8 @@ impl EnvironmentTime {
         let rest = ns.rem_euclid(86_400_000_000_000) as f64 * 1e-9 / 86_400.0;
         Self {
             tdb: TdbSeconds::from_parts(whole_seconds as f64, fraction + delta),
-            tt_jd1: 2_451_545.0,
-            tt_jd2: whole_days as f64 + rest,
+            tt_jd1: 2_451_545.0 + whole_days as f64,
+            tt_jd2: rest,
         }
     }
 
@@ -646,9 +647,11 @@ mod tests {
             let reference = TdbSeconds::from_epoch(&epoch);
             let difference = (t.tdb.whole - reference.whole) + (t.tdb.fraction - reference.fraction);
             assert!(difference.abs() < 2e-9, "{seconds}: {difference:e} s");
-            let jd_seconds = (t.tt_jd2 * 86_400.0 - seconds).abs();
-            // tt_jd2 is days as one f64 (1e-16 relative of ~4e4 days ≈ 0.3 µs).
-            assert!(jd_seconds < 1e-6 * (1.0 + seconds.abs() / 3e9), "{jd_seconds:e}");
+            let jd_seconds = (((t.tt_jd1 - 2_451_545.0) + t.tt_jd2) * 86_400.0 - seconds).abs();
+            // The day fraction is exact to 1e-16 day (1e-11 s); rebuilding the seconds here
+            // rounds at 1 ulp of ~3e9 s (5e-7 s).
+            assert!(jd_seconds < 1e-6, "{jd_seconds:e}");
+            assert!((0.0..1.0).contains(&t.tt_jd2) && t.tt_jd1.fract() == 0.0);
             let later = t.plus_seconds(30.5);
             let exact = EnvironmentTime::of(&(epoch + hifitime::Duration::from_seconds(30.5)));
             // TDB − TT changes by < 3.3e-10 s/s: over 30.5 s, 1e-8 s.

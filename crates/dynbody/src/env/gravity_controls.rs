@@ -168,8 +168,9 @@ fn point_mass(mu: f64, r: &Vector3, with_gradient: bool) -> (Vector3, Matrix3) {
 
 impl Environment {
     /// Resolves `controls` (validation: known planets, each at most once, degree ≤ the
-    /// field's, order ≤ degree, harmonics only for planets with a field and a planet-fixed
-    /// frame); `body` names the owner in errors. Changes nothing.
+    /// field's, order ≤ degree, harmonics only for planets with a field — evaluated in the
+    /// planet-fixed frame, or in ICRF axes for a planet without rotation); `body` names the
+    /// owner in errors. Changes nothing.
     pub(crate) fn resolve_controls(
         &self,
         body: &str,

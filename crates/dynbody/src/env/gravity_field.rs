@@ -382,27 +382,25 @@ impl SphericalHarmonicField {
     }
 
     /// Reads and parses a table file (see [`Self::from_table`]); the field is named after the
-    /// file stem. A missing file is [`Error::UnknownName`] (kind `"gravity table file"`), an
-    /// unreadable one [`Error::InvalidValue`].
+    /// file stem. A missing, unreadable or malformed file is [`Error::DataFile`] naming the
+    /// path (and, for a malformed one, the rule it breaks).
     pub fn load(path: &Path) -> Result<Self> {
+        let data_file = |reason: String| Error::DataFile {
+            path: path.display().to_string(),
+            reason,
+        };
         let text = std::fs::read_to_string(path).map_err(|e| {
-            if e.kind() == std::io::ErrorKind::NotFound {
-                Error::UnknownName {
-                    kind: "gravity table file",
-                    name: path.display().to_string(),
-                }
+            data_file(if e.kind() == std::io::ErrorKind::NotFound {
+                "not found".into()
             } else {
-                Error::InvalidValue {
-                    what: format!("gravity table file '{}'", path.display()),
-                    rule: format!("cannot be read: {e}"),
-                }
-            }
+                format!("cannot be read as a gravity table: {e}")
+            })
         })?;
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
-        Self::from_table(&text, &name)
+        Self::from_table(&text, &name).map_err(|e| data_file(format!("not a valid gravity table: {e}")))
     }
 
     /// Names of the tables shipped inside the library (copies of `data/gravity/`).

@@ -195,7 +195,8 @@ impl World {
         }
         let due = match self.environment_slow_time {
             Some(last) => {
-                ((time.tt_jd2 - last.tt_jd2) * 86_400.0).abs() >= environment.orientation_update_interval
+                (((time.tt_jd1 - last.tt_jd1) + (time.tt_jd2 - last.tt_jd2)) * 86_400.0).abs()
+                    >= environment.orientation_update_interval
             }
             None => true,
         };
