@@ -299,6 +299,22 @@ pub enum Error {
         reason: String,
     },
 
+    /// Body actions that could not be applied: none of them became ready (each listed with
+    /// what it waits for).
+    #[error("body actions not applied: {waiting}")]
+    ActionsNotReady {
+        /// Every unapplied action with what it waits for, e.g. `'chaser_lvlh' waits for the
+        /// state of body 'target' (position, velocity)`.
+        waiting: String,
+    },
+
+    /// Body actions wait for each other in a cycle, so none can ever apply.
+    #[error("body actions wait for each other in a cycle: {cycle}")]
+    ActionCycle {
+        /// The actions of the cycle in order, each waiting for the next.
+        cycle: String,
+    },
+
     /// An epoch string could not be parsed, or a time computation overflowed.
     #[error("time: {what}: {reason}")]
     Time {

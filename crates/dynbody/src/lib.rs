@@ -6,6 +6,7 @@
 //! Modules, lower layers first (see `ARCHITECTURE.md`):
 //! - [`math`]: vectors, transformation matrices, JEOD left quaternions, Euler sequences,
 //!   inertia tensors;
+//! - [`orbit`]: Keplerian orbital elements to and from states, Kepler's equation, JEOD's element sets;
 //! - [`time`]: epochs and time scales (hifitime), the exact simulation clock;
 //! - [`frame`]: the reference-frame tree and relative states;
 //! - [`mass`]: mass properties, mass points, mass trees, composite properties, attach/detach;
@@ -13,12 +14,15 @@
 //! - [`body`]: DynBody: body frames, vehicle points, staged state setting and
 //!   propagation, the integration frame and its switch, initialization-time attachment;
 //! - [`loads`]: forces, torques and wrenches in three categories, collected across a tree;
-//! - [`env`]: the environment — so far spherical-harmonic gravity fields (potential,
-//!   acceleration, gradient) read from the shipped tables;
+//! - [`env`]: the environment — JPL ephemerides, planetary frames and rotation, gravity
+//!   fields, per-body gravity controls and the apparent gravity in moving frames;
+//! - [`derived`]: derived states — geodetic coordinates and planet shapes, NED and LVLH frames;
 //! - [`dynamics`]: equations of motion (composite- or structure-integrated), gravity hook,
 //!   vehicle-point accelerations;
 //! - [`integ`]: fixed-step integrators of a body's translational and rotational state;
 //! - [`scenario`]: TOML scenario files (serde, located errors) built into simulations;
+//! - [`actions`]: body actions and staged initialization (states relative to any frame,
+//!   LVLH, NED, orbital elements; order-independent resolution);
 //! - [`sim`]: the World that owns frames, mass bodies and DynBodies;
 //! - [`error`]: the one error type.
 //!
@@ -41,7 +45,9 @@
 
 #![warn(missing_docs)]
 
+pub mod actions;
 pub mod body;
+pub mod derived;
 pub mod dynamics;
 pub mod env;
 pub mod error;
@@ -51,6 +57,7 @@ pub mod integ;
 pub mod loads;
 pub mod mass;
 pub mod math;
+pub mod orbit;
 pub mod scenario;
 pub mod sim;
 pub mod time;

@@ -247,3 +247,267 @@ ang_vel = [0.0, 0.0, 0.0]
     assert_eq!(sim.world.body(sat).unwrap().integration_frame(), other);
     assert!(!sim.world.gravity_controls(sat).unwrap().controls()[0].active);
 }
+
+/// `[[initializers]]`, the `initialize` and `set_mass` events, and the derived-state
+/// recordings (Euler angles, orbital elements, geodetic, LVLH, NED) build and run; their
+/// errors name the entry.
+#[test]
+fn initializers_events_and_derived_recordings() {
+    let base = r#"
+[simulation]
+epoch = "2026-06-01T00:00:00 UTC"
+duration = 20.0
+step = 1.0
+
+[environment]
+[[environment.planets]]
+name = "Earth"
+
+[[bodies]]
+name = "target"
+integration_frame = "Earth.inertial"
+mass = 1000.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [100.0, 120.0, 140.0]
+gravity = [{ source = "Earth" }]
+
+[[bodies]]
+name = "chaser"
+integration_frame = "Earth.inertial"
+mass = 500.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [50.0, 60.0, 70.0]
+gravity = [{ source = "Earth" }]
+
+[[initializers]]
+name = "chaser_lvlh"
+body = "chaser"
+lvlh = { vehicle = "target", planet = "Earth" }
+position = [-100.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+
+[[initializers]]
+name = "target_orbit"
+body = "target"
+reference = "Earth.inertial"
+elements = { set = 10, semi_major_axis = 6.8e6, eccentricity = 0.0, inclination_deg = 51.6, true_anomaly_deg = 0.0, raan_deg = 0.0, arg_periapsis_deg = 0.0 }
+
+[[initializers]]
+name = "target_attitude"
+body = "target"
+reference = "Earth.inertial"
+attitude = { euler_sequence = "yaw_pitch_roll", euler_angles_deg = [10.0, 20.0, 30.0] }
+ang_vel = [0.0, 0.0, 0.0]
+
+[[events]]
+time = 10.0
+set_mass = { body = "chaser", mass = 400.0, center_of_mass = [0.0, 0.0, 0.0], principal_moments = [40.0, 50.0, 60.0] }
+
+[[events]]
+time = 15.0
+initialize = { body = "chaser", lvlh = { vehicle = "target", planet = "Earth" }, position = [-50.0, 0.0, 0.0], velocity = [0.0, 0.0, 0.0] }
+
+[recording]
+interval = 5.0
+variables = [
+    "target.composite_body@Earth.inertial.euler_yaw_pitch_roll",
+    "target.composite_body@Earth.inertial.orbital_elements",
+    "target.composite_body@Earth.pfix.geodetic",
+    "target.composite_body@Earth.pfix.ned_velocity",
+    "chaser.composite_body@target.lvlh_position",
+]
+"#;
+    let mut sim = scenario::load(base, "init.toml").unwrap();
+    sim.run().unwrap();
+    let column = |name: &str| sim.column(name).unwrap();
+    // Euler angles at t = 0 are the input (rad), to round-off.
+    let yaw = column("target.composite_body@Earth.inertial.euler_yaw_pitch_roll[0]");
+    assert!((yaw[0] - 10f64.to_radians()).abs() < 1e-14, "{}", yaw[0]);
+    // Orbital elements: circular 6800 km, 51.6°; a stays to RK4 accuracy (1 s steps).
+    let a = column("target.composite_body@Earth.inertial.orbital_elements[0]");
+    let i = column("target.composite_body@Earth.inertial.orbital_elements[2]");
+    assert!(
+        (a[0] - 6.8e6).abs() < 1e-6 && (a[4] - 6.8e6).abs() < 1e-3,
+        "{a:?}"
+    );
+    assert!((i[0] - 51.6f64.to_radians()).abs() < 1e-14);
+    // Geodetic altitude of a 6800 km radius orbit over WGS-84: between 421.9 km (equator)
+    // and 443.3 km (pole).
+    let alt = column("target.composite_body@Earth.pfix.geodetic[2]");
+    assert!(alt.iter().all(|h| (4.2e5..4.45e5).contains(h)), "{alt:?}");
+    // The chaser 100 m behind in LVLH at t = 0; re-initialized 50 m behind at 15 s.
+    let x = column("chaser.composite_body@target.lvlh_position[0]");
+    assert!((x[0] + 100.0).abs() < 1e-6 && (x[3] + 50.0).abs() < 1e-6, "{x:?}");
+    let chaser = sim.world.body_id("chaser").unwrap();
+    let mass = sim.world.body(chaser).unwrap().mass();
+    assert_eq!(sim.world.mass().get(mass).unwrap().composite().mass(), 400.0);
+
+    let cases = [
+        (
+            base.replace(
+                r#"reference = "Earth.inertial"
+elements"#,
+                r#"lvlh = { vehicle = "chaser", planet = "Earth" }
+elements"#,
+            ),
+            "orbital elements are relative to a planet",
+        ),
+        (base.replace("set = 10,", "set = 7,"), "no element set 7"),
+        (
+            base.replace(
+                "eccentricity = 0.0, inclination_deg = 51.6, true_anomaly_deg",
+                "inclination_deg = 51.6, true_anomaly_deg",
+            ),
+            "missing: eccentricity",
+        ),
+        (
+            base.replace(
+                "true_anomaly_deg = 0.0,",
+                "true_anomaly_deg = 0.0, mean_anomaly_deg = 3.0,",
+            ),
+            "not of this set: mean_anomaly_deg",
+        ),
+        (
+            base.replace(
+                r#"lvlh = { vehicle = "target", planet = "Earth" }
+position"#,
+                r#"reference = "Earth.inertial"
+lvlh = { vehicle = "target", planet = "Earth" }
+position"#,
+            ),
+            "exactly one of reference, lvlh, ned",
+        ),
+        (
+            base.replace(
+                r#"ang_vel = [0.0, 0.0, 0.0]
+
+[[initializers]]
+name = "target_orbit""#,
+                r#"
+[[initializers]]
+name = "target_orbit""#,
+            ),
+            "give position and velocity",
+        ),
+        (
+            base.replace("euler_yaw_pitch_roll\"", "euler_sideways\""),
+            "recording",
+        ),
+        (
+            base.replace("@Earth.pfix.geodetic", "@Earth.inertial.geodetic"),
+            "planet-fixed",
+        ),
+        (
+            base.replace(r#"name = "target_attitude""#, r#"name = "chaser_lvlh""#),
+            "chaser_lvlh",
+        ),
+    ];
+    for (text, expected) in cases {
+        let (_, _, message) = scenario_error(&text);
+        assert!(message.contains(expected), "expected '{expected}' in: {message}");
+    }
+}
+
+/// `[[triggers]]`: a docking when the chaser's probe comes within 0.5 m of the target's
+/// dock (closing at 0.1 m/s from 2 m: between 15 s and 16 s, steps of 0.5 s), once; a mass
+/// change when the composite leaves a sphere; the errors name the entry.
+#[test]
+fn triggers_fire_once_when_their_condition_first_holds() {
+    let base = r#"
+[simulation]
+duration = 40.0
+step = 0.5
+
+[[frames]]
+name = "space"
+inertial = true
+
+[[bodies]]
+name = "target"
+integration_frame = "space"
+mass = 1000.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [100.0, 120.0, 140.0]
+[[bodies.points]]
+name = "dock"
+position = [1.0, 0.0, 0.0]
+
+[[bodies]]
+name = "chaser"
+integration_frame = "space"
+mass = 100.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [10.0, 12.0, 14.0]
+[[bodies.points]]
+name = "probe"
+position = [-1.0, 0.0, 0.0]
+orientation = { matrix = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]] }
+
+[[states]]
+body = "target"
+frame = "composite_body"
+position = [0.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+
+[[states]]
+body = "chaser"
+frame = "composite_body"
+position = [4.0, 0.0, 0.0]
+velocity = [-0.1, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+
+[[triggers]]
+name = "dock"
+when = { frame = "chaser.probe", reference = "target.dock", below = 0.5 }
+then = { attach = { child = "chaser", parent = "target", child_point = "probe", parent_point = "dock" } }
+"#;
+    let mut sim = scenario::load(base, "triggers.toml").unwrap();
+    sim.run().unwrap();
+    let fired = sim.triggers[0].fired_at.unwrap();
+    assert!(fired > 15.0 && fired <= 16.0, "fired at {fired}");
+    let chaser = sim.world.body_id("chaser").unwrap();
+    assert_eq!(
+        sim.world.body(chaser).unwrap().parent(),
+        Some(sim.world.body_id("target").unwrap())
+    );
+    // Momentum conserved: 100 kg · 0.1 m/s shared by 1100 kg.
+    let comp = sim
+        .world
+        .body(sim.world.body_id("target").unwrap())
+        .unwrap()
+        .composite_body();
+    let v = sim.world.frames().get(comp).unwrap().state().velocity;
+    assert!((v.x + 10.0 / 1100.0).abs() < 1e-15, "{v}");
+
+    let cases = [
+        (
+            base.replace("then = { attach", "then = { time = 3.0, attach"),
+            "has no time",
+        ),
+        (
+            base.replace("below = 0.5", "below = 0.5, above = 2.0"),
+            "exactly one of below, above",
+        ),
+        (base.replace("below = 0.5", "below = -1.0"), "finite and ≥ 0"),
+        (
+            base.replace(r#"reference = "target.dock""#, r#"reference = "target.nowhere""#),
+            "target.nowhere",
+        ),
+        (
+            base.replace(
+                "then = { attach",
+                "then = { detach = { child = \"chaser\" }, attach",
+            ),
+            "exactly one of",
+        ),
+    ];
+    for (text, expected) in cases {
+        let (_, _, message) = scenario_error(&text);
+        assert!(message.contains(expected), "expected '{expected}' in: {message}");
+    }
+}

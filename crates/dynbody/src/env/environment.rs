@@ -139,6 +139,26 @@ pub fn default_mu(name: &str) -> Option<f64> {
     Some(km3 * 1e9)
 }
 
+/// Equatorial radii (m) of the named bodies, for altitudes and default planet shapes:
+/// the Earth's is WGS-84's; the others are the IAU WGCCRE 2015 mean or equatorial values
+/// (Archinal et al., Celest. Mech. Dyn. Astr. 130:22, 2018).
+pub fn default_radius(name: &str) -> Option<f64> {
+    Some(match naif_id(name)? {
+        10 => 695_700e3,
+        399 => 6_378_137.0,
+        301 => 1_737_400.0,
+        199 | 1 => 2_440_530.0,
+        299 | 2 => 6_051_800.0,
+        499 | 4 => 3_396_190.0,
+        599 | 5 => 71_492e3,
+        699 | 6 => 60_268e3,
+        799 | 7 => 25_559e3,
+        899 | 8 => 24_764e3,
+        999 | 9 => 1_188_300.0,
+        _ => return None,
+    })
+}
+
 /// Planet or barycentre.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub(crate) enum NodeKind {
@@ -568,6 +588,37 @@ impl Environment {
     /// The node whose inertial frame is `frame`, if any.
     pub(crate) fn node_of_frame(&self, frame: FrameId) -> Option<usize> {
         self.nodes.iter().position(|n| n.inertial == frame)
+    }
+
+    /// The planet whose inertial or planet-fixed frame `frame` is: its name and whether the
+    /// frame is the planet-fixed one.
+    pub fn planet_of_frame(&self, frame: FrameId) -> Option<(&str, bool)> {
+        self.nodes
+            .iter()
+            .filter(|n| n.kind == NodeKind::Planet)
+            .find_map(|n| {
+                if n.inertial == frame {
+                    Some((n.name.as_str(), false))
+                } else if n.fixed_frame == Some(frame) {
+                    Some((n.name.as_str(), true))
+                } else {
+                    None
+                }
+            })
+    }
+
+    /// The equatorial radius of a planet (m): its field's reference radius, else
+    /// [`default_radius`] of its name.
+    pub fn radius(&self, planet: &str) -> Result<f64> {
+        let node = &self.nodes[self.planet_index(planet)?];
+        node.field
+            .as_ref()
+            .map(|f| f.radius())
+            .or_else(|| default_radius(&node.name))
+            .ok_or_else(|| Error::InvalidValue {
+                what: format!("planet '{planet}' radius"),
+                rule: "is not known: give the radius explicitly (no gravity field, and not a name with a known radius)".into(),
+            })
     }
 
     /// The inertial and planet-fixed frames of a planet or barycentre by name.

@@ -19,8 +19,8 @@ pub mod spk;
 
 pub use earth_orientation::{EarthOrientation, EarthRotationModel, EarthSlowTerms, EopTable};
 pub use environment::{
-    default_mu, Environment, EnvironmentSpec, EphemerisSource, PlanetRotation, PlanetSpec, SharedSpk,
-    ROOT_FRAME,
+    default_mu, default_radius, Environment, EnvironmentSpec, EphemerisSource, PlanetRotation, PlanetSpec,
+    SharedSpk, ROOT_FRAME,
 };
 pub(crate) use environment::{EnvironmentTime, NodeSnapshot};
 pub(crate) use gravity_controls::{gravity_gradient_torque, ApparentGravity, IntegrationOrigin};

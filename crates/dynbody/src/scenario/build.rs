@@ -293,6 +293,12 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
         located(source, "states", world.propagate_state(body))?;
     }
 
+    // Body actions: staged, order-independent.
+    let actions = super::initializers::initializer_actions(&file.initializers, source, &attitude)?;
+    if !actions.is_empty() {
+        located(source, "initializers", world.apply_actions(&actions))?;
+    }
+
     for (i, l) in file.loads.iter().enumerate() {
         let at = format!("loads[{i}] '{}.{}'", l.body, l.name);
         let body = located(source, &at, world.body_id(&l.body))?;
@@ -321,11 +327,18 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
 
     let mut events = Vec::new();
     for (i, e) in file.events.iter().enumerate() {
-        let at = format!("events[{i}] at t = {} s", e.time);
-        let time = if e.time == 0.0 {
+        let Some(event_time) = e.time else {
+            return Err(invalid(
+                source,
+                &format!("events[{i}]"),
+                "needs a time (s from the start)",
+            ));
+        };
+        let at = format!("events[{i}] at t = {event_time} s");
+        let time = if event_time == 0.0 {
             crate::time::Duration::ZERO
         } else {
-            located(source, &at, duration_from_seconds(e.time, "event time"))?
+            located(source, &at, duration_from_seconds(event_time, "event time"))?
         };
         if time > duration {
             return Err(invalid(
@@ -337,176 +350,8 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
                 ),
             ));
         }
-        let forms = [
-            e.set_load.is_some(),
-            e.set_state.is_some(),
-            e.attach.is_some(),
-            e.detach.is_some(),
-            e.attach_to_frame.is_some(),
-            e.detach_from_frame.is_some(),
-            e.set_gravity.is_some(),
-            e.switch_frame.is_some(),
-        ];
-        if forms.iter().filter(|f| **f).count() != 1 {
-            return Err(invalid(
-                source,
-                &at,
-                "give exactly one of set_load, set_state, attach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame",
-            ));
-        }
-        if let Some(g) = &e.set_gravity {
-            let body = located(source, &at, world.body_id(&g.body))?;
-            let control = super::environment::set_gravity_control(g);
-            // Validate now (against a copy), so a bad event fails at load time.
-            let mut probe_world = world.clone();
-            located(
-                source,
-                &at,
-                probe_world.set_gravity_control(body, control.clone()),
-            )?;
-            events.push((time, Action::SetGravity { body, control }));
-            continue;
-        }
-        if let Some(w) = &e.switch_frame {
-            let body = located(source, &at, world.body_id(&w.body))?;
-            let frame = located(source, &at, world.frame_id(&w.frame))?;
-            events.push((time, Action::SwitchFrame { body, frame }));
-            continue;
-        }
-        if let Some(k) = &e.attach_to_frame {
-            let body = located(source, &at, world.body_id(&k.body))?;
-            let reference = located(source, &at, world.frame_id(&k.frame))?;
-            let body_frame = body_frame(
-                &world,
-                source,
-                &at,
-                body,
-                k.body_frame.as_deref().unwrap_or("structure"),
-            )?;
-            let offset = if k.here {
-                None
-            } else {
-                let q = match &k.orientation {
-                    Some(o) => attitude(source, &at, o)?,
-                    None => LeftQuaternion::identity(),
-                };
-                let position = v3(k.position.unwrap_or_default());
-                Some(located(
-                    source,
-                    &at,
-                    Pose::from_quaternion(position, &q, || at.clone()),
-                )?)
-            };
-            events.push((
-                time,
-                Action::AttachToFrame {
-                    body,
-                    reference,
-                    body_frame,
-                    offset,
-                },
-            ));
-            continue;
-        }
-        if let Some(k) = &e.detach_from_frame {
-            let body = located(source, &at, world.body_id(&k.body))?;
-            events.push((time, Action::DetachFromFrame(body)));
-            continue;
-        }
-        if let Some(a) = &e.attach {
-            if e.set_load.is_some() || e.set_state.is_some() || e.detach.is_some() {
-                return Err(invalid(
-                    source,
-                    &at,
-                    "give exactly one of set_load, set_state, attach, detach",
-                ));
-            }
-            let child = located(source, &at, world.body_id(&a.child))?;
-            let parent = located(source, &at, world.body_id(&a.parent))?;
-            events.push((
-                time,
-                Action::Attach {
-                    child,
-                    parent,
-                    geometry: owned_geometry(source, &at, a)?,
-                },
-            ));
-            continue;
-        }
-        if let Some(d) = &e.detach {
-            if e.set_load.is_some() || e.set_state.is_some() {
-                return Err(invalid(
-                    source,
-                    &at,
-                    "give exactly one of set_load, set_state, attach, detach",
-                ));
-            }
-            let child = located(source, &at, world.body_id(&d.child))?;
-            let parent = match &d.parent {
-                Some(p) => Some(located(source, &at, world.body_id(p))?),
-                None => None,
-            };
-            events.push((time, Action::Detach { child, parent }));
-            continue;
-        }
-        match (&e.set_load, &e.set_state) {
-            (Some(s), None) => {
-                let body = located(source, &at, world.body_id(&s.body))?;
-                let id = located(source, &at, world.load_id(body, &s.name))?;
-                let current = located(source, &at, world.loads(body))?
-                    .iter()
-                    .nth(id.index)
-                    .map(|l| l.load);
-                let new = match (current, s.force, s.torque) {
-                    (_, None, None) => None,
-                    (Some(Load::Force(_)), Some(f), None) => Some(Load::Force(v3(f))),
-                    (Some(Load::Torque(_)), None, Some(t)) => Some(Load::Torque(v3(t))),
-                    (Some(Load::Wrench { point, torque, .. }), Some(f), t) => Some(Load::Wrench {
-                        force: v3(f),
-                        torque: t.map(v3).unwrap_or(torque),
-                        point,
-                    }),
-                    (Some(Load::Wrench { point, force, .. }), None, Some(t)) => Some(Load::Wrench {
-                        force,
-                        torque: v3(t),
-                        point,
-                    }),
-                    _ => {
-                        return Err(invalid(
-                            source,
-                            &at,
-                            &format!("load '{}' is not of the kind given", s.name),
-                        ))
-                    }
-                };
-                if let Some(load) = new {
-                    load.check_finite(|| at.clone())
-                        .map_err(|e| invalid(source, &at, &e.to_string()))?;
-                    events.push((time, Action::SetLoad(id, load)));
-                }
-                if let Some(active) = s.active {
-                    events.push((time, Action::SetLoadActive(id, active)));
-                }
-            }
-            (None, Some(s)) => {
-                let (body, frame, items, state) = state_action(&world, source, &at, s)?;
-                events.push((
-                    time,
-                    Action::SetState {
-                        body,
-                        frame,
-                        items,
-                        state,
-                    },
-                ));
-            }
-            _ => {
-                return Err(invalid(
-                    source,
-                    &at,
-                    "give exactly one of set_load, set_state, attach, detach",
-                ))
-            }
+        for action in event_actions(&world, source, &at, e)? {
+            events.push((time, action));
         }
     }
 
@@ -533,10 +378,236 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
         }
     };
     let frame_switches = super::environment::frame_switches(&world, &file.frame_switches, source)?;
+    let mut triggers = Vec::new();
+    for (i, t) in file.triggers.iter().enumerate() {
+        let name = t.name.clone().unwrap_or_else(|| format!("triggers[{i}]"));
+        let at = format!("triggers[{i}] '{name}'");
+        if t.then.time.is_some() {
+            return Err(invalid(
+                source,
+                &at,
+                "a trigger's action has no time: it happens when the condition holds",
+            ));
+        }
+        let frame = located(source, &at, world.frame_id(&t.when.frame))?;
+        let reference = located(source, &at, world.frame_id(&t.when.reference))?;
+        let (distance, sense) = match (t.when.below, t.when.above) {
+            (Some(d), None) => (d, crate::sim::SwitchSense::Approach),
+            (None, Some(d)) => (d, crate::sim::SwitchSense::Departure),
+            _ => return Err(invalid(source, &at, "when needs exactly one of below, above")),
+        };
+        if !(distance.is_finite() && distance >= 0.0) {
+            return Err(invalid(
+                source,
+                &at,
+                &format!("the distance must be finite and ≥ 0 m (got {distance})"),
+            ));
+        }
+        for action in event_actions(&world, source, &at, &t.then)? {
+            triggers.push(crate::sim::Trigger {
+                name: name.clone(),
+                condition: crate::sim::Condition::Distance {
+                    frame,
+                    reference,
+                    distance,
+                    sense,
+                },
+                action,
+                fired_at: None,
+            });
+        }
+    }
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
+    simulation.triggers = triggers;
     simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
     Ok(simulation)
+}
+
+/// The actions of one event or trigger entry (a `set_load` with `active` gives two).
+fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result<Vec<Action>> {
+    let mut out = Vec::new();
+    let at = at.to_string();
+    let forms = [
+        e.set_load.is_some(),
+        e.set_state.is_some(),
+        e.attach.is_some(),
+        e.detach.is_some(),
+        e.attach_to_frame.is_some(),
+        e.detach_from_frame.is_some(),
+        e.set_gravity.is_some(),
+        e.switch_frame.is_some(),
+        e.initialize.is_some(),
+        e.set_mass.is_some(),
+    ];
+    if forms.iter().filter(|f| **f).count() != 1 {
+        return Err(invalid(
+            source,
+            &at,
+            "give exactly one of set_load, set_state, attach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame, initialize, set_mass",
+        ));
+    }
+    if let Some(spec) = &e.initialize {
+        let init = super::initializers::state_init(spec, source, &at, &attitude)?;
+        located(source, &at, world.body_id(&init.body))?;
+        out.push(Action::Initialize(Box::new(init)));
+        return Ok(out);
+    }
+    if let Some(spec) = &e.set_mass {
+        let body = located(source, &at, world.body_id(&spec.body))?;
+        let properties = super::initializers::mass_properties(spec, source, &at, &attitude)?;
+        out.push(Action::SetMass {
+            body,
+            properties: Box::new(properties),
+        });
+        return Ok(out);
+    }
+    if let Some(g) = &e.set_gravity {
+        let body = located(source, &at, world.body_id(&g.body))?;
+        let control = super::environment::set_gravity_control(g);
+        // Validate now (against a copy), so a bad event fails at load time.
+        let mut probe_world = world.clone();
+        located(
+            source,
+            &at,
+            probe_world.set_gravity_control(body, control.clone()),
+        )?;
+        out.push(Action::SetGravity { body, control });
+        return Ok(out);
+    }
+    if let Some(w) = &e.switch_frame {
+        let body = located(source, &at, world.body_id(&w.body))?;
+        let frame = located(source, &at, world.frame_id(&w.frame))?;
+        out.push(Action::SwitchFrame { body, frame });
+        return Ok(out);
+    }
+    if let Some(k) = &e.attach_to_frame {
+        let body = located(source, &at, world.body_id(&k.body))?;
+        let reference = located(source, &at, world.frame_id(&k.frame))?;
+        let body_frame = body_frame(
+            world,
+            source,
+            &at,
+            body,
+            k.body_frame.as_deref().unwrap_or("structure"),
+        )?;
+        let offset = if k.here {
+            None
+        } else {
+            let q = match &k.orientation {
+                Some(o) => attitude(source, &at, o)?,
+                None => LeftQuaternion::identity(),
+            };
+            let position = v3(k.position.unwrap_or_default());
+            Some(located(
+                source,
+                &at,
+                Pose::from_quaternion(position, &q, || at.clone()),
+            )?)
+        };
+        out.push(Action::AttachToFrame {
+            body,
+            reference,
+            body_frame,
+            offset,
+        });
+        return Ok(out);
+    }
+    if let Some(k) = &e.detach_from_frame {
+        let body = located(source, &at, world.body_id(&k.body))?;
+        out.push(Action::DetachFromFrame(body));
+        return Ok(out);
+    }
+    if let Some(a) = &e.attach {
+        if e.set_load.is_some() || e.set_state.is_some() || e.detach.is_some() {
+            return Err(invalid(
+                source,
+                &at,
+                "give exactly one of set_load, set_state, attach, detach",
+            ));
+        }
+        let child = located(source, &at, world.body_id(&a.child))?;
+        let parent = located(source, &at, world.body_id(&a.parent))?;
+        out.push(Action::Attach {
+            child,
+            parent,
+            geometry: owned_geometry(source, &at, a)?,
+        });
+        return Ok(out);
+    }
+    if let Some(d) = &e.detach {
+        if e.set_load.is_some() || e.set_state.is_some() {
+            return Err(invalid(
+                source,
+                &at,
+                "give exactly one of set_load, set_state, attach, detach",
+            ));
+        }
+        let child = located(source, &at, world.body_id(&d.child))?;
+        let parent = match &d.parent {
+            Some(p) => Some(located(source, &at, world.body_id(p))?),
+            None => None,
+        };
+        out.push(Action::Detach { child, parent });
+        return Ok(out);
+    }
+    match (&e.set_load, &e.set_state) {
+        (Some(s), None) => {
+            let body = located(source, &at, world.body_id(&s.body))?;
+            let id = located(source, &at, world.load_id(body, &s.name))?;
+            let current = located(source, &at, world.loads(body))?
+                .iter()
+                .nth(id.index)
+                .map(|l| l.load);
+            let new = match (current, s.force, s.torque) {
+                (_, None, None) => None,
+                (Some(Load::Force(_)), Some(f), None) => Some(Load::Force(v3(f))),
+                (Some(Load::Torque(_)), None, Some(t)) => Some(Load::Torque(v3(t))),
+                (Some(Load::Wrench { point, torque, .. }), Some(f), t) => Some(Load::Wrench {
+                    force: v3(f),
+                    torque: t.map(v3).unwrap_or(torque),
+                    point,
+                }),
+                (Some(Load::Wrench { point, force, .. }), None, Some(t)) => Some(Load::Wrench {
+                    force,
+                    torque: v3(t),
+                    point,
+                }),
+                _ => {
+                    return Err(invalid(
+                        source,
+                        &at,
+                        &format!("load '{}' is not of the kind given", s.name),
+                    ))
+                }
+            };
+            if let Some(load) = new {
+                load.check_finite(|| at.clone())
+                    .map_err(|e| invalid(source, &at, &e.to_string()))?;
+                out.push(Action::SetLoad(id, load));
+            }
+            if let Some(active) = s.active {
+                out.push(Action::SetLoadActive(id, active));
+            }
+        }
+        (None, Some(s)) => {
+            let (body, frame, items, state) = state_action(world, source, &at, s)?;
+            out.push(Action::SetState {
+                body,
+                frame,
+                items,
+                state,
+            });
+        }
+        _ => {
+            return Err(invalid(
+                source,
+                &at,
+                "give exactly one of set_load, set_state, attach, detach",
+            ))
+        }
+    }
+    Ok(out)
 }
 
 /// The geometry of an attachment entry: mated points, or a pose.
@@ -580,6 +651,9 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
         None => (subject, None),
     };
     let frame = located(source, &at, world.frame_id(frame_name))?;
+    if let Some(which) = item.strip_prefix("lvlh_") {
+        return lvlh_probe(world, source, &at, frame, reference_name, which);
+    }
     let reference = match reference_name {
         Some(r) => located(source, &at, world.frame_id(r))?,
         None => match located(source, &at, world.frames().get(frame))?.parent() {
@@ -611,9 +685,106 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
         "velocity" => Ok(Probe::State { frame, reference, item: 1 }),
         "quaternion" => Ok(Probe::State { frame, reference, item: 2 }),
         "ang_vel" => Ok(Probe::State { frame, reference, item: 3 }),
+        "orbital_elements" => {
+            let (planet, _) = planet_frame(world, source, &at, reference)?;
+            let mu = located(source, &at, planet_environment(world, source, &at)?.mu(&planet))?;
+            Ok(Probe::Elements { frame, reference, mu })
+        }
+        "geodetic" | "ned_velocity" | "ned_quaternion" | "ned_ang_vel" => {
+            let (planet, fixed) = planet_frame(world, source, &at, reference)?;
+            if !fixed {
+                return Err(invalid(source, &at, "geodetic and NED states are relative to a planet-fixed frame (e.g. '@Earth.pfix')"));
+            }
+            let environment = planet_environment(world, source, &at)?;
+            let shape = located(source, &at, crate::actions::default_shape(environment, &planet))?;
+            Ok(match item {
+                "geodetic" => Probe::Geodetic { frame, fixed: reference, shape },
+                "ned_velocity" => Probe::Ned { frame, fixed: reference, shape, item: 1 },
+                "ned_quaternion" => Probe::Ned { frame, fixed: reference, shape, item: 2 },
+                _ => Probe::Ned { frame, fixed: reference, shape, item: 3 },
+            })
+        }
+        euler if euler.starts_with("euler_") => {
+            let sequence: EulerSequence = located(source, &at, euler["euler_".len()..].parse())?;
+            Ok(Probe::Euler { frame, reference, sequence })
+        }
         "acceleration" => derivative(0),
         "non_grav_acceleration" => derivative(1),
         "angular_acceleration" => derivative(2),
-        other => Err(invalid(source, &at, &format!("unknown item '{other}' (position, velocity, quaternion, ang_vel, acceleration, non_grav_acceleration, angular_acceleration)"))),
+        other => Err(invalid(source, &at, &format!("unknown item '{other}' (position, velocity, quaternion, ang_vel, acceleration, non_grav_acceleration, angular_acceleration, euler_<sequence>, orbital_elements, geodetic, ned_velocity, ned_quaternion, ned_ang_vel, lvlh_position, lvlh_velocity, lvlh_quaternion, lvlh_ang_vel)"))),
     }
+}
+
+/// The environment, for probes that need planets.
+fn planet_environment<'a>(world: &'a World, source: &str, at: &str) -> Result<&'a crate::env::Environment> {
+    world.environment().ok_or_else(|| {
+        invalid(
+            source,
+            at,
+            "this derived state needs an [environment] with the planet",
+        )
+    })
+}
+
+/// The planet whose inertial or planet-fixed frame `frame` is, and whether it is the fixed one.
+fn planet_frame(world: &World, source: &str, at: &str, frame: FrameId) -> Result<(String, bool)> {
+    planet_environment(world, source, at)?
+        .planet_of_frame(frame)
+        .map(|(p, fixed)| (p.to_string(), fixed))
+        .ok_or_else(|| {
+            invalid(
+                source,
+                at,
+                "the reference must be a planet's inertial or planet-fixed frame (e.g. '@Earth.inertial')",
+            )
+        })
+}
+
+/// `<frame>@<vehicle>.lvlh_<item>`: the state relative to the LVLH frame of a vehicle about
+/// the planet whose inertial frame is that vehicle's integration frame.
+fn lvlh_probe(
+    world: &World,
+    source: &str,
+    at: &str,
+    frame: FrameId,
+    vehicle: Option<&str>,
+    which: &str,
+) -> Result<Probe> {
+    let Some(vehicle) = vehicle else {
+        return Err(invalid(
+            source,
+            at,
+            "an LVLH state names its vehicle: '<frame>@<vehicle>.lvlh_<item>'",
+        ));
+    };
+    let body = located(source, at, world.body_id(vehicle))?;
+    let b = located(source, at, world.body(body))?;
+    let integration = b.integration_frame();
+    let (_, fixed) = planet_frame(world, source, at, integration)?;
+    if fixed {
+        return Err(invalid(
+            source,
+            at,
+            "the vehicle's integration frame must be a planet's inertial frame",
+        ));
+    }
+    let item = match which {
+        "position" => 0,
+        "velocity" => 1,
+        "quaternion" => 2,
+        "ang_vel" => 3,
+        other => {
+            return Err(invalid(
+                source,
+                at,
+                &format!("unknown LVLH item '{other}' (position, velocity, quaternion, ang_vel)"),
+            ))
+        }
+    };
+    Ok(Probe::Lvlh {
+        frame,
+        vehicle: b.composite_body(),
+        planet: integration,
+        item,
+    })
 }

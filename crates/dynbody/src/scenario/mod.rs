@@ -7,6 +7,7 @@
 
 mod build;
 mod environment;
+mod initializers;
 mod schema;
 
 pub use environment::{data_path, resolve_data_file};

@@ -36,6 +36,165 @@ pub struct ScenarioFile {
     /// Distance-triggered integration-frame switches.
     #[serde(default)]
     pub frame_switches: Vec<FrameSwitchSpec>,
+    /// Actions fired once when a condition first holds after a step.
+    #[serde(default)]
+    pub triggers: Vec<TriggerSpec>,
+    /// State initializations relative to any frame, an LVLH or NED frame, or by orbital
+    /// elements (JEOD body actions), applied after `attachments` and `states` in staged
+    /// passes: the order they are listed in does not matter.
+    #[serde(default)]
+    pub initializers: Vec<InitializerSpec>,
+}
+
+/// `[[triggers]]`: `when` a distance condition first holds (checked after every step), do
+/// `then` (any event action: attach, detach, switch_frame, initialize, set_mass, set_load,
+/// set_state, set_gravity, attach_to_frame, detach_from_frame) once.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TriggerSpec {
+    /// Name in errors and reports (default `triggers[k]`).
+    pub name: Option<String>,
+    /// The condition.
+    pub when: DistanceConditionSpec,
+    /// The action (an `[[events]]` entry without `time`).
+    pub then: EventSpec,
+}
+
+/// `{ frame = "chaser.probe", reference = "target.dock", below = 0.5 }` (or `above`): the
+/// distance between the two frames' origins, m.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DistanceConditionSpec {
+    /// One frame.
+    pub frame: String,
+    /// The other.
+    pub reference: String,
+    /// Fires when the distance is below this, m.
+    pub below: Option<f64>,
+    /// Fires when the distance is above this, m.
+    pub above: Option<f64>,
+}
+
+/// `[[initializers]]`: the state of a body frame relative to a reference (JEOD
+/// `DynBodyInit*`). Give exactly one reference (`reference`, `lvlh` or `ned`) and the values:
+/// `position` + `velocity` (translational), `attitude` + `ang_vel` (rotational), all four
+/// (full), or `elements` (with a planet's inertial or planet-fixed frame as `reference`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitializerSpec {
+    /// Name in errors and reports (default `initializers[k]`).
+    pub name: Option<String>,
+    /// The body whose tree is set.
+    pub body: String,
+    /// The subject body frame (short or full name; default `"composite_body"`).
+    pub frame: Option<String>,
+    /// A reference frame by name.
+    pub reference: Option<String>,
+    /// The LVLH frame of a vehicle: `{ vehicle = "...", planet = "Earth" }`.
+    pub lvlh: Option<LvlhSpec>,
+    /// The NED frame of a geodetic site.
+    pub ned: Option<NedSpec>,
+    /// Position, m, reference axes.
+    pub position: Option<[f64; 3]>,
+    /// Velocity, m/s, as seen in the reference frame.
+    pub velocity: Option<[f64; 3]>,
+    /// Attitude relative to the reference.
+    pub attitude: Option<AttitudeSpec>,
+    /// Angular velocity relative to the reference, rad/s, the subject's axes.
+    pub ang_vel: Option<[f64; 3]>,
+    /// Orbital elements.
+    pub elements: Option<ElementsSpec>,
+}
+
+/// `{ vehicle = "...", planet = "Earth" }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LvlhSpec {
+    /// The vehicle whose LVLH frame it is.
+    pub vehicle: String,
+    /// The planet it orbits.
+    pub planet: String,
+}
+
+/// `{ planet = "Earth", latitude_deg, longitude_deg, altitude, shape }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NedSpec {
+    /// The planet (with a planet-fixed frame).
+    pub planet: String,
+    /// Geodetic latitude, degrees.
+    pub latitude_deg: f64,
+    /// Longitude, degrees east.
+    pub longitude_deg: f64,
+    /// Altitude above the planet's surface, m.
+    pub altitude: f64,
+    /// `"wgs84"` (the Earth's default), `"spherical"` (the default elsewhere), or
+    /// `{ equatorial_radius, flattening }`.
+    pub shape: Option<ShapeSpec>,
+}
+
+/// A planet shape.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum ShapeSpec {
+    /// `"wgs84"` or `"spherical"`.
+    Named(String),
+    /// An ellipsoid.
+    Ellipsoid {
+        /// m.
+        equatorial_radius: f64,
+        /// 0 for a sphere.
+        flattening: f64,
+    },
+}
+
+/// `elements = { set = 2, semi_major_axis = .., eccentricity = .., inclination_deg = .., ... }`:
+/// JEOD's element sets and their inputs (angles in degrees, lengths in m, times in s):
+/// 1: `semi_major_axis, eccentricity, inclination_deg, raan_deg, arg_periapsis_deg,
+/// time_since_periapsis`; 2: the same with `mean_anomaly_deg`; 3: `semi_latus_rectum,
+/// eccentricity, inclination_deg, raan_deg, arg_periapsis_deg, true_anomaly_deg`; 4:
+/// `inclination_deg, raan_deg, periapsis_altitude, apoapsis_altitude, arg_periapsis_deg,
+/// true_anomaly_deg`; 5: set 4 with `time_since_periapsis`; 6: `semi_major_axis,
+/// inclination_deg, raan_deg, arg_latitude_deg, radius, radial_velocity`; 10:
+/// `semi_major_axis, eccentricity, inclination_deg, true_anomaly_deg, raan_deg,
+/// arg_periapsis_deg`; 11: `apoapsis_altitude, periapsis_altitude, inclination_deg,
+/// true_anomaly_deg, raan_deg, arg_periapsis_deg`. Altitudes are above `planet_radius`
+/// (default: the planet's equatorial radius).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ElementsSpec {
+    /// 1–6, 10 or 11.
+    pub set: u8,
+    /// m.
+    pub semi_major_axis: Option<f64>,
+    /// —.
+    pub eccentricity: Option<f64>,
+    /// Degrees.
+    pub inclination_deg: Option<f64>,
+    /// Right ascension of the ascending node, degrees.
+    pub raan_deg: Option<f64>,
+    /// Degrees.
+    pub arg_periapsis_deg: Option<f64>,
+    /// s.
+    pub time_since_periapsis: Option<f64>,
+    /// Degrees.
+    pub mean_anomaly_deg: Option<f64>,
+    /// m.
+    pub semi_latus_rectum: Option<f64>,
+    /// Degrees.
+    pub true_anomaly_deg: Option<f64>,
+    /// m above `planet_radius`.
+    pub periapsis_altitude: Option<f64>,
+    /// m above `planet_radius`.
+    pub apoapsis_altitude: Option<f64>,
+    /// Argument of latitude ω + ν, degrees.
+    pub arg_latitude_deg: Option<f64>,
+    /// Orbital radius, m.
+    pub radius: Option<f64>,
+    /// Radial velocity, m/s.
+    pub radial_velocity: Option<f64>,
+    /// The radius altitudes are measured from, m.
+    pub planet_radius: Option<f64>,
 }
 
 /// `[environment]`.
@@ -319,8 +478,9 @@ pub struct LoadSpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EventSpec {
-    /// Seconds from the start; a step ends exactly here.
-    pub time: f64,
+    /// Seconds from the start; a step ends exactly here (required in `[[events]]`; absent
+    /// in a trigger's `then`).
+    pub time: Option<f64>,
     /// Set a load's value (same kind as declared).
     pub set_load: Option<SetLoadSpec>,
     /// Override a state (then propagated).
@@ -337,6 +497,30 @@ pub struct EventSpec {
     pub set_gravity: Option<SetGravitySpec>,
     /// Switch a body's integration frame.
     pub switch_frame: Option<SwitchFrameSpec>,
+    /// Override a state relative to any reference (the form of `[[initializers]]`; the
+    /// reference must be ready at that time).
+    pub initialize: Option<InitializerSpec>,
+    /// Change a body's core mass properties.
+    pub set_mass: Option<SetMassSpec>,
+}
+
+/// A mass-property change: `{ body, mass, center_of_mass, inertia | principal_moments,
+/// body_axes }` (the structure's state is kept).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SetMassSpec {
+    /// The body.
+    pub body: String,
+    /// kg.
+    pub mass: f64,
+    /// Structural frame, m.
+    pub center_of_mass: [f64; 3],
+    /// Body axes, about the CoM, kg·m² (tensor form).
+    pub inertia: Option<[[f64; 3]; 3]>,
+    /// Or principal moments, kg·m².
+    pub principal_moments: Option<[f64; 3]>,
+    /// `T_struct_body` (default aligned).
+    pub body_axes: Option<AttitudeSpec>,
 }
 
 /// A kinematic attachment event.

@@ -8,6 +8,8 @@ mod step;
 mod user_states;
 pub(crate) mod world;
 
-pub use simulation::{Action, FrameSwitchTrigger, OwnedGeometry, Probe, Recording, Simulation, SwitchSense};
+pub use simulation::{
+    Action, Condition, FrameSwitchTrigger, OwnedGeometry, Probe, Recording, Simulation, SwitchSense, Trigger,
+};
 pub use user_states::{UserStateDerivative, UserStates};
 pub use world::World;

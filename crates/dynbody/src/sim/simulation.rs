@@ -52,6 +52,15 @@ pub enum Action {
         /// The new integration frame.
         frame: FrameId,
     },
+    /// Apply a state initialization (relative to any reference; it must be ready).
+    Initialize(Box<crate::actions::StateInit>),
+    /// Change a body's core mass properties (the structure's state is kept).
+    SetMass {
+        /// The body.
+        body: BodyId,
+        /// The new core properties.
+        properties: Box<crate::mass::MassProperties>,
+    },
     /// Add or replace one gravity control of a body.
     SetGravity {
         /// The body.
@@ -130,6 +139,37 @@ pub struct FrameSwitchTrigger {
     pub fired_at: Option<f64>,
 }
 
+/// A condition checked after every step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Condition {
+    /// The distance between the origins of `frame` and `reference` (m) is below
+    /// (approach) or above (departure) `distance`.
+    Distance {
+        /// One frame.
+        frame: FrameId,
+        /// The other.
+        reference: FrameId,
+        /// m.
+        distance: f64,
+        /// Below or above.
+        sense: SwitchSense,
+    },
+}
+
+/// An action fired once, after the first step at whose end its condition holds (JEOD's
+/// body actions with an activation condition).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trigger {
+    /// Name in reports.
+    pub name: String,
+    /// When.
+    pub condition: Condition,
+    /// What.
+    pub action: Action,
+    /// Elapsed time (s) at which it fired, once it has.
+    pub fired_at: Option<f64>,
+}
+
 /// One recorded quantity.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Probe {
@@ -151,17 +191,90 @@ pub enum Probe {
         /// Which one.
         item: u8,
     },
+    /// Euler angles (rad) of `frame` relative to `reference` in `sequence` (JEOD
+    /// transformation sequence of `T_reference_frame`).
+    Euler {
+        /// Subject.
+        frame: FrameId,
+        /// Reference.
+        reference: FrameId,
+        /// The sequence.
+        sequence: crate::math::EulerSequence,
+    },
+    /// Orbital elements of `frame`'s origin relative to `reference` (a planet's inertial or
+    /// planet-fixed frame) with the planet's GM `mu`: the columns of [`ELEMENT_COLUMNS`].
+    Elements {
+        /// Subject.
+        frame: FrameId,
+        /// The planet frame.
+        reference: FrameId,
+        /// GM, m³/s².
+        mu: f64,
+    },
+    /// Geodetic latitude, longitude (rad) and altitude (m) of `frame`'s origin on a planet
+    /// of `shape` whose planet-fixed frame is `fixed`.
+    Geodetic {
+        /// Subject.
+        frame: FrameId,
+        /// The planet-fixed frame.
+        fixed: FrameId,
+        /// The planet's shape.
+        shape: crate::derived::PlanetShape,
+    },
+    /// The state of `frame` relative to the LVLH frame of `vehicle` (its composite body
+    /// frame) about the planet whose inertial frame is `planet`: position (0), velocity (1),
+    /// quaternion (2), angular velocity (3).
+    Lvlh {
+        /// Subject.
+        frame: FrameId,
+        /// The vehicle's composite body frame.
+        vehicle: FrameId,
+        /// The planet's inertial frame.
+        planet: FrameId,
+        /// Which item.
+        item: u8,
+    },
+    /// The state of `frame` relative to the NED frame at its own geodetic sub-point on the
+    /// planet of `shape` with planet-fixed frame `fixed`: velocity (1: north, east, down,
+    /// m/s, relative to the planet-fixed frame), quaternion (2), angular velocity (3).
+    Ned {
+        /// Subject.
+        frame: FrameId,
+        /// The planet-fixed frame.
+        fixed: FrameId,
+        /// The planet's shape.
+        shape: crate::derived::PlanetShape,
+        /// Which item.
+        item: u8,
+    },
 }
 
 impl Probe {
     /// Number of columns.
     pub fn width(&self) -> usize {
         match self {
-            Probe::State { item: 2, .. } => 4,
+            Probe::State { item: 2, .. } | Probe::Lvlh { item: 2, .. } | Probe::Ned { item: 2, .. } => 4,
+            Probe::Elements { .. } => ELEMENT_COLUMNS.len(),
             _ => 3,
         }
     }
 }
+
+/// The columns of an orbital-elements probe, in order (SI: m, rad, s, J/kg).
+pub const ELEMENT_COLUMNS: [&str; 12] = [
+    "semi_major_axis",
+    "eccentricity",
+    "inclination",
+    "raan",
+    "arg_periapsis",
+    "true_anomaly",
+    "mean_anomaly",
+    "period",
+    "specific_energy",
+    "periapsis_radius",
+    "apoapsis_radius",
+    "arg_latitude",
+];
 
 /// Recorded samples: `times` (s) and one row of `values` per time, columns named in `columns`.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -172,6 +285,16 @@ pub struct Recording {
     pub times: Vec<f64>,
     /// Row-major samples, `times.len() × columns.len()`.
     pub values: Vec<f64>,
+}
+
+/// Appends position (0), velocity (1), quaternion (2) or angular velocity (3) of a state.
+fn push_item(values: &mut Vec<f64>, s: &FrameState, item: u8) {
+    match item {
+        0 => values.extend_from_slice(s.position.as_slice()),
+        1 => values.extend_from_slice(s.velocity.as_slice()),
+        2 => values.extend_from_slice(&s.attitude().to_scalar_first()),
+        _ => values.extend_from_slice(s.ang_vel.as_slice()),
+    }
 }
 
 /// A ready-to-run simulation.
@@ -197,6 +320,8 @@ pub struct Simulation {
     pub steps_taken: u64,
     /// Distance-triggered frame switches (checked after every step).
     pub frame_switches: Vec<FrameSwitchTrigger>,
+    /// Condition-triggered actions (checked after every step, after the frame switches).
+    pub triggers: Vec<Trigger>,
     next_event: usize,
 }
 
@@ -229,6 +354,7 @@ impl Simulation {
             recording_file: None,
             steps_taken: 0,
             frame_switches: Vec::new(),
+            triggers: Vec::new(),
             next_event: 0,
         }
     }
@@ -261,6 +387,7 @@ impl Simulation {
             self.steps_taken += 1;
             self.apply_due_events()?;
             self.apply_frame_switches()?;
+            self.apply_triggers()?;
             self.record_if_due()?;
         }
         Ok(())
@@ -274,44 +401,83 @@ impl Simulation {
                 break;
             }
             let action = action.clone();
-            match action {
-                Action::SetLoad(id, load) => self.world.set_load(id, load)?,
-                Action::SetLoadActive(id, active) => self.world.set_load_active(id, active)?,
-                Action::SetState {
-                    body,
-                    frame,
-                    items,
-                    state,
-                } => {
-                    self.world.set_state(body, items, &state, frame)?;
-                    self.world.propagate_state(body)?;
-                }
-                Action::Attach {
-                    child,
-                    parent,
-                    geometry,
-                } => self.world.attach(child, parent, geometry.as_geometry())?,
-                Action::Detach { child, parent } => match parent {
-                    Some(p) => self.world.detach_from(child, p)?,
-                    None => self.world.detach(child)?,
-                },
-                Action::AttachToFrame {
-                    body,
-                    reference,
-                    body_frame,
-                    offset,
-                } => match offset {
-                    Some(offset) => self.world.attach_to_frame(body, reference, body_frame, offset)?,
-                    None => self.world.attach_to_frame_here(body, reference, body_frame)?,
-                },
-                Action::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
-                Action::SwitchFrame { body, frame } => self.world.switch_integration_frame(body, frame)?,
-                Action::SetGravity { body, control } => self.world.set_gravity_control(body, control)?,
-            }
+            self.apply_action(action)?;
             self.next_event += 1;
             applied = true;
         }
         if applied {
+            self.world.reset_integrators();
+        }
+        Ok(())
+    }
+
+    /// Carries out one action.
+    fn apply_action(&mut self, action: Action) -> Result<()> {
+        match action {
+            Action::SetLoad(id, load) => self.world.set_load(id, load)?,
+            Action::SetLoadActive(id, active) => self.world.set_load_active(id, active)?,
+            Action::SetState {
+                body,
+                frame,
+                items,
+                state,
+            } => {
+                self.world.set_state(body, items, &state, frame)?;
+                self.world.propagate_state(body)?;
+            }
+            Action::Attach {
+                child,
+                parent,
+                geometry,
+            } => self.world.attach(child, parent, geometry.as_geometry())?,
+            Action::Detach { child, parent } => match parent {
+                Some(p) => self.world.detach_from(child, p)?,
+                None => self.world.detach(child)?,
+            },
+            Action::AttachToFrame {
+                body,
+                reference,
+                body_frame,
+                offset,
+            } => match offset {
+                Some(offset) => self.world.attach_to_frame(body, reference, body_frame, offset)?,
+                None => self.world.attach_to_frame_here(body, reference, body_frame)?,
+            },
+            Action::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
+            Action::SwitchFrame { body, frame } => self.world.switch_integration_frame(body, frame)?,
+            Action::SetGravity { body, control } => self.world.set_gravity_control(body, control)?,
+            Action::Initialize(init) => self.world.initialize_now(&init)?,
+            Action::SetMass { body, properties } => self.world.set_core_properties(body, *properties)?,
+        }
+        Ok(())
+    }
+
+    /// Fires the triggers whose condition now holds (each once).
+    fn apply_triggers(&mut self) -> Result<()> {
+        let mut fired = false;
+        for k in 0..self.triggers.len() {
+            if self.triggers[k].fired_at.is_some() {
+                continue;
+            }
+            let Condition::Distance {
+                frame,
+                reference,
+                distance,
+                sense,
+            } = self.triggers[k].condition;
+            let d = self.world.relative_state(frame, reference)?.position.norm();
+            let due = match sense {
+                SwitchSense::Approach => d < distance,
+                SwitchSense::Departure => d > distance,
+            };
+            if due {
+                let action = self.triggers[k].action.clone();
+                self.apply_action(action)?;
+                self.triggers[k].fired_at = Some(self.world.clock.elapsed_seconds());
+                fired = true;
+            }
+        }
+        if fired {
             self.world.reset_integrators();
         }
         Ok(())
@@ -378,6 +544,64 @@ impl Simulation {
                             .extend_from_slice(&s.attitude().to_scalar_first()),
                         _ => self.recording.values.extend_from_slice(s.ang_vel.as_slice()),
                     }
+                }
+                Probe::Euler {
+                    frame,
+                    reference,
+                    sequence,
+                } => {
+                    let s = self.world.relative_state(frame, reference)?;
+                    self.recording
+                        .values
+                        .extend_from_slice(&sequence.from_matrix(s.matrix()));
+                }
+                Probe::Elements { frame, reference, mu } => {
+                    let s = self.world.relative_state(frame, reference)?;
+                    let e = crate::orbit::OrbitalElements::from_state(mu, s.position, s.velocity)?;
+                    self.recording.values.extend_from_slice(&[
+                        e.semi_major_axis,
+                        e.eccentricity,
+                        e.inclination,
+                        e.raan,
+                        e.arg_periapsis,
+                        e.true_anomaly,
+                        e.mean_anomaly,
+                        e.period,
+                        e.specific_energy,
+                        e.periapsis_radius,
+                        e.apoapsis_radius,
+                        e.arg_latitude,
+                    ]);
+                }
+                Probe::Geodetic { frame, fixed, shape } => {
+                    let s = self.world.relative_state(frame, fixed)?;
+                    let g = shape.position_to_geodetic(&s.position)?;
+                    self.recording
+                        .values
+                        .extend_from_slice(&[g.latitude, g.longitude, g.altitude]);
+                }
+                Probe::Lvlh {
+                    frame,
+                    vehicle,
+                    planet,
+                    item,
+                } => {
+                    let v = self.world.relative_state(vehicle, planet)?;
+                    let lvlh = crate::derived::lvlh_frame_state(&v.position, &v.velocity)?;
+                    let s = self.world.relative_state(frame, planet)?;
+                    let relative = FrameState::compose(&lvlh.inverse(), &s);
+                    push_item(&mut self.recording.values, &relative, item);
+                }
+                Probe::Ned {
+                    frame,
+                    fixed,
+                    shape,
+                    item,
+                } => {
+                    let s = self.world.relative_state(frame, fixed)?;
+                    let ned = crate::derived::ned_of_point(&shape, &s.position)?;
+                    let relative = FrameState::compose(&ned.inverse(), &s);
+                    push_item(&mut self.recording.values, &relative, item);
                 }
                 Probe::Derivative { frame, item } => {
                     let d = self.world.frame_derivatives(frame).unwrap_or_default();

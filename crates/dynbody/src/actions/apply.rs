@@ -1,0 +1,342 @@
+//! Applying body actions: the staged loop, the state compositions, and the errors of actions
+//! that never become ready.
+
+use super::readiness::Requirement;
+use super::{ActionKind, BodyAction, Reference, StateInit, StateValues};
+use crate::derived::{lvlh_frame_state, ned_frame_state, PlanetShape};
+use crate::error::{Error, Result};
+use crate::frame::FrameState;
+use crate::sim::World;
+
+/// What [`World::apply_actions`] did: the names of the actions in the order they applied.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ActionReport {
+    /// Action names in application order.
+    pub applied: Vec<String>,
+    /// Number of passes the state initializations took.
+    pub passes: usize,
+}
+
+impl World {
+    /// Applies `actions` in JEOD's staged order (see the module doc of [`crate::actions`]).
+    /// On any error nothing changes.
+    pub fn apply_actions(&mut self, actions: &[BodyAction]) -> Result<ActionReport> {
+        for (k, a) in actions.iter().enumerate() {
+            if actions[..k].iter().any(|b| b.name == a.name) {
+                return Err(Error::DuplicateName {
+                    kind: "body action",
+                    name: a.name.clone(),
+                });
+            }
+        }
+        let mut world = self.clone();
+        let report = world.apply_actions_in_place(actions)?;
+        *self = world;
+        Ok(report)
+    }
+
+    fn apply_actions_in_place(&mut self, actions: &[BodyAction]) -> Result<ActionReport> {
+        let mut report = ActionReport::default();
+        let named = |a: &BodyAction, e: Error| Error::InvalidValue {
+            what: format!("body action '{}'", a.name),
+            rule: e.to_string(),
+        };
+        // 1. Mass properties.
+        for a in actions {
+            if let ActionKind::MassProperties { body, properties } = &a.kind {
+                let id = self.body_id(body).map_err(|e| named(a, e))?;
+                self.set_core_properties(id, *properties)
+                    .map_err(|e| named(a, e))?;
+                report.applied.push(a.name.clone());
+            }
+        }
+        // 2. Attachments.
+        for a in actions {
+            if let ActionKind::Attach {
+                child,
+                parent,
+                geometry,
+            } = &a.kind
+            {
+                let c = self.body_id(child).map_err(|e| named(a, e))?;
+                let p = self.body_id(parent).map_err(|e| named(a, e))?;
+                self.attach_at_initialization(c, p, geometry.as_geometry())
+                    .map_err(|e| named(a, e))?;
+                report.applied.push(a.name.clone());
+            }
+        }
+        // 3. State initializations, in passes until all applied or a pass applies none.
+        let mut pending: Vec<(&str, &StateInit)> = actions
+            .iter()
+            .filter_map(|a| match &a.kind {
+                ActionKind::State(s) => Some((a.name.as_str(), s)),
+                _ => None,
+            })
+            .collect();
+        while !pending.is_empty() {
+            report.passes += 1;
+            let mut still = Vec::new();
+            let mut applied_any = false;
+            for (name, init) in pending {
+                let requirement = self.requirement(init).map_err(|e| Error::InvalidValue {
+                    what: format!("body action '{name}'"),
+                    rule: e.to_string(),
+                })?;
+                let ready = match &requirement {
+                    Some(r) => self.requirement_met(r)?,
+                    None => true,
+                };
+                if ready {
+                    self.apply_state_init(init).map_err(|e| Error::InvalidValue {
+                        what: format!("body action '{name}'"),
+                        rule: e.to_string(),
+                    })?;
+                    report.applied.push(name.to_string());
+                    applied_any = true;
+                } else {
+                    still.push((name, init));
+                }
+            }
+            pending = still;
+            if !applied_any && !pending.is_empty() {
+                return Err(self.stuck_actions_error(&pending)?);
+            }
+        }
+        Ok(report)
+    }
+
+    /// The error for actions none of which is ready: a cycle among them if there is one,
+    /// else each with what it waits for.
+    fn stuck_actions_error(&self, pending: &[(&str, &StateInit)]) -> Result<Error> {
+        // Who waits for whom: an action waits for the actions that set state in the tree
+        // its reference belongs to.
+        let mut requirements: Vec<Requirement> = Vec::with_capacity(pending.len());
+        for (_, init) in pending {
+            match self.requirement(init)? {
+                Some(r) => requirements.push(r),
+                None => {
+                    return Err(Error::InvalidValue {
+                        what: "body actions".into(),
+                        rule: "an action without requirement was not applied (internal inconsistency)".into(),
+                    })
+                }
+            }
+        }
+        let mut roots = Vec::with_capacity(pending.len());
+        for (_, init) in pending {
+            roots.push(self.root_body(self.body_id(&init.body)?)?);
+        }
+        let providers = |k: usize| -> Vec<usize> {
+            (0..pending.len())
+                .filter(|&j| roots[j] == requirements[k].root)
+                .collect()
+        };
+        // Depth-first search for a cycle in the wait graph.
+        let n = pending.len();
+        let mut state = vec![0u8; n]; // 0 unvisited, 1 on the stack, 2 done
+        let mut stack: Vec<usize> = Vec::new();
+        fn visit(
+            k: usize,
+            state: &mut [u8],
+            stack: &mut Vec<usize>,
+            providers: &dyn Fn(usize) -> Vec<usize>,
+        ) -> Option<Vec<usize>> {
+            state[k] = 1;
+            stack.push(k);
+            for j in providers(k) {
+                if state[j] == 1 {
+                    let start = stack.iter().position(|&s| s == j).unwrap_or(0);
+                    return Some(stack[start..].to_vec());
+                }
+                if state[j] == 0 {
+                    if let Some(c) = visit(j, state, stack, providers) {
+                        return Some(c);
+                    }
+                }
+            }
+            stack.pop();
+            state[k] = 2;
+            None
+        }
+        for k in 0..n {
+            if state[k] == 0 {
+                if let Some(cycle) = visit(k, &mut state, &mut stack, &providers) {
+                    let mut names: Vec<String> =
+                        cycle.iter().map(|&k| format!("'{}'", pending[k].0)).collect();
+                    names.push(format!("'{}'", pending[cycle[0]].0));
+                    return Ok(Error::ActionCycle {
+                        cycle: names.join(" waits for "),
+                    });
+                }
+            }
+        }
+        let waiting: Vec<String> = pending
+            .iter()
+            .zip(&requirements)
+            .map(|((name, _), r)| {
+                let known = self
+                    .initialized_items(r.frame)
+                    .unwrap_or(crate::body::StateItems::NONE);
+                format!(
+                    "'{name}' waits for {} of '{}' (known: {}), which no action sets",
+                    r.items.without(known),
+                    self.frame_name(r.frame),
+                    if known.is_empty() {
+                        "nothing".to_string()
+                    } else {
+                        known.to_string()
+                    }
+                )
+            })
+            .collect();
+        Ok(Error::ActionsNotReady {
+            waiting: waiting.join("; "),
+        })
+    }
+
+    /// The state of the reference of `init` relative to the integration frame of its body.
+    fn reference_state(&self, init: &StateInit) -> Result<FrameState> {
+        let body = self.body_id(&init.body)?;
+        let integration = self.body(body)?.integration_frame();
+        let environment = || {
+            self.environment().ok_or_else(|| Error::InvalidValue {
+                what: format!("state initialization of body '{}'", init.body),
+                rule: "LVLH and NED references need an environment with the planet".into(),
+            })
+        };
+        match &init.reference {
+            Reference::Frame(name) => self.relative_state(self.frame_id(name)?, integration),
+            Reference::Lvlh { vehicle, planet } => {
+                let env = environment()?;
+                let (inertial, _) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
+                    kind: "planet",
+                    name: planet.clone(),
+                })?;
+                let v = self.body_id(vehicle)?;
+                let s = self.relative_state(self.body(v)?.composite_body(), inertial)?;
+                let lvlh = lvlh_frame_state(&s.position, &s.velocity)?;
+                Ok(FrameState::compose(
+                    &self.relative_state(inertial, integration)?,
+                    &lvlh,
+                ))
+            }
+            Reference::Ned { planet, site, shape } => {
+                let env = environment()?;
+                let (_, fixed) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
+                    kind: "planet",
+                    name: planet.clone(),
+                })?;
+                let fixed = fixed.ok_or_else(|| Error::InvalidValue {
+                    what: format!("NED reference on planet '{planet}'"),
+                    rule: "the planet has no planet-fixed frame (its rotation is 'none')".into(),
+                })?;
+                let shape = match shape {
+                    Some(s) => *s,
+                    None => default_shape(env, planet)?,
+                };
+                let ned = ned_frame_state(&shape, site)?;
+                Ok(FrameState::compose(
+                    &self.relative_state(fixed, integration)?,
+                    &ned,
+                ))
+            }
+        }
+    }
+
+    /// The subject's state relative to the reference from the values.
+    fn subject_in_reference(&self, init: &StateInit) -> Result<FrameState> {
+        let what = || format!("state initialization of body '{}'", init.body);
+        let mut s = FrameState::identity();
+        match &init.values {
+            StateValues::Translational { position, velocity } => {
+                s.set_position(*position, what)?;
+                s.set_velocity(*velocity, what)?;
+            }
+            StateValues::Rotational { attitude, rate } => {
+                s.set_attitude(*attitude);
+                s.set_ang_vel(*rate, what)?;
+            }
+            StateValues::Full {
+                position,
+                velocity,
+                attitude,
+                rate,
+            } => {
+                s.set_position(*position, what)?;
+                s.set_velocity(*velocity, what)?;
+                s.set_attitude(*attitude);
+                s.set_ang_vel(*rate, what)?;
+            }
+            StateValues::Elements { set, planet_radius } => {
+                let Reference::Frame(name) = &init.reference else {
+                    return Err(Error::InvalidValue {
+                        what: what(),
+                        rule: "orbital elements are relative to a planet's inertial or planet-fixed frame"
+                            .into(),
+                    });
+                };
+                let frame = self.frame_id(name)?;
+                let env = self.environment().ok_or_else(|| Error::InvalidValue {
+                    what: what(),
+                    rule: "orbital elements need an environment with the planet".into(),
+                })?;
+                let (planet, _) = env.planet_of_frame(frame).ok_or_else(|| Error::InvalidValue {
+                    what: what(),
+                    rule: format!("orbital elements are relative to a planet's inertial or planet-fixed frame, and '{name}' is neither"),
+                })?;
+                let radius = match planet_radius {
+                    Some(r) => *r,
+                    None => env.radius(planet)?,
+                };
+                let (r, v) = set.to_state(env.mu(planet)?, radius)?;
+                s.set_position(r, what)?;
+                s.set_velocity(v, what)?;
+            }
+        }
+        Ok(s)
+    }
+
+    /// Applies one state initialization now (during a run: a state override relative to any
+    /// reference), after checking that its reference has the state it needs; changes
+    /// nothing on error.
+    pub fn initialize_now(&mut self, init: &StateInit) -> Result<()> {
+        if let Some(r) = self.requirement(init)? {
+            if !self.requirement_met(&r)? {
+                return Err(Error::ActionsNotReady {
+                    waiting: format!(
+                        "the initialization of body '{}' waits for {} of '{}'",
+                        init.body,
+                        r.items,
+                        self.frame_name(r.frame)
+                    ),
+                });
+            }
+        }
+        let mut world = self.clone();
+        world.apply_state_init(init)?;
+        *self = world;
+        Ok(())
+    }
+
+    /// Applies one state initialization (its requirement met) and propagates the tree.
+    pub(crate) fn apply_state_init(&mut self, init: &StateInit) -> Result<()> {
+        let body = self.body_id(&init.body)?;
+        let subject = self.resolve_body_frame(body, &init.subject)?;
+        let reference = self.reference_state(init)?;
+        let relative = self.subject_in_reference(init)?;
+        let state = FrameState::compose(&reference, &relative);
+        self.set_state(body, init.values.items(), &state, subject)?;
+        self.propagate_state(body)?;
+        Ok(())
+    }
+}
+
+/// The default shape of a planet: WGS-84 for the Earth, else a sphere of its radius.
+pub fn default_shape(env: &crate::env::Environment, planet: &str) -> Result<PlanetShape> {
+    if crate::env::naif_id(planet) == Some(399) {
+        return Ok(PlanetShape::wgs84());
+    }
+    Ok(PlanetShape::Spherical {
+        radius: env.radius(planet)?,
+    })
+}
