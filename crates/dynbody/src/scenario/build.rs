@@ -24,7 +24,7 @@ fn m3(rows: [[f64; 3]; 3]) -> Matrix3 {
 }
 
 /// Wraps an engine error with the scenario location `at`.
-fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
+pub(super) fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
     r.map_err(|e| Error::Scenario {
         file: source.into(),
         line: 0,
@@ -33,7 +33,7 @@ fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
     })
 }
 
-fn invalid(source: &str, at: &str, rule: &str) -> Error {
+pub(super) fn invalid(source: &str, at: &str, rule: &str) -> Error {
     Error::Scenario {
         file: source.into(),
         line: 0,

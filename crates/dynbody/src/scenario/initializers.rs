@@ -1,25 +1,13 @@
 //! Building `[[initializers]]` (body actions) and the `initialize` / `set_mass` events.
 
+use super::build::{invalid, located};
 use super::schema::*;
 use crate::actions::{ActionKind, BodyAction, Reference, StateInit, StateValues};
 use crate::derived::{Geodetic, PlanetShape};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::mass::MassProperties;
 use crate::math::{InertiaTensor, LeftQuaternion, Matrix3, Vector3};
 use crate::orbit::ElementSet;
-
-fn invalid(source: &str, at: &str, rule: &str) -> Error {
-    Error::Scenario {
-        file: source.into(),
-        line: 0,
-        column: 0,
-        message: format!("{at}: {rule}"),
-    }
-}
-
-fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
-    r.map_err(|e| invalid(source, at, &e.to_string()))
-}
 
 /// The body actions of the `[[initializers]]` table.
 pub(super) fn initializer_actions(
