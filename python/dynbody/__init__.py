@@ -35,6 +35,21 @@ Conventions (the same as JEOD's; see ``docs/conventions.md``):
   (``docs/scenarios.md``) whose ``run()`` records a :class:`Recording`. The command line
   ``dynbody run SCENARIO.toml`` and ``dynbody verify`` (:mod:`dynbody.verify`) use them.
 
+- Initial conditions: :meth:`World.apply_actions` applies body actions (mass properties,
+  initialization-time attachments, state initializations) in JEOD's staged order — a state
+  given relative to another vehicle's frame or LVLH frame waits until that vehicle has its
+  state, whatever the order of the list; :meth:`World.initialize` applies one state
+  initialization now (also between steps). A state is given relative to any frame (the
+  reference's motion included), a vehicle's LVLH frame, the NED frame of a geodetic site, or
+  by orbital elements.
+- Orbits: :func:`orbital_elements` (every Keplerian element of a state, Vallado's RV2COE with
+  the singular cases resolved), JEOD's numbered element sets 1–6, 10, 11
+  (:func:`state_from_elements`, :func:`elements_from_state`, :func:`element_set_fields`) and
+  Kepler's equation (:func:`true_from_mean`, :func:`mean_from_true`). Derived states:
+  geodetic coordinates on a planet shape (:func:`geodetic_from_position`,
+  :func:`position_from_geodetic`), NED frames (:func:`ned_transform`,
+  :func:`ned_frame_state`, :func:`ned_of_point`) and LVLH frames (:func:`lvlh_frame_state`).
+
 - Environment: :meth:`World.set_environment` installs planets (``SSB.inertial``,
   ``<planet>.inertial``, ``<planet>.pfix``, ``EMBary.inertial``) positioned by a JPL SPK
   :class:`Ephemeris` (or fixed), turned by :class:`EarthOrientation` (IAU 2006/2000A with an
@@ -79,8 +94,11 @@ from ._core import (
     Simulation,
     World,
     earth_rotation_angle,
+    element_set_fields,
+    elements_from_state,
     euler_from_matrix,
     euler_sequences,
+    geodetic_from_position,
     gmst_2006,
     inertia_in_axes,
     inertia_principal_moments,
@@ -89,13 +107,23 @@ from ._core import (
     left_quaternion_from_axis_angle,
     left_quaternion_from_matrix,
     load_scenario,
+    lvlh_frame_state,
     matrix_from_euler,
     matrix_from_left_quaternion,
+    mean_from_true,
     moon_iau_transform,
     naif_id,
     naif_name,
+    ned_frame_state,
+    ned_of_point,
+    ned_transform,
+    orbital_elements,
+    position_from_geodetic,
+    state_from_elements,
+    true_from_mean,
 )
 from .errors import (
+    ActionError,
     DataFileError,
     DuplicateNameError,
     DynbodyError,
@@ -242,6 +270,20 @@ __all__ = [
     "gmst_2006",
     "moon_iau_transform",
     "GravityField",
+    # orbital elements
+    "orbital_elements",
+    "state_from_elements",
+    "elements_from_state",
+    "element_set_fields",
+    "true_from_mean",
+    "mean_from_true",
+    # derived states
+    "geodetic_from_position",
+    "position_from_geodetic",
+    "ned_transform",
+    "ned_frame_state",
+    "ned_of_point",
+    "lvlh_frame_state",
     "data_path",
     "DATA_PATH_VARIABLE",
     # errors
@@ -258,6 +300,7 @@ __all__ = [
     "TimeError",
     "DataFileError",
     "EphemerisError",
+    "ActionError",
     "ScenarioError",
     "__version__",
 ]

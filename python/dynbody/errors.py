@@ -23,6 +23,9 @@
     ├── EphemerisError         ValueError  an ephemeris / Earth-orientation query that cannot
     │                                      be answered: unknown body, bodies not connected,
     │                                      epoch outside the data's span
+    ├── ActionError                        body actions (staged initializations) that never
+    │                                      become ready: waiting for each other in a cycle,
+    │                                      or for a state that no action sets
     └── ScenarioError          ValueError  a scenario file that cannot be read, is malformed
                                            (unknown key, wrong type, missing field) or names
                                            something that does not exist; attributes
@@ -35,6 +38,7 @@ that cannot be converted to a float array at all raises the built-in ``TypeError
 """
 
 from ._core import (
+    ActionError,
     DataFileError,
     DuplicateNameError,
     DynbodyError,
@@ -65,5 +69,6 @@ __all__ = [
     "TimeError",
     "DataFileError",
     "EphemerisError",
+    "ActionError",
     "ScenarioError",
 ]

@@ -9,6 +9,7 @@ import pytest
 
 import dynbody
 from dynbody import (
+    ActionError,
     DataFileError,
     DuplicateNameError,
     DynbodyError,
@@ -35,6 +36,7 @@ ALL_ERRORS = [
     TimeError,
     DataFileError,
     EphemerisError,
+    ActionError,
 ]
 
 
@@ -97,6 +99,7 @@ def test_hierarchy():
     err = pickle.loads(pickle.dumps(DataFileError("data file 'x.bsp': not found")))
     assert type(err) is DataFileError and str(err) == "data file 'x.bsp': not found"
     assert not issubclass(TopologyError, ValueError)
+    assert not issubclass(ActionError, ValueError)
     err = pickle.loads(pickle.dumps(UnknownNameError("unknown frame 'x'")))
     assert type(err) is UnknownNameError and str(err) == "unknown frame 'x'"
 

@@ -25,6 +25,9 @@
 //!     ├── EphemerisError          (+ValueError)   an ephemeris / Earth-orientation query that
 //!     │                                           cannot be answered: unknown body, bodies not
 //!     │                                           connected, epoch outside the data
+//!     ├── ActionError                             body actions (staged initializations) that
+//!     │                                           never become ready: waiting for each other
+//!     │                                           in a cycle, or for a state no action sets
 //!     └── ScenarioError           (+ValueError)   a scenario file that cannot be read, is
 //!                                                 malformed (unknown key, wrong type, missing
 //!                                                 field) or names something that does not
@@ -57,6 +60,7 @@ pub struct Exceptions {
     pub time: Py<PyType>,
     pub data_file: Py<PyType>,
     pub ephemeris: Py<PyType>,
+    pub action: Py<PyType>,
     pub scenario: Py<PyType>,
 }
 
@@ -79,6 +83,7 @@ enum Kind {
     Time,
     DataFile,
     Ephemeris,
+    Action,
     Scenario,
 }
 
@@ -107,6 +112,9 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         E::Time { .. } => Kind::Time,
         E::DataFile { .. } => Kind::DataFile,
         E::Ephemeris { .. } => Kind::Ephemeris,
+        E::ActionsNotReady { .. } | E::ActionCycle { .. } => Kind::Action,
+        // An error inside a body action is of its own kind (the message names the action).
+        E::InAction { error, .. } => kind_of(error),
         E::Scenario { .. } => Kind::Scenario,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,
@@ -204,6 +212,17 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
              message lists the file's bodies), bodies that no chain of segments connects, or an \
              epoch outside the span of the data (the message names the epoch and the span).",
         )?,
+        action: new_class(
+            py,
+            "ActionError",
+            "Body actions (World.apply_actions, World.initialize, a scenario's initializers) \
+             that cannot be applied because they never become ready: they wait for each other \
+             in a cycle (the message names the actions of the cycle in order), or for a state \
+             that no action sets (the message names each action and the frame and state items \
+             it waits for). Not a ValueError: each action is valid, their dependencies are not \
+             satisfied. Nothing has changed.",
+            &[b],
+        )?,
         scenario: v(
             "ScenarioError",
             "A scenario file could not be read, is malformed (an unknown key, a wrong type, a \
@@ -239,6 +258,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         &e.time,
         &e.data_file,
         &e.ephemeris,
+        &e.action,
         &e.scenario,
     ] {
         let class = class.bind(py);
@@ -302,6 +322,7 @@ pub fn to_py(err: dynbody::Error) -> PyErr {
             Kind::Time => &e.time,
             Kind::DataFile => &e.data_file,
             Kind::Ephemeris => &e.ephemeris,
+            Kind::Action => &e.action,
             Kind::Scenario => &e.scenario,
         };
         PyErr::from_type(class.bind(py).clone(), (err.to_string(),))

@@ -16,18 +16,26 @@
 //! - [`environment`]: `Ephemeris`, `EopTable`, `EarthOrientation`, `GravityField`, the NAIF
 //!   names and the Earth/Moon orientation functions (the planets of a World are installed
 //!   with `World.set_environment`);
+//! - [`orbit`]: orbital elements from a state, JEOD's element sets to and from a state,
+//!   Kepler's equation;
+//! - [`derived`]: geodetic coordinates on planet shapes, NED and LVLH frames;
+//! - [`actions`]: the dicts of `World.apply_actions` / `World.initialize` (body actions,
+//!   staged state initialization);
 //! - [`math`]: quaternions, Euler sequences, inertia tensors;
 //! - [`time`]: `Epoch`, `SimClock`.
 
 use pyo3::prelude::*;
 
+mod actions;
 mod convert;
+mod derived;
 mod environment;
 mod errors;
 mod forms;
 mod frames;
 mod mass;
 mod math;
+mod orbit;
 mod simulation;
 mod time;
 mod world;
@@ -53,6 +61,18 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(environment::earth_rotation_angle, m)?)?;
     m.add_function(wrap_pyfunction!(environment::gmst_2006, m)?)?;
     m.add_function(wrap_pyfunction!(environment::moon_iau_transform, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::orbital_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::state_from_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::elements_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::element_set_fields, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::true_from_mean, m)?)?;
+    m.add_function(wrap_pyfunction!(orbit::mean_from_true, m)?)?;
+    m.add_function(wrap_pyfunction!(derived::geodetic_from_position, m)?)?;
+    m.add_function(wrap_pyfunction!(derived::position_from_geodetic, m)?)?;
+    m.add_function(wrap_pyfunction!(derived::ned_transform, m)?)?;
+    m.add_function(wrap_pyfunction!(derived::ned_frame_state, m)?)?;
+    m.add_function(wrap_pyfunction!(derived::ned_of_point, m)?)?;
+    m.add_function(wrap_pyfunction!(derived::lvlh_frame_state, m)?)?;
     m.add_class::<time::PyEpoch>()?;
     m.add_class::<time::PySimClock>()?;
     m.add_function(wrap_pyfunction!(math::left_quaternion_from_matrix, m)?)?;

@@ -884,6 +884,83 @@ impl PyWorld {
         self.world.set_state_source(b, items, f).py()
     }
 
+    // --- body actions (staged initialization) ---------------------------------------------
+
+    /// Applies body actions in JEOD's staged order (spec §3.1.1.6–7, JEOD's ``BodyAction``
+    /// family) and returns ``{"applied": [names in the order applied], "passes": n}``: first
+    /// every mass-property action, then every attachment, then the state initializations in
+    /// passes over the list — each pass applies every one whose reference has the state it
+    /// needs — until all are applied. The result does not depend on the order of the list.
+    ///
+    /// ``actions``: a list of dicts, each with a ``name`` (unique; used in errors and the
+    /// report) and exactly one of
+    ///
+    /// - ``"state"``: a state dict, as :meth:`initialize` takes it;
+    /// - ``"attach"``: ``{"child", "parent"}`` and the geometry keywords of
+    ///   :meth:`attach_at_initialization` (``position`` with at most one of ``matrix``,
+    ///   ``quaternion``; or ``child_point`` and ``parent_point``);
+    /// - ``"mass"``: ``{"body", "mass", "center_of_mass"}`` and the inertia and body-axes
+    ///   forms of :meth:`add_body` (``inertia`` / ``principal_moments`` [+
+    ///   ``principal_axes``] / ``inertia_about_structure_origin``, ``t_struct_body`` /
+    ///   ``body_euler``).
+    ///
+    /// Raises ActionError when the state initializations left never become ready: they wait
+    /// for each other in a cycle (the message names the actions of the cycle), or for a state
+    /// no action sets (the message names each action, the frame and the items it waits for).
+    /// Raises InvalidValueError (an unknown key — named —, a missing key, a wrong combination
+    /// of values; an action that fails when applied, its message naming the action and the
+    /// engine's reason), DuplicateNameError (two actions of one name), NonFiniteError,
+    /// InvalidQuaternionError, InvalidMatrixError, InvalidInertiaError, UnknownNameError
+    /// (an Euler sequence), TypeError. On any error nothing changes.
+    fn apply_actions<'py>(
+        &mut self,
+        py: Python<'py>,
+        actions: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let actions = crate::actions::body_actions(actions)?;
+        let report = self.world.apply_actions(&actions).py()?;
+        crate::actions::report_to_py(py, &report)
+    }
+
+    /// Initializes state items of a body frame now — before a run or between steps (a state
+    /// override) — relative to any reference, and propagates the body's tree. ``state`` is a
+    /// dict:
+    ///
+    /// - ``body`` (required) and ``frame``: the subject body frame, by its short name
+    ///   (``"composite_body"`` — the default —, ``"structure"``, ``"core_body"``, a vehicle
+    ///   point) or its full name (a body frame of the body's tree);
+    /// - ``reference`` (required): a frame name (inertial, planet-fixed, another vehicle's
+    ///   body frame, any frame); ``{"lvlh": {"vehicle": v, "planet": p}}``, the LVLH frame of
+    ///   ``v``'s composite body relative to ``p``'s inertial frame (z to the planet centre,
+    ///   y along −h); or ``{"ned": {"planet": p, "latitude": rad, "longitude": rad,
+    ///   "altitude": m (default 0), "shape": ...}}``, the NED frame of a site fixed in ``p``'s
+    ///   planet-fixed frame (``shape`` as :func:`geodetic_from_position`; default WGS-84 for
+    ///   the Earth, else a sphere of the planet's radius);
+    /// - the values, one of: ``position`` (m, reference axes) and ``velocity`` (m/s, the
+    ///   derivative seen in the reference frame) — translational; an attitude
+    ///   T_reference_subject as ``quaternion`` (left, [s, x, y, z]), ``right_quaternion``,
+    ///   ``matrix`` (3, 3) or ``euler`` (``(sequence_name, angles_rad)``) and ``ang_vel``
+    ///   (rad/s, relative to the reference, subject axes) — rotational; all four — full; or
+    ///   ``elements``: ``{"set": n, ...}`` with the values of JEOD's element set n as
+    ///   :func:`state_from_elements` takes them, relative to a planet's inertial or
+    ///   planet-fixed frame (the reference), with ``planet_radius`` (m; default the planet's
+    ///   equatorial radius) for the altitudes of sets 4, 5 and 11.
+    ///
+    /// The state relative to the integration frame follows by composition with the
+    /// reference's state (its motion included: ω × r for rotating frames).
+    ///
+    /// Raises ActionError (the reference needs a state that is not initialized yet, e.g. a
+    /// vehicle's LVLH frame before the vehicle has a position and velocity),
+    /// InvalidValueError (an unknown key — named —, a missing key, a wrong combination of
+    /// values, a reference in the body's own tree, elements relative to a frame that is not a
+    /// planet's, no environment for LVLH / NED / elements), UnknownNameError, TopologyError,
+    /// NonFiniteError, InvalidQuaternionError, InvalidMatrixError, TypeError. On any error
+    /// nothing changes.
+    fn initialize(&mut self, state: &Bound<'_, PyAny>) -> PyResult<()> {
+        let init = crate::actions::state_init(state, "argument 'state'".to_owned())?;
+        self.world.initialize_now(&init).py()
+    }
+
     // --- propagation and the integration frame -------------------------------------------
 
     /// Propagates the set items of ``body``'s tree from their sources to the root's
@@ -1687,7 +1764,7 @@ impl PyWorld {
 
 /// The attachment geometry from the keyword forms: an explicit pose (position, with at most
 /// one of matrix, quaternion) or both mated points.
-fn attach_geometry<'a>(
+pub(crate) fn attach_geometry<'a>(
     child: &str,
     parent: &str,
     position: Option<&Bound<'_, PyAny>>,

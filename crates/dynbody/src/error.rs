@@ -315,6 +315,16 @@ pub enum Error {
         cycle: String,
     },
 
+    /// An error raised while applying the named body action (the inner error keeps its
+    /// kind: an unknown name, a non-finite value, ...).
+    #[error("body action '{action}': {error}")]
+    InAction {
+        /// The action's name.
+        action: String,
+        /// What went wrong.
+        error: Box<Error>,
+    },
+
     /// An epoch string could not be parsed, or a time computation overflowed.
     #[error("time: {what}: {reason}")]
     Time {

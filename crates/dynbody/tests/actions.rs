@@ -529,3 +529,77 @@ fn mass_and_attachment_actions_come_first_and_bad_actions_change_nothing() {
         assert_eq!(format!("{:?}", w.frames()), before);
     }
 }
+
+/// Waiting is by state item, not by tree: a rotation-only action of the target (relative to
+/// the chaser) does not provide the position the chaser's LVLH initialization needs, so the
+/// two do not form a cycle — the chaser waits for a position nobody sets. Errors raised
+/// inside an action keep their kind, wrapped with the action's name.
+#[test]
+fn waits_are_by_state_item_and_errors_keep_their_kind() {
+    let mut w = world_with(&["target", "chaser"]);
+    let actions = vec![
+        state(
+            "chaser_lvlh",
+            "chaser",
+            "composite_body",
+            Reference::Lvlh {
+                vehicle: "target".into(),
+                planet: "Earth".into(),
+            },
+            full([-100.0, 0.0, 0.0], [0.0; 3], LeftQuaternion::identity(), [0.0; 3]),
+        ),
+        state(
+            "target_rotation",
+            "target",
+            "composite_body",
+            Reference::Frame("chaser.composite_body".into()),
+            StateValues::Rotational {
+                attitude: LeftQuaternion::identity(),
+                rate: Vector3::zeros(),
+            },
+        ),
+    ];
+    let e = w.apply_actions(&actions).unwrap_err();
+    let Error::ActionsNotReady { waiting } = &e else {
+        panic!("expected ActionsNotReady, got {e}");
+    };
+    assert!(
+        waiting.contains("'chaser_lvlh' waits for position, velocity"),
+        "{waiting}"
+    );
+    // A bad name inside an action: UnknownName, wrapped with the action's name.
+    let e = w
+        .apply_actions(&[state(
+            "ghost_action",
+            "ghost",
+            "composite_body",
+            Reference::Frame("Earth.inertial".into()),
+            full([0.0; 3], [0.0; 3], LeftQuaternion::identity(), [0.0; 3]),
+        )])
+        .unwrap_err();
+    match &e {
+        Error::InAction { action, error } => {
+            assert_eq!(action, "ghost_action");
+            assert!(matches!(**error, Error::UnknownName { .. }), "{error}");
+        }
+        other => panic!("expected InAction, got {other}"),
+    }
+    let e = w
+        .apply_actions(&[state(
+            "nan_action",
+            "target",
+            "composite_body",
+            Reference::Frame("Earth.inertial".into()),
+            full(
+                [f64::NAN, 0.0, 0.0],
+                [0.0; 3],
+                LeftQuaternion::identity(),
+                [0.0; 3],
+            ),
+        )])
+        .unwrap_err();
+    assert!(
+        matches!(&e, Error::InAction { error, .. } if matches!(**error, Error::NonFinite { .. })),
+        "{e}"
+    );
+}

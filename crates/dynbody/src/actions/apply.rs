@@ -37,9 +37,9 @@ impl World {
 
     fn apply_actions_in_place(&mut self, actions: &[BodyAction]) -> Result<ActionReport> {
         let mut report = ActionReport::default();
-        let named = |a: &BodyAction, e: Error| Error::InvalidValue {
-            what: format!("body action '{}'", a.name),
-            rule: e.to_string(),
+        let named = |a: &BodyAction, e: Error| Error::InAction {
+            action: a.name.clone(),
+            error: Box::new(e),
         };
         // 1. Mass properties.
         for a in actions {
@@ -78,18 +78,18 @@ impl World {
             let mut still = Vec::new();
             let mut applied_any = false;
             for (name, init) in pending {
-                let requirement = self.requirement(init).map_err(|e| Error::InvalidValue {
-                    what: format!("body action '{name}'"),
-                    rule: e.to_string(),
+                let requirement = self.requirement(init).map_err(|e| Error::InAction {
+                    action: name.to_string(),
+                    error: Box::new(e),
                 })?;
                 let ready = match &requirement {
                     Some(r) => self.requirement_met(r)?,
                     None => true,
                 };
                 if ready {
-                    self.apply_state_init(init).map_err(|e| Error::InvalidValue {
-                        what: format!("body action '{name}'"),
-                        rule: e.to_string(),
+                    self.apply_state_init(init).map_err(|e| Error::InAction {
+                        action: name.to_string(),
+                        error: Box::new(e),
                     })?;
                     report.applied.push(name.to_string());
                     applied_any = true;
@@ -126,9 +126,18 @@ impl World {
         for (_, init) in pending {
             roots.push(self.root_body(self.body_id(&init.body)?)?);
         }
+        // Action j provides for action k when it sets, in the tree k waits for, an item k
+        // still misses (a rotation-only action does not provide a position).
+        let mut missing = Vec::with_capacity(pending.len());
+        for r in &requirements {
+            missing.push(r.items.without(self.initialized_items(r.frame)?));
+        }
         let providers = |k: usize| -> Vec<usize> {
             (0..pending.len())
-                .filter(|&j| roots[j] == requirements[k].root)
+                .filter(|&j| {
+                    let provided = pending[j].1.values.items();
+                    roots[j] == requirements[k].root && provided.without(missing[k]) != provided
+                })
                 .collect()
         };
         // Depth-first search for a cycle in the wait graph.

@@ -1,0 +1,276 @@
+"""Body actions (World.apply_actions, World.initialize): JEOD's staged initialization — mass
+properties, attachments, then state initializations in passes until every reference has the
+state it needs — and its errors (ActionError for a cycle or a state nobody sets)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import dynbody
+import dynbody.verify
+from dynbody import ActionError, DuplicateNameError, InvalidValueError
+
+ELEMENTS = {
+    "set": 2,
+    "semi_major_axis": 6778137.0,
+    "eccentricity": 0.0005,
+    "inclination": math.radians(51.64),
+    "raan": math.radians(45.0),
+    "arg_periapsis": math.radians(30.0),
+    "mean_anomaly": math.radians(10.0),
+}
+TARGET_ORBIT = {"name": "target_orbit", "state": {"body": "target", "reference": "Earth.inertial", "elements": ELEMENTS}}
+TARGET_ATTITUDE = {
+    "name": "target_attitude",
+    "state": {
+        "body": "target",
+        "reference": "Earth.inertial",
+        "euler": ("yaw_pitch_roll", [0.1, 0.2, -0.05]),
+        "ang_vel": [0.0, -0.0011, 0.0],
+    },
+}
+LVLH = {"lvlh": {"vehicle": "target", "planet": "Earth"}}
+CHASER_STATE = {
+    "body": "chaser",
+    "frame": "composite_body",
+    "reference": LVLH,
+    "position": [-150.0, 2.0, 10.0],
+    "velocity": [0.05, 0.0, -0.01],
+    "quaternion": dynbody.left_quaternion_from_axis_angle([0.0, 0.0, 1.0], 0.3),
+    "ang_vel": [0.0, 0.001, 0.0],
+}
+CHASER = {"name": "chaser_lvlh", "state": CHASER_STATE}
+
+
+def make_world():
+    w = dynbody.World()
+    w.set_environment([{"name": "Earth"}])
+    for body in ["target", "chaser"]:
+        w.add_body(body, integration_frame="Earth.inertial", mass=1000.0, center_of_mass=[0.2, 0.0, 0.1],
+                   principal_moments=[1.0e3, 2.0e3, 2.5e3])
+    return w
+
+
+def snapshot(w):
+    """Every frame's local state and every body frame's initialized items, exactly."""
+    out = {}
+    for name in w.frame_names():
+        s = w.state(name)
+        out[name] = tuple(tuple(a.ravel().tolist()) for a in (s.position, s.velocity, s.quaternion, s.ang_vel))
+    for body in w.bodies():
+        for frame in w.body_frames(body):
+            out[frame + " items"] = tuple(w.initialized_items(frame))
+        out[body + " parent"] = w.parent_body(body)
+        c = w.core(body)
+        out[body + " mass"] = (c.mass, tuple(c.center_of_mass.tolist()))
+    return out
+
+
+def lvlh_relative(w, subject, vehicle):
+    """The state of ``subject`` relative to ``vehicle``'s LVLH frame, computed here: JEOD's
+    axes (z = −r̂, y = −ĥ, x = y × z; rate (0, −|h|/r², 0)) from the vehicle's composite body
+    relative to Earth.inertial, and the relative-state formulas of docs/conventions.md."""
+    t = w.relative_state(f"{vehicle}.composite_body", "Earth.inertial")
+    r, v = t.position, t.velocity
+    h = np.cross(r, v)
+    z = -r / np.linalg.norm(r)
+    y = -h / np.linalg.norm(h)
+    frame = np.vstack([np.cross(y, z), y, z])
+    rate = np.array([0.0, -np.linalg.norm(h) / np.dot(r, r), 0.0])
+    s = w.relative_state(subject, "Earth.inertial")
+    position = frame @ (s.position - r)
+    velocity = frame @ (s.velocity - v) - np.cross(rate, position)
+    matrix = s.matrix @ frame.T
+    ang_vel = s.ang_vel - matrix @ rate
+    return position, velocity, matrix, ang_vel
+
+
+def check_chaser(w, state=CHASER_STATE):
+    """The chaser's rebuilt LVLH state equals the input. Tolerances: positions are
+    differences of ≈ 6.8e6 m vectors (one ulp 9.3e-10 m) through a few roundings each way: 1e-8
+    m; velocities differences of ≈ 7.7e3 m/s (ulp 9.1e-13 m/s) plus ω × r of 1e-3 rad/s ×
+    150 m: 1e-10 m/s; the attitude a product of two rotations (4ε per element: 1e-15); the
+    rate differences of ≈ 1e-3 rad/s (ulp 2e-19): 1e-17 rad/s."""
+    position, velocity, matrix, ang_vel = lvlh_relative(w, "chaser.composite_body", "target")
+    expected = dynbody.matrix_from_left_quaternion(state["quaternion"])
+    assert np.max(np.abs(position - state["position"])) <= 1e-8
+    assert np.max(np.abs(velocity - state["velocity"])) <= 1e-10
+    assert np.max(np.abs(matrix - expected)) <= 1e-15
+    assert np.max(np.abs(ang_vel - state["ang_vel"])) <= 1e-17
+
+
+def test_order_does_not_matter():
+    w1, w2 = make_world(), make_world()
+    report1 = w1.apply_actions([CHASER, TARGET_ORBIT, TARGET_ATTITUDE])
+    report2 = w2.apply_actions([TARGET_ORBIT, TARGET_ATTITUDE, CHASER])
+    assert report1 == {"applied": ["target_orbit", "target_attitude", "chaser_lvlh"], "passes": 2}
+    assert report2 == {"applied": ["target_orbit", "target_attitude", "chaser_lvlh"], "passes": 1}
+    assert snapshot(w1) == snapshot(w2)  # identical states, bit for bit
+    check_chaser(w1)
+    for body in ["target", "chaser"]:
+        assert w1.propagate_state(body) == ["position", "velocity", "attitude", "rate"]
+    # The target is where its elements put it: the engine's own conversion (the reference is
+    # the integration frame, so the composition is with the identity: exact).
+    r, v = dynbody.state_from_elements(2, {k: x for k, x in ELEMENTS.items() if k != "set"}, w1.planet_mu("Earth"))
+    s = w1.relative_state("target.composite_body", "Earth.inertial")
+    assert np.array_equal(s.position, r) and np.array_equal(s.velocity, v)
+
+
+def test_mass_and_attach_actions_come_first():
+    w = make_world()
+    w.add_body("pod", integration_frame="Earth.inertial", mass=50.0, center_of_mass=[0.0, 0.0, 0.0],
+               principal_moments=[5.0, 5.0, 5.0])
+    report = w.apply_actions([
+        CHASER,
+        {"name": "pod_on_chaser", "attach": {"child": "pod", "parent": "chaser", "position": [0.0, 0.0, 2.0]}},
+        TARGET_ORBIT,
+        {"name": "chaser_mass", "mass": {"body": "chaser", "mass": 1500.0, "center_of_mass": [0.1, 0.0, 0.0],
+                                         "inertia": np.diag([1.5e3, 2.5e3, 3.0e3])}},
+        TARGET_ATTITUDE,
+    ])
+    assert report["applied"] == ["chaser_mass", "pod_on_chaser", "target_orbit", "target_attitude", "chaser_lvlh"]
+    assert w.parent_body("pod") == "chaser"
+    assert w.core("chaser").mass == 1500.0
+    assert w.composite("chaser").mass == 1550.0
+    check_chaser(w)
+    # The pod rides along: its structure is 2 m along the chaser's structural z.
+    assert w.initialized_items("pod.structure") == ["position", "velocity", "attitude", "rate"]
+
+
+def test_cycle_raises_action_error_and_changes_nothing():
+    w = make_world()
+    before = snapshot(w)
+    a = {"name": "chaser_from_target", "state": {"body": "chaser", "reference": LVLH,
+                                                 "position": [-100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]}}
+    b = {"name": "target_from_chaser", "state": {"body": "target", "reference": "chaser.composite_body",
+                                                 "position": [100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0],
+                                                 "matrix": np.eye(3), "ang_vel": [0.0, 0.0, 0.0]}}
+    for actions in ([a, b], [b, a]):
+        with pytest.raises(ActionError, match="cycle") as info:
+            w.apply_actions(actions + [TARGET_ATTITUDE])
+        assert "'chaser_from_target'" in str(info.value) and "'target_from_chaser'" in str(info.value)
+        assert isinstance(info.value, dynbody.DynbodyError) and not isinstance(info.value, ValueError)
+        assert snapshot(w) == before  # not even target_attitude, which was ready, was kept
+
+
+def test_waiting_for_a_state_nobody_sets():
+    w = make_world()
+    before = snapshot(w)
+    with pytest.raises(ActionError) as info:
+        w.apply_actions([TARGET_ATTITUDE, CHASER])
+    text = str(info.value)
+    assert "'chaser_lvlh' waits for position, velocity of 'target.composite_body'" in text
+    assert "which no action sets" in text
+    assert snapshot(w) == before
+    # initialize() checks the same readiness.
+    with pytest.raises(ActionError, match="waits for position, velocity of 'target.composite_body'"):
+        w.initialize(CHASER_STATE)
+    assert snapshot(w) == before
+
+
+def test_initialize_during_a_run():
+    """A state override between steps, relative to the moving target's LVLH frame: after it
+    the rebuilt LVLH state is the input (check_chaser), and the run continues."""
+    w = make_world()
+    w.apply_actions([TARGET_ORBIT, TARGET_ATTITUDE, CHASER])
+    for body in ["target", "chaser"]:
+        w.set_gravity_control(body, "Earth")
+    w.run(60.0, 10.0)
+    moved = lvlh_relative(w, "chaser.composite_body", "target")[0]
+    assert np.linalg.norm(moved - CHASER_STATE["position"]) > 1.0  # the run moved it
+    override = {**CHASER_STATE, "position": [-40.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]}
+    w.initialize(override)
+    assert w.time == 60.0
+    check_chaser(w, override)
+    w.step(10.0)
+    # Translational only: the attitude keeps its value.
+    attitude_before = w.state("chaser.composite_body").quaternion
+    w.initialize({"body": "chaser", "reference": "Earth.inertial",
+                  "position": [7.0e6, 0.0, 0.0], "velocity": [0.0, 7.5e3, 0.0]})
+    s = w.relative_state("chaser.composite_body", "Earth.inertial")
+    assert np.array_equal(s.position, [7.0e6, 0.0, 0.0]) and np.array_equal(s.velocity, [0.0, 7.5e3, 0.0])
+    assert np.array_equal(w.state("chaser.composite_body").quaternion, attitude_before)
+
+
+def test_ned_and_element_references():
+    """A NED site reference (spherical Earth given as a radius) and element sets 4 and 3 with
+    an explicit planet_radius, each rebuilt here: the NED site by position_from_geodetic and
+    ned_transform, the elements by state_from_elements (same engine conversion; the
+    reference Earth.inertial is the integration frame: exact)."""
+    w = make_world()
+    site = {"planet": "Earth", "latitude": 0.5, "longitude": -1.4, "altitude": 400e3, "shape": 6371e3}
+    w.apply_actions([
+        {"name": "target_ned", "state": {"body": "target", "reference": {"ned": site},
+                                         "position": [10.0, 20.0, -5.0], "velocity": [0.0, 0.0, 0.0]}},
+        {"name": "chaser_set4", "state": {"body": "chaser", "reference": "Earth.inertial", "planet_radius": 6.0e6,
+                                          "elements": {"set": 4, "inclination": 0.5, "raan": 1.0,
+                                                       "periapsis_altitude": 800e3, "apoapsis_altitude": 2000e3,
+                                                       "arg_periapsis": 2.0, "true_anomaly": 0.3}}},
+    ])
+    pfix = w.relative_state("target.composite_body", "Earth.pfix")
+    expected = dynbody.position_from_geodetic(0.5, -1.4, 400e3, shape=6371e3) + \
+        dynbody.ned_transform(0.5, -1.4).T @ np.array([10.0, 20.0, -5.0])
+    # Differences of 6.8e6 m vectors through the Earth's rotation and back: 1e-8 m (ulp 9.3e-10 m).
+    assert np.max(np.abs(pfix.position - expected)) <= 1e-8
+    r, v = dynbody.state_from_elements(4, {"inclination": 0.5, "raan": 1.0, "periapsis_altitude": 800e3,
+                                           "apoapsis_altitude": 2000e3, "arg_periapsis": 2.0, "true_anomaly": 0.3},
+                                       w.planet_mu("Earth"), planet_radius=6.0e6)
+    s = w.relative_state("chaser.composite_body", "Earth.inertial")
+    assert np.array_equal(s.position, r) and np.array_equal(s.velocity, v)
+
+
+def test_malformed_actions_are_rejected_before_anything_changes():
+    w = make_world()
+    before = snapshot(w)
+    bad = [
+        ([{**TARGET_ORBIT, "colour": "red"}], InvalidValueError, "unknown key 'colour'"),
+        ([{"name": "x", "state": {**CHASER_STATE, "speed": 1.0}}], InvalidValueError, "unknown key 'speed'"),
+        ([{"name": "x", "state": {**CHASER_STATE, "reference": {"lvlh": {"vehicle": "target", "planet": "Earth",
+                                                                           "axes": "jeod"}}}}],
+         InvalidValueError, "unknown key 'axes'"),
+        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial",
+                                  "elements": {**ELEMENTS, "true_anomaly": 0.1}}}],
+         InvalidValueError, "unknown key 'true_anomaly'"),
+        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial",
+                                  "elements": {k: x for k, x in ELEMENTS.items() if k != "raan"}}}],
+         InvalidValueError, "missing key 'raan'"),
+        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial",
+                                  "elements": {**ELEMENTS, "set": 7}}}], InvalidValueError, "got 7"),
+        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial", "position": [1.0, 2.0, 3.0]}}],
+         InvalidValueError, "got position"),
+        ([{"name": "x", "state": {**CHASER_STATE, "matrix": np.eye(3)}}], InvalidValueError, "at most one"),
+        ([{"name": "x"}], InvalidValueError, "exactly one of 'state', 'attach', 'mass'"),
+        ([{"state": CHASER_STATE}], InvalidValueError, "needs a 'name'"),
+        ([TARGET_ORBIT, {**TARGET_ATTITUDE, "name": "target_orbit"}], DuplicateNameError, "target_orbit"),
+        ([{"name": "x", "state": {**CHASER_STATE, "quaternion": [1.0, 0.1, 0.0, 0.0]}}],
+         dynbody.InvalidQuaternionError, "quaternion"),
+        # An error inside an action keeps its class; the message names the action.
+        ([{"name": "x", "state": {**CHASER_STATE, "position": [math.nan, 0.0, 0.0]}}, TARGET_ORBIT],
+         dynbody.NonFiniteError, "body action 'x'"),
+        ([{"name": "ghost", "state": {**CHASER_STATE, "body": "nobody"}}], dynbody.UnknownNameError, "body action 'ghost'"),
+        ([{"name": "x", "attach": {"child": "chaser", "parent": "target"}}], InvalidValueError, "geometry"),
+        ([{"name": "x", "mass": {"body": "chaser", "mass": 1.0, "center_of_mass": [0, 0, 0]}}],
+         InvalidValueError, "exactly one of inertia"),
+    ]
+    for actions, error, text in bad:
+        with pytest.raises(error, match=text):
+            w.apply_actions(actions)
+        assert snapshot(w) == before, actions
+    with pytest.raises(TypeError, match="list of action dicts"):
+        w.apply_actions(TARGET_ORBIT)
+    with pytest.raises(TypeError, match="must be a str"):
+        w.initialize({**CHASER_STATE, "body": 3})
+    with pytest.raises(InvalidValueError, match="reference"):
+        w.initialize({k: x for k, x in CHASER_STATE.items() if k != "reference"})
+    assert snapshot(w) == before
+
+
+def test_state_init_scenario():
+    """scenarios/vv/state_init.toml: 26 bodies, 42 initializers, chasers listed before the
+    target they depend on; it loads, and the verification case rebuilds every initializer
+    within its limits."""
+    sim = dynbody.load_scenario(dynbody.verify.scenario_file("state_init.toml"))
+    assert len(sim.world.bodies()) == 26
+    result = dynbody.verify.run_case("state_init")
+    assert result.passed, [m for m in result.metrics if not m.passed]
