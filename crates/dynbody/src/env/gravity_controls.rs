@@ -103,10 +103,6 @@ impl BodyGravity {
     pub(crate) fn any_active(&self) -> bool {
         self.resolved.iter().any(|c| c.active)
     }
-    /// Whether any active source wants its gradient.
-    pub(crate) fn wants_gradient(&self) -> bool {
-        self.resolved.iter().any(|c| c.active && c.gradient)
-    }
     /// Bit mask of the active sources' nodes.
     pub(crate) fn source_mask(&self) -> u64 {
         self.resolved

@@ -141,28 +141,33 @@ pub(super) fn build_environment(world: &mut World, spec: &EnvironmentFileSpec, s
     Ok(())
 }
 
+/// The engine form of a control's fields (defaults: active, full field, no gradient).
+fn control(
+    source: &str,
+    active: Option<bool>,
+    spherical: Option<bool>,
+    degree: Option<usize>,
+    order: Option<usize>,
+    gradient: Option<bool>,
+) -> GravityControl {
+    GravityControl {
+        source: source.into(),
+        active: active.unwrap_or(true),
+        spherical: spherical.unwrap_or(false),
+        degree,
+        order,
+        gradient: gradient.unwrap_or(false),
+    }
+}
+
 /// The engine form of a gravity control entry.
 pub(super) fn gravity_control(c: &GravityControlSpec) -> GravityControl {
-    GravityControl {
-        source: c.source.clone(),
-        active: c.active.unwrap_or(true),
-        spherical: c.spherical.unwrap_or(false),
-        degree: c.degree,
-        order: c.order,
-        gradient: c.gradient.unwrap_or(false),
-    }
+    control(&c.source, c.active, c.spherical, c.degree, c.order, c.gradient)
 }
 
 /// The engine form of a `set_gravity` event.
 pub(super) fn set_gravity_control(c: &SetGravitySpec) -> GravityControl {
-    GravityControl {
-        source: c.source.clone(),
-        active: c.active.unwrap_or(true),
-        spherical: c.spherical.unwrap_or(false),
-        degree: c.degree,
-        order: c.order,
-        gradient: c.gradient.unwrap_or(false),
-    }
+    control(&c.source, c.active, c.spherical, c.degree, c.order, c.gradient)
 }
 
 /// The frame-switch triggers.

@@ -236,22 +236,51 @@ impl World {
         let (Some(environment), Some(gravity)) = (&self.environment, self.body_gravity.get(root)) else {
             return Ok(none);
         };
-        let r_cm = model.center_of_mass_position(r, t_ix);
-        let torque_on = gravity.gradient_torque() && model.rotational;
-        let g = environment.apparent_gravity(gravity, &origin, &self.environment_snapshot, &r_cm, true)?;
-        let torque = if torque_on {
-            crate::env::gravity_gradient_torque(&(t_ix * g.gradient * t_ix.transpose()), &model.inertia)
-        } else {
-            Vector3::zeros()
-        };
-        Ok((
-            crate::dynamics::EnvironmentTerms {
-                gravity: g.acceleration,
-                torque,
-            },
-            g.gradient,
-        ))
+        environment_terms(
+            environment,
+            gravity,
+            &origin,
+            &self.environment_snapshot,
+            model,
+            r,
+            t_ix,
+            true,
+        )
     }
+}
+
+/// The environment terms of the equations of motion for a body with `gravity` controls whose
+/// integration frame is `origin`, its integrated frame at `r` (m) with attitude `t_ix`, the
+/// planets as in `snapshot`: the apparent gravity at the composite CoM, the gravity-gradient
+/// torque about it (X axes; when switched on and the rotational dynamics are), and the
+/// gravity gradient (integration-frame axes; computed when `with_gradient` or the torque
+/// needs it, else zero).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn environment_terms(
+    environment: &Environment,
+    gravity: &BodyGravity,
+    origin: &IntegrationOrigin,
+    snapshot: &[NodeSnapshot],
+    model: &crate::dynamics::RigidBodyModel,
+    r: &Vector3,
+    t_ix: &Matrix3,
+    with_gradient: bool,
+) -> Result<(crate::dynamics::EnvironmentTerms, Matrix3)> {
+    let r_cm = model.center_of_mass_position(r, t_ix);
+    let torque_on = gravity.gradient_torque() && model.rotational;
+    let g = environment.apparent_gravity(gravity, origin, snapshot, &r_cm, with_gradient || torque_on)?;
+    let torque = if torque_on {
+        crate::env::gravity_gradient_torque(&(t_ix * g.gradient * t_ix.transpose()), &model.inertia)
+    } else {
+        Vector3::zeros()
+    };
+    Ok((
+        crate::dynamics::EnvironmentTerms {
+            gravity: g.acceleration,
+            torque,
+        },
+        g.gradient,
+    ))
 }
 
 /// Scratch type re-exported for the World's fields.

@@ -10,9 +10,7 @@
 
 use crate::body::{IntegratedFrame, StateItems};
 use crate::dynamics::{Accelerations, EnvironmentTerms, FrameDerivatives, RigidBodyModel};
-use crate::env::{
-    gravity_gradient_torque, BodyGravity, Environment, EnvironmentTime, IntegrationOrigin, NodeSnapshot,
-};
+use crate::env::{BodyGravity, Environment, EnvironmentTime, IntegrationOrigin, NodeSnapshot};
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
@@ -53,28 +51,17 @@ impl BodyEnvironment<'_> {
             self.gravity.rotation_mask(),
             self.snapshot,
         )?;
-        let r_cm = model.center_of_mass_position(r, t_ix);
-        let torque = self.gravity.gradient_torque() && model.rotational;
-        let g = self.environment.apparent_gravity(
+        super::environment::environment_terms(
+            self.environment,
             self.gravity,
             &self.origin,
             self.snapshot,
-            &r_cm,
-            torque || self.gravity.wants_gradient(),
-        )?;
-        let torque = if torque {
-            let g_x = t_ix * g.gradient * t_ix.transpose();
-            gravity_gradient_torque(&g_x, &model.inertia)
-        } else {
-            Vector3::zeros()
-        };
-        Ok((
-            EnvironmentTerms {
-                gravity: g.acceleration,
-                torque,
-            },
-            g.gradient,
-        ))
+            model,
+            r,
+            t_ix,
+            // At the stages the gradient matters only to the torque, which asks for it.
+            false,
+        )
     }
 }
 
