@@ -274,3 +274,61 @@ def test_state_init_scenario():
     assert len(sim.world.bodies()) == 26
     result = dynbody.verify.run_case("state_init")
     assert result.passed, [m for m in result.metrics if not m.passed]
+
+
+def test_scenario_triggers_report_when_they_fired():
+    """A `[[triggers]]` docking fires once, and `Simulation.triggers` says when."""
+    text = """
+[simulation]
+duration = 40.0
+step = 0.5
+[[frames]]
+name = "space"
+inertial = true
+[[bodies]]
+name = "target"
+integration_frame = "space"
+mass = 1000.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [100.0, 120.0, 140.0]
+[[bodies.points]]
+name = "dock"
+position = [1.0, 0.0, 0.0]
+[[bodies]]
+name = "chaser"
+integration_frame = "space"
+mass = 100.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [10.0, 12.0, 14.0]
+[[bodies.points]]
+name = "probe"
+position = [-1.0, 0.0, 0.0]
+orientation = { matrix = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]] }
+[[states]]
+body = "target"
+frame = "composite_body"
+position = [0.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+[[states]]
+body = "chaser"
+frame = "composite_body"
+position = [4.0, 0.0, 0.0]
+velocity = [-0.1, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+[[triggers]]
+name = "dock"
+when = { frame = "chaser.probe", reference = "target.dock", below = 0.5 }
+then = { attach = { child = "chaser", parent = "target", child_point = "probe", parent_point = "dock" } }
+"""
+    sim = dynbody.Simulation.from_toml(text, "triggers.toml")
+    [before] = sim.triggers
+    assert before["name"] == "dock" and before["when"] == "below" and before["fired_at"] is None
+    assert before["frame"] == "chaser.probe" and before["reference"] == "target.dock" and before["distance"] == 0.5
+    sim.run()
+    [after] = sim.triggers
+    # Closing at 0.1 m/s from 2 m between the ports: inside 0.5 m after 15 s, on the 0.5 s grid.
+    assert 15.0 < after["fired_at"] <= 16.0
+    assert sim.world.parent_body("chaser") == "target"

@@ -469,6 +469,41 @@ impl PySimulation {
         Ok(out)
     }
 
+    /// The scenario's condition-triggered actions (``[[triggers]]``), one dict each:
+    /// ``name``, ``frame`` and ``reference`` (the two frames whose distance is checked),
+    /// ``distance`` (m), ``when`` (``"below"`` or ``"above"``) and ``fired_at`` (the
+    /// simulation time, s, at which it fired; None until it has).
+    #[getter]
+    fn triggers<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let world = self.world.bind(py).try_borrow()?;
+        let w = &world.world;
+        let frame_name = |id| w.frames().name(id).ok().map(str::to_owned);
+        let out = PyList::empty(py);
+        for t in &self.sim.triggers {
+            let d = PyDict::new(py);
+            d.set_item("name", &t.name)?;
+            let dynbody::sim::Condition::Distance {
+                frame,
+                reference,
+                distance,
+                sense,
+            } = t.condition;
+            d.set_item("frame", frame_name(frame))?;
+            d.set_item("reference", frame_name(reference))?;
+            d.set_item("distance", distance)?;
+            d.set_item(
+                "when",
+                match sense {
+                    SwitchSense::Approach => "below",
+                    SwitchSense::Departure => "above",
+                },
+            )?;
+            d.set_item("fired_at", t.fired_at)?;
+            out.append(d)?;
+        }
+        Ok(out)
+    }
+
     /// The name the scenario was loaded under (its path, or ``from_toml``'s ``source``).
     #[getter]
     fn source(&self) -> &str {
