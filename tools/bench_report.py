@@ -4,6 +4,7 @@
 Reads criterion's estimates from target/criterion. Both figures of a ratio come from the same
 run, so the ratio is meaningful on a noisy machine where absolute times are not.
 """
+
 import json
 import pathlib
 import sys

@@ -27,7 +27,19 @@ def force_torque_constants():
     f_c = mass_c * 1.0
     t_c = zpos_2 * f_c
     t_90 = izz_c * (0.5 * math.pi / 100.0)
-    return dict(m1=m1, ixx1=ixx1, izz1=izz1, m2=m2, i2=i2, mass_c=mass_c, zpos_2=zpos_2, izz_c=izz_c, f_c=f_c, t_c=t_c, t_90=t_90)
+    return dict(
+        m1=m1,
+        ixx1=ixx1,
+        izz1=izz1,
+        m2=m2,
+        i2=i2,
+        mass_c=mass_c,
+        zpos_2=zpos_2,
+        izz_c=izz_c,
+        f_c=f_c,
+        t_c=t_c,
+        t_90=t_90,
+    )
 
 
 def vec(v):
@@ -99,12 +111,26 @@ def force_torque_toml():
     loads += [("body2", "non_transmitted", kind, n) for kind in ("force", "torque") for n in (1, 2, 3)]
     loads += [("body1", "non_transmitted", "force", 1), ("body1", "non_transmitted", "torque", 1)]
     for body, category, kind, n in loads:
-        out += ["", "[[loads]]", f'body = "{body}"', f'name = "{category}_{kind}_{n}"', f'category = "{category}"', f"{kind} = [0.0, 0.0, 0.0]"]
+        out += [
+            "",
+            "[[loads]]",
+            f'body = "{body}"',
+            f'name = "{category}_{kind}_{n}"',
+            f'category = "{category}"',
+            f"{kind} = [0.0, 0.0, 0.0]",
+        ]
 
     def ev(t, body, name, kind, value):
-        return ["", "[[events]]", f"time = {float(t)!r}", f'set_load = {{ body = "{body}", name = "{name}", {kind} = {vec(value)} }}']
+        return [
+            "",
+            "[[events]]",
+            f"time = {float(t)!r}",
+            f'set_load = {{ body = "{body}", name = "{name}", {kind} = {vec(value)} }}',
+        ]
 
-    z = lambda s: [0.0, 0.0, s]
+    def z(s):
+        return [0.0, 0.0, s]
+
     e = []
     e += ev(1, "body2", "effector_force_1", "force", z(F))
     e += ev(2, "body2", "environmental_force_1", "force", z(F))
@@ -120,7 +146,12 @@ def force_torque_toml():
     e += ev(8, "body2", "non_transmitted_force_1", "force", z(68.5 * m2))
     e += ev(8, "body2", "non_transmitted_force_2", "force", z(0.0))
     e += ev(8, "body2", "non_transmitted_force_3", "force", z(0.0))
-    e += ["", "[[events]]", "time = 9.0", 'attach = { child = "body2", parent = "body1", child_point = "port", parent_point = "port" }']
+    e += [
+        "",
+        "[[events]]",
+        "time = 9.0",
+        'attach = { child = "body2", parent = "body1", child_point = "port", parent_point = "port" }',
+    ]
     e += ev(9, "body2", "non_transmitted_force_1", "force", z(0.0))
     e += ev(9, "body1", "non_transmitted_force_1", "force", z(3 * F))
     for t, s in [(19, 0.0), (21, -3 * F), (25, -2 * F), (26, -F), (27, 0.0)]:
@@ -159,110 +190,420 @@ def force_torque_toml():
 TARGET = "target"
 CHASER_MASS = 8000.0
 
+
 # (chaser, [initializer, ...]); each initializer: dict of TOML fields (without body).
 # Listed before the target's own initializers on purpose: the staged passes must resolve
 # dependencies on the target whatever the order.
 def state_init_cases():
-    yaw_pitch_roll = lambda a, b, c: {"euler_sequence": "yaw_pitch_roll", "euler_angles_deg": [a, b, c]}
-    roll_pitch_yaw = lambda a, b, c: {"euler_sequence": "roll_pitch_yaw", "euler_angles_deg": [a, b, c]}
+    def yaw_pitch_roll(a, b, c):
+        return {"euler_sequence": "yaw_pitch_roll", "euler_angles_deg": [a, b, c]}
+
+    def roll_pitch_yaw(a, b, c):
+        return {"euler_sequence": "roll_pitch_yaw", "euler_angles_deg": [a, b, c]}
+
     quaternion = {"quaternion": [0.8, 0.1, -0.4, 0.4358898943540674]}
     matrix = {"matrix": [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]}
     lvlh = {"vehicle": TARGET, "planet": "Earth"}
     cape = {"planet": "Earth", "latitude_deg": 28.5, "longitude_deg": -80.6, "altitude": 400e3}
     inertial_rotation = {"reference": "Earth.inertial", "attitude": quaternion, "ang_vel": [1e-3, -2e-3, 5e-4]}
     cases = [
-        ("c01_inertial_split", [
-            {"name": "c01_translational", "frame": "composite_body", "reference": "Earth.inertial",
-             "position": [-2.1e6, 6.2e6, 1.1e6], "velocity": [-6.1e3, -2.3e3, 3.4e3]},
-            {"name": "c01_rotational", "frame": "composite_body", "reference": "Earth.inertial",
-             "attitude": yaw_pitch_roll(30.0, -10.0, 5.0), "ang_vel": [0.01, 0.002, -0.003]}]),
-        ("c02_inertial_structure", [
-            {"frame": "structure", "reference": "Earth.inertial", "position": [6.5e6, 1.2e6, -1.5e6],
-             "velocity": [-1.2e3, 7.4e3, 1.0e2], "attitude": roll_pitch_yaw(-20.0, 45.0, 170.0), "ang_vel": [0.0, 0.001, 0.0]}]),
-        ("c03_inertial_point", [
-            {"frame": "probe", "reference": "Earth.inertial", "position": [0.0, -6.9e6, 5.0e5],
-             "velocity": [7.5e3, 0.0, 1.0e3], "attitude": quaternion, "ang_vel": [-0.004, 0.0, 0.02]}]),
-        ("c04_pfix_composite", [
-            {"frame": "composite_body", "reference": "Earth.pfix", "position": [5.0e6, -4.0e6, 2.5e6],
-             "velocity": [3.0e3, 4.0e3, -5.0e3], "attitude": matrix, "ang_vel": [0.0, 0.0, -7.2921159e-5]}]),
-        ("c05_pfix_structure_split", [
-            {"name": "c05_translational", "frame": "structure", "reference": "Earth.pfix",
-             "position": [1.0e6, 6.6e6, 1.0e6], "velocity": [-7.0e3, 1.0e3, 2.0e3]},
-            {"name": "c05_rotational", "frame": "structure", "reference": "Earth.pfix",
-             "attitude": yaw_pitch_roll(-60.0, 20.0, 0.0), "ang_vel": [0.003, 0.003, 0.003]}]),
-        ("c06_target_composite", [
-            {"frame": "composite_body", "reference": "target.composite_body", "position": [-150.0, 20.0, 5.0],
-             "velocity": [0.1, -0.05, 0.02], "attitude": yaw_pitch_roll(5.0, 0.0, -3.0), "ang_vel": [0.0, 0.0, 0.001]}]),
-        ("c07_target_structure", [
-            {"frame": "structure", "reference": "target.structure", "position": [0.0, -80.0, 30.0],
-             "velocity": [0.0, 0.2, 0.0], "attitude": quaternion, "ang_vel": [0.002, 0.0, 0.0]}]),
-        ("c08_point_to_point", [
-            {"frame": "probe", "reference": "target.dock", "position": [0.0, 0.0, 10.0],
-             "velocity": [0.0, 0.0, -0.05], "attitude": {"matrix": [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]},
-             "ang_vel": [0.0, 0.0, 0.0]}]),
-        ("c09_lvlh_split", [
-            {"name": "c09_translational", "frame": "composite_body", "lvlh": lvlh,
-             "position": [-500.0, 0.0, 20.0], "velocity": [0.0, 0.0, 0.1]},
-            {"name": "c09_rotational", "frame": "composite_body", "lvlh": lvlh,
-             "attitude": yaw_pitch_roll(0.0, 0.0, 0.0), "ang_vel": [0.0, 0.0, 0.0]}]),
-        ("c10_lvlh_full", [
-            {"frame": "structure", "lvlh": lvlh, "position": [300.0, 10.0, -40.0],
-             "velocity": [-0.2, 0.01, 0.03], "attitude": yaw_pitch_roll(180.0, 10.0, 0.0), "ang_vel": [0.0, -0.0011, 0.0]}]),
-        ("c11_lvlh_point", [
-            {"frame": "probe", "lvlh": lvlh, "position": [-30.0, 0.0, 0.0],
-             "velocity": [0.05, 0.0, 0.0], "attitude": quaternion, "ang_vel": [0.0, 0.0, 0.0]}]),
-        ("c12_ned_ellipsoid", [
-            {"frame": "composite_body", "ned": dict(cape, shape="wgs84"), "position": [100.0, 200.0, -50.0],
-             "velocity": [7.0e3, 1.0e3, 0.0], "attitude": yaw_pitch_roll(90.0, 5.0, 0.0), "ang_vel": [0.0, 0.0, 1e-3]}]),
-        ("c13_ned_spherical_split", [
-            {"name": "c13_translational", "frame": "structure", "ned": dict(cape, shape="spherical"),
-             "position": [0.0, 0.0, -1.0e3], "velocity": [-2.0e3, 6.5e3, 10.0]},
-            {"name": "c13_rotational", "frame": "structure", "ned": dict(cape, shape="spherical"),
-             "attitude": roll_pitch_yaw(0.0, 90.0, 0.0), "ang_vel": [0.0, 0.0, 0.0]}]),
+        (
+            "c01_inertial_split",
+            [
+                {
+                    "name": "c01_translational",
+                    "frame": "composite_body",
+                    "reference": "Earth.inertial",
+                    "position": [-2.1e6, 6.2e6, 1.1e6],
+                    "velocity": [-6.1e3, -2.3e3, 3.4e3],
+                },
+                {
+                    "name": "c01_rotational",
+                    "frame": "composite_body",
+                    "reference": "Earth.inertial",
+                    "attitude": yaw_pitch_roll(30.0, -10.0, 5.0),
+                    "ang_vel": [0.01, 0.002, -0.003],
+                },
+            ],
+        ),
+        (
+            "c02_inertial_structure",
+            [
+                {
+                    "frame": "structure",
+                    "reference": "Earth.inertial",
+                    "position": [6.5e6, 1.2e6, -1.5e6],
+                    "velocity": [-1.2e3, 7.4e3, 1.0e2],
+                    "attitude": roll_pitch_yaw(-20.0, 45.0, 170.0),
+                    "ang_vel": [0.0, 0.001, 0.0],
+                }
+            ],
+        ),
+        (
+            "c03_inertial_point",
+            [
+                {
+                    "frame": "probe",
+                    "reference": "Earth.inertial",
+                    "position": [0.0, -6.9e6, 5.0e5],
+                    "velocity": [7.5e3, 0.0, 1.0e3],
+                    "attitude": quaternion,
+                    "ang_vel": [-0.004, 0.0, 0.02],
+                }
+            ],
+        ),
+        (
+            "c04_pfix_composite",
+            [
+                {
+                    "frame": "composite_body",
+                    "reference": "Earth.pfix",
+                    "position": [5.0e6, -4.0e6, 2.5e6],
+                    "velocity": [3.0e3, 4.0e3, -5.0e3],
+                    "attitude": matrix,
+                    "ang_vel": [0.0, 0.0, -7.2921159e-5],
+                }
+            ],
+        ),
+        (
+            "c05_pfix_structure_split",
+            [
+                {
+                    "name": "c05_translational",
+                    "frame": "structure",
+                    "reference": "Earth.pfix",
+                    "position": [1.0e6, 6.6e6, 1.0e6],
+                    "velocity": [-7.0e3, 1.0e3, 2.0e3],
+                },
+                {
+                    "name": "c05_rotational",
+                    "frame": "structure",
+                    "reference": "Earth.pfix",
+                    "attitude": yaw_pitch_roll(-60.0, 20.0, 0.0),
+                    "ang_vel": [0.003, 0.003, 0.003],
+                },
+            ],
+        ),
+        (
+            "c06_target_composite",
+            [
+                {
+                    "frame": "composite_body",
+                    "reference": "target.composite_body",
+                    "position": [-150.0, 20.0, 5.0],
+                    "velocity": [0.1, -0.05, 0.02],
+                    "attitude": yaw_pitch_roll(5.0, 0.0, -3.0),
+                    "ang_vel": [0.0, 0.0, 0.001],
+                }
+            ],
+        ),
+        (
+            "c07_target_structure",
+            [
+                {
+                    "frame": "structure",
+                    "reference": "target.structure",
+                    "position": [0.0, -80.0, 30.0],
+                    "velocity": [0.0, 0.2, 0.0],
+                    "attitude": quaternion,
+                    "ang_vel": [0.002, 0.0, 0.0],
+                }
+            ],
+        ),
+        (
+            "c08_point_to_point",
+            [
+                {
+                    "frame": "probe",
+                    "reference": "target.dock",
+                    "position": [0.0, 0.0, 10.0],
+                    "velocity": [0.0, 0.0, -0.05],
+                    "attitude": {"matrix": [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]},
+                    "ang_vel": [0.0, 0.0, 0.0],
+                }
+            ],
+        ),
+        (
+            "c09_lvlh_split",
+            [
+                {
+                    "name": "c09_translational",
+                    "frame": "composite_body",
+                    "lvlh": lvlh,
+                    "position": [-500.0, 0.0, 20.0],
+                    "velocity": [0.0, 0.0, 0.1],
+                },
+                {
+                    "name": "c09_rotational",
+                    "frame": "composite_body",
+                    "lvlh": lvlh,
+                    "attitude": yaw_pitch_roll(0.0, 0.0, 0.0),
+                    "ang_vel": [0.0, 0.0, 0.0],
+                },
+            ],
+        ),
+        (
+            "c10_lvlh_full",
+            [
+                {
+                    "frame": "structure",
+                    "lvlh": lvlh,
+                    "position": [300.0, 10.0, -40.0],
+                    "velocity": [-0.2, 0.01, 0.03],
+                    "attitude": yaw_pitch_roll(180.0, 10.0, 0.0),
+                    "ang_vel": [0.0, -0.0011, 0.0],
+                }
+            ],
+        ),
+        (
+            "c11_lvlh_point",
+            [
+                {
+                    "frame": "probe",
+                    "lvlh": lvlh,
+                    "position": [-30.0, 0.0, 0.0],
+                    "velocity": [0.05, 0.0, 0.0],
+                    "attitude": quaternion,
+                    "ang_vel": [0.0, 0.0, 0.0],
+                }
+            ],
+        ),
+        (
+            "c12_ned_ellipsoid",
+            [
+                {
+                    "frame": "composite_body",
+                    "ned": dict(cape, shape="wgs84"),
+                    "position": [100.0, 200.0, -50.0],
+                    "velocity": [7.0e3, 1.0e3, 0.0],
+                    "attitude": yaw_pitch_roll(90.0, 5.0, 0.0),
+                    "ang_vel": [0.0, 0.0, 1e-3],
+                }
+            ],
+        ),
+        (
+            "c13_ned_spherical_split",
+            [
+                {
+                    "name": "c13_translational",
+                    "frame": "structure",
+                    "ned": dict(cape, shape="spherical"),
+                    "position": [0.0, 0.0, -1.0e3],
+                    "velocity": [-2.0e3, 6.5e3, 10.0],
+                },
+                {
+                    "name": "c13_rotational",
+                    "frame": "structure",
+                    "ned": dict(cape, shape="spherical"),
+                    "attitude": roll_pitch_yaw(0.0, 90.0, 0.0),
+                    "ang_vel": [0.0, 0.0, 0.0],
+                },
+            ],
+        ),
     ]
     element_cases = [
-        ("c14_elements_set1", "Earth.inertial", {"set": 1, "semi_major_axis": 6.9e6, "eccentricity": 0.01, "inclination_deg": 51.6,
-          "raan_deg": 120.0, "arg_periapsis_deg": 40.0, "time_since_periapsis": 1200.0}),
-        ("c15_elements_set2", "Earth.inertial", {"set": 2, "semi_major_axis": 7.2e6, "eccentricity": 0.05, "inclination_deg": 98.2,
-          "raan_deg": 300.0, "arg_periapsis_deg": 270.0, "mean_anomaly_deg": 33.0}),
-        ("c16_elements_set3", "Earth.inertial", {"set": 3, "semi_latus_rectum": 1.1e7, "eccentricity": 0.7, "inclination_deg": 28.5,
-          "raan_deg": 10.0, "arg_periapsis_deg": 180.0, "true_anomaly_deg": 100.0}),
-        ("c17_elements_set4", "Earth.inertial", {"set": 4, "inclination_deg": 63.4, "raan_deg": 200.0, "periapsis_altitude": 500e3,
-          "apoapsis_altitude": 39.0e6, "arg_periapsis_deg": 270.0, "true_anomaly_deg": 15.0}),
-        ("c18_elements_set5", "Earth.inertial", {"set": 5, "inclination_deg": 0.05, "raan_deg": 75.0, "periapsis_altitude": 35.7e6,
-          "apoapsis_altitude": 35.8e6, "arg_periapsis_deg": 10.0, "time_since_periapsis": 3600.0}),
-        ("c19_elements_set6", "Earth.inertial", {"set": 6, "semi_major_axis": 6.8e6, "inclination_deg": 51.6, "raan_deg": 45.0,
-          "arg_latitude_deg": 60.0, "radius": 6.79e6, "radial_velocity": 15.0}),
-        ("c20_elements_set10", "Earth.inertial", {"set": 10, "semi_major_axis": 2.66e7, "eccentricity": 0.74, "inclination_deg": 63.4,
-          "true_anomaly_deg": 200.0, "raan_deg": 90.0, "arg_periapsis_deg": 270.0}),
-        ("c21_elements_set11", "Earth.inertial", {"set": 11, "apoapsis_altitude": 39.0e6, "periapsis_altitude": 500e3,
-          "inclination_deg": 63.4, "true_anomaly_deg": 15.0, "raan_deg": 200.0, "arg_periapsis_deg": 270.0}),
-        ("c22_elements_pfix", "Earth.pfix", {"set": 2, "semi_major_axis": 6.9e6, "eccentricity": 0.001, "inclination_deg": 45.0,
-          "raan_deg": 0.0, "arg_periapsis_deg": 0.0, "mean_anomaly_deg": 90.0}),
-        ("c23_elements_hyperbolic", "Earth.inertial", {"set": 3, "semi_latus_rectum": 1.5e7, "eccentricity": 1.3, "inclination_deg": 150.0,
-          "raan_deg": 60.0, "arg_periapsis_deg": 30.0, "true_anomaly_deg": -40.0}),
-        ("c24_elements_retrograde_set1", "Earth.inertial", {"set": 1, "semi_major_axis": -2.0e7, "eccentricity": 1.5, "inclination_deg": 120.0,
-          "raan_deg": 15.0, "arg_periapsis_deg": 100.0, "time_since_periapsis": -1800.0}),
+        (
+            "c14_elements_set1",
+            "Earth.inertial",
+            {
+                "set": 1,
+                "semi_major_axis": 6.9e6,
+                "eccentricity": 0.01,
+                "inclination_deg": 51.6,
+                "raan_deg": 120.0,
+                "arg_periapsis_deg": 40.0,
+                "time_since_periapsis": 1200.0,
+            },
+        ),
+        (
+            "c15_elements_set2",
+            "Earth.inertial",
+            {
+                "set": 2,
+                "semi_major_axis": 7.2e6,
+                "eccentricity": 0.05,
+                "inclination_deg": 98.2,
+                "raan_deg": 300.0,
+                "arg_periapsis_deg": 270.0,
+                "mean_anomaly_deg": 33.0,
+            },
+        ),
+        (
+            "c16_elements_set3",
+            "Earth.inertial",
+            {
+                "set": 3,
+                "semi_latus_rectum": 1.1e7,
+                "eccentricity": 0.7,
+                "inclination_deg": 28.5,
+                "raan_deg": 10.0,
+                "arg_periapsis_deg": 180.0,
+                "true_anomaly_deg": 100.0,
+            },
+        ),
+        (
+            "c17_elements_set4",
+            "Earth.inertial",
+            {
+                "set": 4,
+                "inclination_deg": 63.4,
+                "raan_deg": 200.0,
+                "periapsis_altitude": 500e3,
+                "apoapsis_altitude": 39.0e6,
+                "arg_periapsis_deg": 270.0,
+                "true_anomaly_deg": 15.0,
+            },
+        ),
+        (
+            "c18_elements_set5",
+            "Earth.inertial",
+            {
+                "set": 5,
+                "inclination_deg": 0.05,
+                "raan_deg": 75.0,
+                "periapsis_altitude": 35.7e6,
+                "apoapsis_altitude": 35.8e6,
+                "arg_periapsis_deg": 10.0,
+                "time_since_periapsis": 3600.0,
+            },
+        ),
+        (
+            "c19_elements_set6",
+            "Earth.inertial",
+            {
+                "set": 6,
+                "semi_major_axis": 6.8e6,
+                "inclination_deg": 51.6,
+                "raan_deg": 45.0,
+                "arg_latitude_deg": 60.0,
+                "radius": 6.79e6,
+                "radial_velocity": 15.0,
+            },
+        ),
+        (
+            "c20_elements_set10",
+            "Earth.inertial",
+            {
+                "set": 10,
+                "semi_major_axis": 2.66e7,
+                "eccentricity": 0.74,
+                "inclination_deg": 63.4,
+                "true_anomaly_deg": 200.0,
+                "raan_deg": 90.0,
+                "arg_periapsis_deg": 270.0,
+            },
+        ),
+        (
+            "c21_elements_set11",
+            "Earth.inertial",
+            {
+                "set": 11,
+                "apoapsis_altitude": 39.0e6,
+                "periapsis_altitude": 500e3,
+                "inclination_deg": 63.4,
+                "true_anomaly_deg": 15.0,
+                "raan_deg": 200.0,
+                "arg_periapsis_deg": 270.0,
+            },
+        ),
+        (
+            "c22_elements_pfix",
+            "Earth.pfix",
+            {
+                "set": 2,
+                "semi_major_axis": 6.9e6,
+                "eccentricity": 0.001,
+                "inclination_deg": 45.0,
+                "raan_deg": 0.0,
+                "arg_periapsis_deg": 0.0,
+                "mean_anomaly_deg": 90.0,
+            },
+        ),
+        (
+            "c23_elements_hyperbolic",
+            "Earth.inertial",
+            {
+                "set": 3,
+                "semi_latus_rectum": 1.5e7,
+                "eccentricity": 1.3,
+                "inclination_deg": 150.0,
+                "raan_deg": 60.0,
+                "arg_periapsis_deg": 30.0,
+                "true_anomaly_deg": -40.0,
+            },
+        ),
+        (
+            "c24_elements_retrograde_set1",
+            "Earth.inertial",
+            {
+                "set": 1,
+                "semi_major_axis": -2.0e7,
+                "eccentricity": 1.5,
+                "inclination_deg": 120.0,
+                "raan_deg": 15.0,
+                "arg_periapsis_deg": 100.0,
+                "time_since_periapsis": -1800.0,
+            },
+        ),
     ]
     for name, reference, elements in element_cases:
-        cases.append((name, [
-            {"name": f"{name}_elements", "frame": "composite_body", "reference": reference, "elements": elements},
-            dict(inertial_rotation, name=f"{name}_rotational", frame="composite_body")]))
+        cases.append(
+            (
+                name,
+                [
+                    {
+                        "name": f"{name}_elements",
+                        "frame": "composite_body",
+                        "reference": reference,
+                        "elements": elements,
+                    },
+                    dict(inertial_rotation, name=f"{name}_rotational", frame="composite_body"),
+                ],
+            )
+        )
     # A chain: relative to a chaser that is itself relative to the target.
-    cases.append(("c25_chained", [
-        {"frame": "composite_body", "reference": "c06_target_composite.composite_body", "position": [0.0, 25.0, 0.0],
-         "velocity": [0.0, 0.0, 0.01], "attitude": yaw_pitch_roll(0.0, 0.0, 90.0), "ang_vel": [0.0, 0.0, 0.0]}]))
+    cases.append(
+        (
+            "c25_chained",
+            [
+                {
+                    "frame": "composite_body",
+                    "reference": "c06_target_composite.composite_body",
+                    "position": [0.0, 25.0, 0.0],
+                    "velocity": [0.0, 0.0, 0.01],
+                    "attitude": yaw_pitch_roll(0.0, 0.0, 90.0),
+                    "ang_vel": [0.0, 0.0, 0.0],
+                }
+            ],
+        )
+    )
     return cases
 
 
 def target_initializers():
     return [
-        {"name": "target_rotational", "frame": "composite_body", "lvlh": None, "reference": "Earth.inertial",
-         "attitude": {"euler_sequence": "yaw_pitch_roll", "euler_angles_deg": [10.0, 2.0, -1.0]},
-         "ang_vel": [0.0, -1.1e-3, 0.0]},
-        {"name": "target_elements", "frame": "composite_body", "reference": "Earth.inertial",
-         "elements": {"set": 2, "semi_major_axis": 6.778137e6, "eccentricity": 5e-4, "inclination_deg": 51.64,
-                      "raan_deg": 45.0, "arg_periapsis_deg": 30.0, "mean_anomaly_deg": 10.0}},
+        {
+            "name": "target_rotational",
+            "frame": "composite_body",
+            "lvlh": None,
+            "reference": "Earth.inertial",
+            "attitude": {"euler_sequence": "yaw_pitch_roll", "euler_angles_deg": [10.0, 2.0, -1.0]},
+            "ang_vel": [0.0, -1.1e-3, 0.0],
+        },
+        {
+            "name": "target_elements",
+            "frame": "composite_body",
+            "reference": "Earth.inertial",
+            "elements": {
+                "set": 2,
+                "semi_major_axis": 6.778137e6,
+                "eccentricity": 5e-4,
+                "inclination_deg": 51.64,
+                "raan_deg": 45.0,
+                "arg_periapsis_deg": 30.0,
+                "mean_anomaly_deg": 10.0,
+            },
+        },
     ]
 
 

@@ -76,7 +76,9 @@ message names the offending frame, body, point or argument; a call that raises c
 import importlib.util as _importlib_util
 import os as _os
 import pathlib as _pathlib
-from importlib.metadata import PackageNotFoundError, distribution as _distribution, version as _version
+from importlib.metadata import PackageNotFoundError
+from importlib.metadata import distribution as _distribution
+from importlib.metadata import version as _version
 
 from . import _core
 from ._core import (

@@ -1,7 +1,8 @@
 # Type stubs of the Rust extension dynbody._core (crates/dynbody-py). Docstrings live in the
 # extension itself (help(dynbody.FrameTree) etc.); keep this file in step with it.
 import os
-from typing import Iterable, Literal, final
+from collections.abc import Iterable
+from typing import Literal, TypeAlias, final
 
 import numpy as np
 import numpy.typing as npt
@@ -44,7 +45,7 @@ OrbitalElementsInfo = dict[str, float | str | bool | Vec]
 # NAIF body: id or name.
 Body = int | str
 # An ephemeris epoch: Epoch, epoch text, or TDB seconds past J2000.
-EphemerisEpoch = Epoch | str | float
+EphemerisEpoch: TypeAlias = "Epoch | str | float"
 # ``Ephemeris.segments`` entries: target, center, frame, data_type (int), start, end (TDB s).
 SegmentInfo = dict[str, int | float]
 # ``World.set_environment`` planet: name, mu, gravity_field, rotation, eop, position.
@@ -297,8 +298,27 @@ class World:
     ) -> None: ...
     def detach_from_frame(self, body: str) -> None: ...
     def add_mass_body(self, name: str, *, mass: float, center_of_mass: ArrayLike, **mass_forms) -> None: ...
-    def add_mass_body_point(self, mass_body: str, name: str, *, position: ArrayLike, matrix: ArrayLike | None = None, quaternion: ArrayLike | None = None, euler: tuple[str, ArrayLike] | None = None) -> None: ...
-    def attach_mass_body(self, mass_body: str, parent: str, *, position: ArrayLike | None = None, matrix: ArrayLike | None = None, quaternion: ArrayLike | None = None, child_point: str | None = None, parent_point: str | None = None) -> None: ...
+    def add_mass_body_point(
+        self,
+        mass_body: str,
+        name: str,
+        *,
+        position: ArrayLike,
+        matrix: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        euler: tuple[str, ArrayLike] | None = None,
+    ) -> None: ...
+    def attach_mass_body(
+        self,
+        mass_body: str,
+        parent: str,
+        *,
+        position: ArrayLike | None = None,
+        matrix: ArrayLike | None = None,
+        quaternion: ArrayLike | None = None,
+        child_point: str | None = None,
+        parent_point: str | None = None,
+    ) -> None: ...
     def detach_mass_body(self, mass_body: str) -> None: ...
     def remove_mass_body(self, mass_body: str) -> None: ...
     def remove_body(self, name: str) -> None: ...
@@ -420,7 +440,9 @@ class World:
         order: int | None = None,
         gradient: bool = False,
     ) -> None: ...
-    def set_gravity_controls(self, body: str, controls: Iterable[GravityControl], gradient_torque: bool = False) -> None: ...
+    def set_gravity_controls(
+        self, body: str, controls: Iterable[GravityControl], gradient_torque: bool = False
+    ) -> None: ...
     def gravity_controls(self, body: str) -> list[GravityControl]: ...
     def gravity_gradient_torque(self, body: str) -> bool: ...
     def set_gravity_gradient_torque(self, body: str, on: bool) -> None: ...

@@ -66,9 +66,7 @@ def _leap_seconds(epoch: Epoch) -> float:
 def earth_rotation_angle(epoch: Epoch) -> float:
     """IERS 2000 Earth rotation angle (rad, in [0, 2π)) with UT1 taken as UTC."""
     j2000 = Epoch("2000-01-01T12:00:00 UTC")
-    utc_seconds = (epoch.tai_seconds() - j2000.tai_seconds()) - (
-        _leap_seconds(epoch) - _leap_seconds(j2000)
-    )
+    utc_seconds = (epoch.tai_seconds() - j2000.tai_seconds()) - (_leap_seconds(epoch) - _leap_seconds(j2000))
     days = utc_seconds / 86_400.0
     turns = 0.7790572732640 + 1.00273781191135448 * days
     return 2.0 * math.pi * (turns % 1.0)
@@ -154,8 +152,10 @@ def run(epoch_text: str = DEFAULT_EPOCH) -> bool:
 
     p(f"dynbody reference-frame demo — epoch {epoch.iso('UTC')}")
     p(f"  = {epoch.iso('TAI')} = {epoch.iso('TT')} = {epoch.iso('TDB')}")
-    p(f"  ET = {epoch.et_seconds():.6f} s past J2000; Earth rotation angle "
-      f"{math.degrees(earth_rotation_angle(epoch)):.6f} deg (UT1 = UTC)")
+    p(
+        f"  ET = {epoch.et_seconds():.6f} s past J2000; Earth rotation angle "
+        f"{math.degrees(earth_rotation_angle(epoch)):.6f} deg (UT1 = UTC)"
+    )
     p(f"frame tree ({len(tree)} frames):")
     for name in tree.names():
         depth, parent = 0, tree.parent(name)
@@ -174,8 +174,10 @@ def run(epoch_text: str = DEFAULT_EPOCH) -> bool:
     azimuth = math.degrees(math.atan2(r[0], r[1])) % 360.0
     p("station.antenna relative to site.houston (east-north-up axes):")
     p(f"  r = {_v(r)} m   range {np.linalg.norm(r):.3f} m")
-    p(f"  azimuth {azimuth:.6f} deg, elevation {elevation:+.6f} deg; range rate "
-      f"{np.dot(r, s.velocity) / np.linalg.norm(r):+.6f} m/s")
+    p(
+        f"  azimuth {azimuth:.6f} deg, elevation {elevation:+.6f} deg; range rate "
+        f"{np.dot(r, s.velocity) / np.linalg.norm(r):+.6f} m/s"
+    )
 
     s = tree.relative_state("station.antenna", "SSB")
     p("station.antenna relative to SSB (SSB axes):")
@@ -196,8 +198,10 @@ def run(epoch_text: str = DEFAULT_EPOCH) -> bool:
     s_a = tree.relative_state("station.antenna", "station.structure")
     s_ai = tree.relative_state("station.antenna", "Earth.inertial")
     s_si = tree.relative_state("station.structure", "Earth.inertial")
-    p(f"  body-rate lever arm: |v_antenna − v_structure| = "
-      f"{np.linalg.norm(s_ai.velocity - s_si.velocity):.6f} m/s (offset {np.linalg.norm(s_a.position):.3f} m)")
+    p(
+        f"  body-rate lever arm: |v_antenna − v_structure| = "
+        f"{np.linalg.norm(s_ai.velocity - s_si.velocity):.6f} m/s (offset {np.linalg.norm(s_a.position):.3f} m)"
+    )
 
     q = tree.state("station.structure").quaternion
     ypr = np.degrees(euler_from_matrix("yaw_pitch_roll", matrix_from_left_quaternion(q)))
@@ -209,8 +213,7 @@ def run(epoch_text: str = DEFAULT_EPOCH) -> bool:
     clock = SimClock(epoch)
     for _ in range(54_000):
         clock.advance(0.1)
-    p(f"SimClock: 54000 steps of 0.1 s = {clock.elapsed_nanoseconds} ns exactly; "
-      f"now {clock.now().iso('UTC')}")
+    p(f"SimClock: 54000 steps of 0.1 s = {clock.elapsed_nanoseconds} ns exactly; now {clock.now().iso('UTC')}")
 
     # Self-check: SSB->antenna composed by hand through site.houston (a frame on another branch,
     # so the engine's direct answer goes through a different path) vs the engine's direct answer.
@@ -227,6 +230,8 @@ def run(epoch_text: str = DEFAULT_EPOCH) -> bool:
     ]
     ok = max(errors) < SELF_CHECK_TOLERANCE
     p("self-check: compose(SSB->site.houston, site.houston->station.antenna) vs SSB->station.antenna:")
-    p(f"  relative error r {errors[0]:.1e}, v {errors[1]:.1e}, T {errors[2]:.1e}, ω {errors[3]:.1e} "
-      f"(limit {SELF_CHECK_TOLERANCE:.0e}): {'PASS' if ok else 'FAIL'}")
+    p(
+        f"  relative error r {errors[0]:.1e}, v {errors[1]:.1e}, T {errors[2]:.1e}, ω {errors[3]:.1e} "
+        f"(limit {SELF_CHECK_TOLERANCE:.0e}): {'PASS' if ok else 'FAIL'}"
+    )
     return ok

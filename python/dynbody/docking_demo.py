@@ -54,14 +54,18 @@ def _report_event(sim, t, label):
     p1, l1, com, vcom = momenta(world)
     # Before, about the same (post-event) system CoM: the CoM does not jump (no snap here).
     world_before_l = sum(
-        world.core(b).mass * np.cross(s.position - com, s.velocity - vcom) + s.matrix.T @ (world.core(b).inertia @ s.ang_vel)
+        world.core(b).mass * np.cross(s.position - com, s.velocity - vcom)
+        + s.matrix.T @ (world.core(b).inertia @ s.ang_vel)
         for b, s in cores.items()
     )
     dp, dl = _change(p1, p0), _change(l1, world_before_l)
     moved = max(
-        float(np.max(np.abs(world.relative_state(f"{b}.core_body", FRAME).velocity - s.velocity))) for b, s in cores.items()
+        float(np.max(np.abs(world.relative_state(f"{b}.core_body", FRAME).velocity - s.velocity)))
+        for b, s in cores.items()
     )
-    print(f"  {label} at {t:.0f} s: |p| = {np.linalg.norm(p0):.6e} kg·m/s, |L| = {np.linalg.norm(world_before_l):.6e} kg·m²/s")
+    print(
+        f"  {label} at {t:.0f} s: |p| = {np.linalg.norm(p0):.6e} kg·m/s, |L| = {np.linalg.norm(world_before_l):.6e} kg·m²/s"
+    )
     print(f"    change in linear momentum {dp:.1e}, in angular momentum about the system CoM {dl:.1e} (relative)")
     if label == "undocking":
         print(f"    largest change of a core velocity at undocking: {moved:.1e} m/s")
@@ -124,8 +128,10 @@ def run(output: str | pathlib.Path = "demo_output", plots: bool = True) -> bool:
     print(f"dynbody docking demo — {scenario}")
     start = time.perf_counter()
     dock = _report_event(sim, DOCK, "docking")
-    print(f"    composite: {sim.world.composite('station').mass:.0f} kg, yaw rate after docking "
-          f"{sim.world.state('station.composite_body').ang_vel[2]:+.6e} rad/s")
+    print(
+        f"    composite: {sim.world.composite('station').mass:.0f} kg, yaw rate after docking "
+        f"{sim.world.state('station.composite_body').ang_vel[2]:+.6e} rad/s"
+    )
     undock = _report_event(sim, UNDOCK, "undocking")
     sim.run()
     wall = time.perf_counter() - start
@@ -146,7 +152,9 @@ def run(output: str | pathlib.Path = "demo_output", plots: bool = True) -> bool:
         )
         for path in written:
             print(f"  wrote {path}")
-    print(f"  checks (momentum conserved to 1e-12 at both events, no core velocity change at undocking): {'PASS' if ok else 'FAIL'}")
+    print(
+        f"  checks (momentum conserved to 1e-12 at both events, no core velocity change at undocking): {'PASS' if ok else 'FAIL'}"
+    )
     return ok
 
 

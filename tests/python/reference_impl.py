@@ -25,7 +25,7 @@ def elementary(axis: int, angle: float) -> np.ndarray:
 
 
 def sequence_axes(name: str) -> list[int]:
-    """"yaw_pitch_roll" -> [2, 1, 0]: the axes in the order the rotations are applied."""
+    """ "yaw_pitch_roll" -> [2, 1, 0]: the axes in the order the rotations are applied."""
     return [AXIS_INDEX[word] for word in name.split("_")]
 
 
@@ -70,11 +70,11 @@ class State:
         self.w = np.asarray(w, dtype=float)
 
     @classmethod
-    def identity(cls) -> "State":
+    def identity(cls) -> State:
         return cls(np.zeros(3), np.zeros(3), np.eye(3), np.zeros(3))
 
     @classmethod
-    def of(cls, frame_state) -> "State":
+    def of(cls, frame_state) -> State:
         """From a dynbody.FrameState."""
         return cls(frame_state.position, frame_state.velocity, frame_state.matrix, frame_state.ang_vel)
 
@@ -147,14 +147,14 @@ class Pose:
         self.t = np.asarray(t, dtype=float)
 
     @classmethod
-    def identity(cls) -> "Pose":
+    def identity(cls) -> Pose:
         return cls(np.zeros(3), np.eye(3))
 
-    def then(self, c_in_b: "Pose") -> "Pose":
+    def then(self, c_in_b: Pose) -> Pose:
         """`self` = B in A; returns C in A: d_AC = d_AB + T_ABᵀ d_BC, T_AC = T_BC T_AB."""
         return Pose(self.d + self.t.T @ c_in_b.d, c_in_b.t @ self.t)
 
-    def inverse(self) -> "Pose":
+    def inverse(self) -> Pose:
         """A in B: d_BA = −T_AB d_AB, T_BA = T_ABᵀ."""
         return Pose(-self.t @ self.d, self.t.T)
 

@@ -4,11 +4,10 @@ state it needs — and its errors (ActionError for a cycle or a state nobody set
 
 import math
 
-import numpy as np
-import pytest
-
 import dynbody
 import dynbody.verify
+import numpy as np
+import pytest
 from dynbody import ActionError, DuplicateNameError, InvalidValueError
 
 ELEMENTS = {
@@ -20,7 +19,10 @@ ELEMENTS = {
     "arg_periapsis": math.radians(30.0),
     "mean_anomaly": math.radians(10.0),
 }
-TARGET_ORBIT = {"name": "target_orbit", "state": {"body": "target", "reference": "Earth.inertial", "elements": ELEMENTS}}
+TARGET_ORBIT = {
+    "name": "target_orbit",
+    "state": {"body": "target", "reference": "Earth.inertial", "elements": ELEMENTS},
+}
 TARGET_ATTITUDE = {
     "name": "target_attitude",
     "state": {
@@ -47,8 +49,13 @@ def make_world():
     w = dynbody.World()
     w.set_environment([{"name": "Earth"}])
     for body in ["target", "chaser"]:
-        w.add_body(body, integration_frame="Earth.inertial", mass=1000.0, center_of_mass=[0.2, 0.0, 0.1],
-                   principal_moments=[1.0e3, 2.0e3, 2.5e3])
+        w.add_body(
+            body,
+            integration_frame="Earth.inertial",
+            mass=1000.0,
+            center_of_mass=[0.2, 0.0, 0.1],
+            principal_moments=[1.0e3, 2.0e3, 2.5e3],
+        )
     return w
 
 
@@ -119,16 +126,30 @@ def test_order_does_not_matter():
 
 def test_mass_and_attach_actions_come_first():
     w = make_world()
-    w.add_body("pod", integration_frame="Earth.inertial", mass=50.0, center_of_mass=[0.0, 0.0, 0.0],
-               principal_moments=[5.0, 5.0, 5.0])
-    report = w.apply_actions([
-        CHASER,
-        {"name": "pod_on_chaser", "attach": {"child": "pod", "parent": "chaser", "position": [0.0, 0.0, 2.0]}},
-        TARGET_ORBIT,
-        {"name": "chaser_mass", "mass": {"body": "chaser", "mass": 1500.0, "center_of_mass": [0.1, 0.0, 0.0],
-                                         "inertia": np.diag([1.5e3, 2.5e3, 3.0e3])}},
-        TARGET_ATTITUDE,
-    ])
+    w.add_body(
+        "pod",
+        integration_frame="Earth.inertial",
+        mass=50.0,
+        center_of_mass=[0.0, 0.0, 0.0],
+        principal_moments=[5.0, 5.0, 5.0],
+    )
+    report = w.apply_actions(
+        [
+            CHASER,
+            {"name": "pod_on_chaser", "attach": {"child": "pod", "parent": "chaser", "position": [0.0, 0.0, 2.0]}},
+            TARGET_ORBIT,
+            {
+                "name": "chaser_mass",
+                "mass": {
+                    "body": "chaser",
+                    "mass": 1500.0,
+                    "center_of_mass": [0.1, 0.0, 0.0],
+                    "inertia": np.diag([1.5e3, 2.5e3, 3.0e3]),
+                },
+            },
+            TARGET_ATTITUDE,
+        ]
+    )
     assert report["applied"] == ["chaser_mass", "pod_on_chaser", "target_orbit", "target_attitude", "chaser_lvlh"]
     assert w.parent_body("pod") == "chaser"
     assert w.core("chaser").mass == 1500.0
@@ -141,11 +162,21 @@ def test_mass_and_attach_actions_come_first():
 def test_cycle_raises_action_error_and_changes_nothing():
     w = make_world()
     before = snapshot(w)
-    a = {"name": "chaser_from_target", "state": {"body": "chaser", "reference": LVLH,
-                                                 "position": [-100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]}}
-    b = {"name": "target_from_chaser", "state": {"body": "target", "reference": "chaser.composite_body",
-                                                 "position": [100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0],
-                                                 "matrix": np.eye(3), "ang_vel": [0.0, 0.0, 0.0]}}
+    a = {
+        "name": "chaser_from_target",
+        "state": {"body": "chaser", "reference": LVLH, "position": [-100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]},
+    }
+    b = {
+        "name": "target_from_chaser",
+        "state": {
+            "body": "target",
+            "reference": "chaser.composite_body",
+            "position": [100.0, 0.0, 0.0],
+            "velocity": [0.0, 0.0, 0.0],
+            "matrix": np.eye(3),
+            "ang_vel": [0.0, 0.0, 0.0],
+        },
+    }
     for actions in ([a, b], [b, a]):
         with pytest.raises(ActionError, match="cycle") as info:
             w.apply_actions(actions + [TARGET_ATTITUDE])
@@ -186,8 +217,9 @@ def test_initialize_during_a_run():
     w.step(10.0)
     # Translational only: the attitude keeps its value.
     attitude_before = w.state("chaser.composite_body").quaternion
-    w.initialize({"body": "chaser", "reference": "Earth.inertial",
-                  "position": [7.0e6, 0.0, 0.0], "velocity": [0.0, 7.5e3, 0.0]})
+    w.initialize(
+        {"body": "chaser", "reference": "Earth.inertial", "position": [7.0e6, 0.0, 0.0], "velocity": [0.0, 7.5e3, 0.0]}
+    )
     s = w.relative_state("chaser.composite_body", "Earth.inertial")
     assert np.array_equal(s.position, [7.0e6, 0.0, 0.0]) and np.array_equal(s.velocity, [0.0, 7.5e3, 0.0])
     assert np.array_equal(w.state("chaser.composite_body").quaternion, attitude_before)
@@ -200,22 +232,55 @@ def test_ned_and_element_references():
     reference Earth.inertial is the integration frame: exact)."""
     w = make_world()
     site = {"planet": "Earth", "latitude": 0.5, "longitude": -1.4, "altitude": 400e3, "shape": 6371e3}
-    w.apply_actions([
-        {"name": "target_ned", "state": {"body": "target", "reference": {"ned": site},
-                                         "position": [10.0, 20.0, -5.0], "velocity": [0.0, 0.0, 0.0]}},
-        {"name": "chaser_set4", "state": {"body": "chaser", "reference": "Earth.inertial", "planet_radius": 6.0e6,
-                                          "elements": {"set": 4, "inclination": 0.5, "raan": 1.0,
-                                                       "periapsis_altitude": 800e3, "apoapsis_altitude": 2000e3,
-                                                       "arg_periapsis": 2.0, "true_anomaly": 0.3}}},
-    ])
+    w.apply_actions(
+        [
+            {
+                "name": "target_ned",
+                "state": {
+                    "body": "target",
+                    "reference": {"ned": site},
+                    "position": [10.0, 20.0, -5.0],
+                    "velocity": [0.0, 0.0, 0.0],
+                },
+            },
+            {
+                "name": "chaser_set4",
+                "state": {
+                    "body": "chaser",
+                    "reference": "Earth.inertial",
+                    "planet_radius": 6.0e6,
+                    "elements": {
+                        "set": 4,
+                        "inclination": 0.5,
+                        "raan": 1.0,
+                        "periapsis_altitude": 800e3,
+                        "apoapsis_altitude": 2000e3,
+                        "arg_periapsis": 2.0,
+                        "true_anomaly": 0.3,
+                    },
+                },
+            },
+        ]
+    )
     pfix = w.relative_state("target.composite_body", "Earth.pfix")
-    expected = dynbody.position_from_geodetic(0.5, -1.4, 400e3, shape=6371e3) + \
-        dynbody.ned_transform(0.5, -1.4).T @ np.array([10.0, 20.0, -5.0])
+    expected = dynbody.position_from_geodetic(0.5, -1.4, 400e3, shape=6371e3) + dynbody.ned_transform(
+        0.5, -1.4
+    ).T @ np.array([10.0, 20.0, -5.0])
     # Differences of 6.8e6 m vectors through the Earth's rotation and back: 1e-8 m (ulp 9.3e-10 m).
     assert np.max(np.abs(pfix.position - expected)) <= 1e-8
-    r, v = dynbody.state_from_elements(4, {"inclination": 0.5, "raan": 1.0, "periapsis_altitude": 800e3,
-                                           "apoapsis_altitude": 2000e3, "arg_periapsis": 2.0, "true_anomaly": 0.3},
-                                       w.planet_mu("Earth"), planet_radius=6.0e6)
+    r, v = dynbody.state_from_elements(
+        4,
+        {
+            "inclination": 0.5,
+            "raan": 1.0,
+            "periapsis_altitude": 800e3,
+            "apoapsis_altitude": 2000e3,
+            "arg_periapsis": 2.0,
+            "true_anomaly": 0.3,
+        },
+        w.planet_mu("Earth"),
+        planet_radius=6.0e6,
+    )
     s = w.relative_state("chaser.composite_body", "Earth.inertial")
     assert np.array_equal(s.position, r) and np.array_equal(s.velocity, v)
 
@@ -226,32 +291,88 @@ def test_malformed_actions_are_rejected_before_anything_changes():
     bad = [
         ([{**TARGET_ORBIT, "colour": "red"}], InvalidValueError, "unknown key 'colour'"),
         ([{"name": "x", "state": {**CHASER_STATE, "speed": 1.0}}], InvalidValueError, "unknown key 'speed'"),
-        ([{"name": "x", "state": {**CHASER_STATE, "reference": {"lvlh": {"vehicle": "target", "planet": "Earth",
-                                                                           "axes": "jeod"}}}}],
-         InvalidValueError, "unknown key 'axes'"),
-        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial",
-                                  "elements": {**ELEMENTS, "true_anomaly": 0.1}}}],
-         InvalidValueError, "unknown key 'true_anomaly'"),
-        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial",
-                                  "elements": {k: x for k, x in ELEMENTS.items() if k != "raan"}}}],
-         InvalidValueError, "missing key 'raan'"),
-        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial",
-                                  "elements": {**ELEMENTS, "set": 7}}}], InvalidValueError, "got 7"),
-        ([{"name": "x", "state": {"body": "target", "reference": "Earth.inertial", "position": [1.0, 2.0, 3.0]}}],
-         InvalidValueError, "got position"),
+        (
+            [
+                {
+                    "name": "x",
+                    "state": {
+                        **CHASER_STATE,
+                        "reference": {"lvlh": {"vehicle": "target", "planet": "Earth", "axes": "jeod"}},
+                    },
+                }
+            ],
+            InvalidValueError,
+            "unknown key 'axes'",
+        ),
+        (
+            [
+                {
+                    "name": "x",
+                    "state": {
+                        "body": "target",
+                        "reference": "Earth.inertial",
+                        "elements": {**ELEMENTS, "true_anomaly": 0.1},
+                    },
+                }
+            ],
+            InvalidValueError,
+            "unknown key 'true_anomaly'",
+        ),
+        (
+            [
+                {
+                    "name": "x",
+                    "state": {
+                        "body": "target",
+                        "reference": "Earth.inertial",
+                        "elements": {k: x for k, x in ELEMENTS.items() if k != "raan"},
+                    },
+                }
+            ],
+            InvalidValueError,
+            "missing key 'raan'",
+        ),
+        (
+            [
+                {
+                    "name": "x",
+                    "state": {"body": "target", "reference": "Earth.inertial", "elements": {**ELEMENTS, "set": 7}},
+                }
+            ],
+            InvalidValueError,
+            "got 7",
+        ),
+        (
+            [{"name": "x", "state": {"body": "target", "reference": "Earth.inertial", "position": [1.0, 2.0, 3.0]}}],
+            InvalidValueError,
+            "got position",
+        ),
         ([{"name": "x", "state": {**CHASER_STATE, "matrix": np.eye(3)}}], InvalidValueError, "at most one"),
         ([{"name": "x"}], InvalidValueError, "exactly one of 'state', 'attach', 'mass'"),
         ([{"state": CHASER_STATE}], InvalidValueError, "needs a 'name'"),
         ([TARGET_ORBIT, {**TARGET_ATTITUDE, "name": "target_orbit"}], DuplicateNameError, "target_orbit"),
-        ([{"name": "x", "state": {**CHASER_STATE, "quaternion": [1.0, 0.1, 0.0, 0.0]}}],
-         dynbody.InvalidQuaternionError, "quaternion"),
+        (
+            [{"name": "x", "state": {**CHASER_STATE, "quaternion": [1.0, 0.1, 0.0, 0.0]}}],
+            dynbody.InvalidQuaternionError,
+            "quaternion",
+        ),
         # An error inside an action keeps its class; the message names the action.
-        ([{"name": "x", "state": {**CHASER_STATE, "position": [math.nan, 0.0, 0.0]}}, TARGET_ORBIT],
-         dynbody.NonFiniteError, "body action 'x'"),
-        ([{"name": "ghost", "state": {**CHASER_STATE, "body": "nobody"}}], dynbody.UnknownNameError, "body action 'ghost'"),
+        (
+            [{"name": "x", "state": {**CHASER_STATE, "position": [math.nan, 0.0, 0.0]}}, TARGET_ORBIT],
+            dynbody.NonFiniteError,
+            "body action 'x'",
+        ),
+        (
+            [{"name": "ghost", "state": {**CHASER_STATE, "body": "nobody"}}],
+            dynbody.UnknownNameError,
+            "body action 'ghost'",
+        ),
         ([{"name": "x", "attach": {"child": "chaser", "parent": "target"}}], InvalidValueError, "geometry"),
-        ([{"name": "x", "mass": {"body": "chaser", "mass": 1.0, "center_of_mass": [0, 0, 0]}}],
-         InvalidValueError, "exactly one of inertia"),
+        (
+            [{"name": "x", "mass": {"body": "chaser", "mass": 1.0, "center_of_mass": [0, 0, 0]}}],
+            InvalidValueError,
+            "exactly one of inertia",
+        ),
     ]
     for actions, error, text in bad:
         with pytest.raises(error, match=text):

@@ -2,26 +2,44 @@
 at attach (computed here from each body's core frame and core mass properties), core states
 unchanged at detach, the errors."""
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 
 
 def world():
     w = dynbody.World()
     w.add_frame("inertial", inertial=True)
     for name, mass, com in [("station", 4000.0, [0.5, 0.0, 0.0]), ("visitor", 800.0, [-0.3, 0.1, 0.0])]:
-        w.add_body(name, integration_frame="inertial", mass=mass, center_of_mass=com,
-                   principal_moments=[mass * 2.0, mass * 3.0, mass * 3.5])
+        w.add_body(
+            name,
+            integration_frame="inertial",
+            mass=mass,
+            center_of_mass=com,
+            principal_moments=[mass * 2.0, mass * 3.0, mass * 3.5],
+        )
     w.add_mass_point("station", "port", position=[5.0, 0.0, 0.0])
     w.add_mass_point("visitor", "dock", position=[-1.0, 0.0, 0.0])
     q = dynbody.left_quaternion_from_axis_angle([0.0, 0.0, 1.0], np.pi)
-    w.set_state("station", "station.composite_body", ["position", "velocity", "attitude", "rate"],
-                position=[0, 0, 0], velocity=[1.0, 0.0, 0.0], quaternion=[1, 0, 0, 0], ang_vel=[0, 0, 0.01])
+    w.set_state(
+        "station",
+        "station.composite_body",
+        ["position", "velocity", "attitude", "rate"],
+        position=[0, 0, 0],
+        velocity=[1.0, 0.0, 0.0],
+        quaternion=[1, 0, 0, 0],
+        ang_vel=[0, 0, 0.01],
+    )
     # The visitor arrives facing the port (turned 180° about z), closing at 0.05 m/s.
-    w.set_state("visitor", "visitor.composite_body", ["position", "velocity", "attitude", "rate"],
-                position=[6.3, 0.0, 0.0], velocity=[0.95, 0.06, 0.0], quaternion=q, ang_vel=[0.0, 0.002, 0.0])
+    w.set_state(
+        "visitor",
+        "visitor.composite_body",
+        ["position", "velocity", "attitude", "rate"],
+        position=[6.3, 0.0, 0.0],
+        velocity=[0.95, 0.06, 0.0],
+        quaternion=q,
+        ang_vel=[0.0, 0.002, 0.0],
+    )
     w.propagate_full_state("station")
     w.propagate_full_state("visitor")
     return w
@@ -96,7 +114,9 @@ def test_a_payload_mass_body_appears_on_a_flying_body_without_moving_its_structu
     np.testing.assert_allclose(after.velocity, before.velocity, atol=1e-12)
     assert w.composite("station").mass == 4200.0
     # The composite CoM moved towards the tank at the port (5, 0, 0.5): (4000·0.5 + 200·5)/4200 in x.
-    np.testing.assert_allclose(w.composite("station").center_of_mass, [(4000 * 0.5 + 200 * 5.0) / 4200, 0.0, 200 * 0.5 / 4200], atol=1e-12)
+    np.testing.assert_allclose(
+        w.composite("station").center_of_mass, [(4000 * 0.5 + 200 * 5.0) / 4200, 0.0, 200 * 0.5 / 4200], atol=1e-12
+    )
     with pytest.raises(dynbody.InvalidValueError, match="DynBody's mass"):
         w.attach_mass_body("visitor", "station", position=[0, 0, 0])
     with pytest.raises(dynbody.TopologyError):

@@ -8,9 +8,7 @@ from dynbody import cli
 
 
 def run(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "dynbody", *args], capture_output=True, text=True, timeout=120
-    )
+    return subprocess.run([sys.executable, "-m", "dynbody", *args], capture_output=True, text=True, timeout=120)
 
 
 def test_docking_demo_reports_conservation_and_writes_plots(tmp_path):

@@ -7,10 +7,9 @@ import shutil
 import subprocess
 import sys
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import cli
 
 REPO = pathlib.Path(__file__).resolve().parents[2]

@@ -6,10 +6,9 @@ import pathlib
 import subprocess
 import sys
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import cli, verify
 from dynbody.verify import torque_free
 
@@ -89,8 +88,20 @@ def test_list_and_unknown_cases(capsys):
     assert "\ntorque_free: torque-free body" in "\n" + out
     assert "\nforce_torque: spec Test DynBody_3" in "\n" + out
     assert cli.main(["verify", "no_such_case"]) == 2
-    assert "unknown verification case 'no_such_case' (cases: attach_detach_child_derivatives, attach_detach_complex, attach_detach_simple, force_torque, frame_switch, state_init, structure_integration, torque_free)" in capsys.readouterr().err
-    assert verify.case_names() == ["attach_detach_child_derivatives", "attach_detach_complex", "attach_detach_simple", "force_torque", "frame_switch", "state_init", "structure_integration", "torque_free"]
+    assert (
+        "unknown verification case 'no_such_case' (cases: attach_detach_child_derivatives, attach_detach_complex, attach_detach_simple, force_torque, frame_switch, state_init, structure_integration, torque_free)"
+        in capsys.readouterr().err
+    )
+    assert verify.case_names() == [
+        "attach_detach_child_derivatives",
+        "attach_detach_complex",
+        "attach_detach_simple",
+        "force_torque",
+        "frame_switch",
+        "state_init",
+        "structure_integration",
+        "torque_free",
+    ]
 
 
 def test_scenarios_dir_is_found_and_can_be_given(tmp_path, monkeypatch, capsys):

@@ -8,10 +8,9 @@ a 3x3 product chain of a few steps accumulates a few ulp, so 1e-15 (about 5 ulp)
 
 import math
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from reference_impl import (
     elementary,
     euler_matrix,
@@ -131,7 +130,7 @@ def test_euler_round_trip_against_independent_implementation(name):
 @pytest.mark.parametrize("name", dynbody.euler_sequences())
 def test_euler_at_gimbal_lock_still_reproduces_the_matrix(name):
     symmetric = sequence_axes(name)[0] == sequence_axes(name)[2]
-    for b in ([0.0, math.pi] if symmetric else [math.pi / 2, -math.pi / 2]):
+    for b in [0.0, math.pi] if symmetric else [math.pi / 2, -math.pi / 2]:
         t = euler_matrix(name, [0.4, b, -1.2])
         back = dynbody.euler_from_matrix(name, t)
         # Only a + c or a - c is defined here; the angles must still rebuild T. The matrix

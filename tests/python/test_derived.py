@@ -4,10 +4,9 @@ frames (lvlh_frame_state), against independent formulas written here."""
 
 import math
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody.verify import _orbit_oracle as oracle
 
 A = 6378137.0  # WGS-84 equatorial radius, m (NGA.STND.0036 Table 3.1)
@@ -47,11 +46,13 @@ def forward(lat, lon, h, a=A, f=F):
     """The textbook forward map (x, y, z) of geodetic coordinates."""
     e2 = f * (2.0 - f)
     n = a / math.sqrt(1.0 - e2 * math.sin(lat) ** 2)
-    return np.array([
-        (n + h) * math.cos(lat) * math.cos(lon),
-        (n + h) * math.cos(lat) * math.sin(lon),
-        (n * (1.0 - e2) + h) * math.sin(lat),
-    ])
+    return np.array(
+        [
+            (n + h) * math.cos(lat) * math.cos(lon),
+            (n + h) * math.cos(lat) * math.sin(lon),
+            (n * (1.0 - e2) + h) * math.sin(lat),
+        ]
+    )
 
 
 def random_sites(n=300, seed=11):
@@ -63,6 +64,7 @@ def random_sites(n=300, seed=11):
 
 
 # --- geodetic coordinates --------------------------------------------------------------------
+
 
 def test_geodetic_round_trips_and_an_independent_inverse():
     """geodetic → position → geodetic, and the inverse against Heikkinen's closed form.
@@ -131,12 +133,16 @@ def test_shape_forms():
     assert abs(lat - math.atan2(5.0e6, 5.0e6)) <= 2 * EPS
     assert abs(lon - math.atan2(-4.0e6, 3.0e6)) <= 2 * EPS
     assert abs(alt - (np.linalg.norm(r) - 6371e3)) <= 4 * np.spacing(np.linalg.norm(r))
-    assert dynbody.geodetic_from_position(r, shape={"equatorial_radius": A, "flattening": F}) == \
-        dynbody.geodetic_from_position(r)
-    assert dynbody.geodetic_from_position(r, shape={"equatorial_radius": 6371e3, "flattening": 0.0}) == \
-        dynbody.geodetic_from_position(r, shape=6371e3)
-    assert np.array_equal(dynbody.position_from_geodetic(0.1, 0.2, 3.0, shape=np.float64(6371e3)),
-                          dynbody.position_from_geodetic(0.1, 0.2, 3.0, shape=6371e3))
+    assert dynbody.geodetic_from_position(
+        r, shape={"equatorial_radius": A, "flattening": F}
+    ) == dynbody.geodetic_from_position(r)
+    assert dynbody.geodetic_from_position(
+        r, shape={"equatorial_radius": 6371e3, "flattening": 0.0}
+    ) == dynbody.geodetic_from_position(r, shape=6371e3)
+    assert np.array_equal(
+        dynbody.position_from_geodetic(0.1, 0.2, 3.0, shape=np.float64(6371e3)),
+        dynbody.position_from_geodetic(0.1, 0.2, 3.0, shape=6371e3),
+    )
 
 
 def test_geodetic_errors():
@@ -165,6 +171,7 @@ def test_geodetic_errors():
 
 
 # --- NED -------------------------------------------------------------------------------------
+
 
 def test_ned_matrix_is_orthonormal_and_follows_the_ellipsoid():
     """T_pfix_NED: orthonormal and proper to 4ε (nine products of sines and cosines, each
@@ -212,6 +219,7 @@ def test_ned_frame_states():
 
 
 # --- LVLH ------------------------------------------------------------------------------------
+
 
 def test_lvlh_axes_and_rate():
     """JEOD's LVLH axes — ẑ = −r̂, ŷ = −ĥ, x̂ = ŷ × ẑ (along v on a circular orbit) — to 4ε

@@ -22,25 +22,19 @@ Earth's surface, far below the model's own accuracy (0.1 mas = 5e-10 rad), so it
 accepts rounding. Angles (ERA, GMST) are compared to 1e-14 rad: a few ulps of a 6 rad angle.
 """
 
-import importlib.util
 import math
-import pathlib
-
-import numpy as np
-import pytest
 
 import dynbody
-from dynbody import EphemerisError
-
 import erfa  # the independent reference (pyerfa, requirements-dev.txt)
+import numpy as np
+import pytest
+from dynbody import EphemerisError
 
 MATRIX_TOLERANCE = 1e-12  # see the module docstring
 ANGLE_TOLERANCE = 1e-14  # rad
 ARCSEC = math.pi / (180 * 3600)
 MJD0 = 2400000.5
 TT_MINUS_TAI = 32.184
-
-
 
 
 @pytest.fixture(scope="module")

@@ -11,15 +11,13 @@ agree to 3e-5 m (test_ephemeris.py), which moves a term by 2·3e-5 m/d relative 
 |a| for the Moon at 3.8e8 m — and with sums that round to ~1e-16 of |a|.
 """
 
-import importlib.util
 import os
-import pathlib
 
+import dynbody
+import jplephem.spk as jplephem_spk  # the independent reader (requirements-dev.txt)
 import numpy as np
 import pytest
 from conftest import package_data_file
-
-import dynbody
 from dynbody import (
     DataFileError,
     DuplicateNameError,
@@ -29,17 +27,15 @@ from dynbody import (
     UnknownNameError,
 )
 
-import jplephem.spk as jplephem_spk  # the independent reader (requirements-dev.txt)
-
 EPS = np.finfo(float).eps
 EPOCH = "2020-06-01T00:00:00 TDB"
 SECONDS_PER_DAY = 86400.0
 
 
-
-
 def add_craft(world, frame, position, velocity=(0.0, 0.0, 0.0), name="craft"):
-    world.add_body(name, integration_frame=frame, mass=500.0, center_of_mass=[0, 0, 0], principal_moments=[100.0, 200.0, 250.0])
+    world.add_body(
+        name, integration_frame=frame, mass=500.0, center_of_mass=[0, 0, 0], principal_moments=[100.0, 200.0, 250.0]
+    )
     world.set_state(
         name,
         f"{name}.composite_body",
@@ -135,7 +131,9 @@ def test_fixed_planets_with_field_and_positions():
     assert np.max(np.abs(a - expected)) <= 1e-15 * np.linalg.norm(expected)
     assert not g.any()  # no control asked for its gradient
     # the harmonics (in Earth.pfix): the field evaluated in the fixed frame, turned back
-    w.set_gravity_controls("craft", [{"source": "Earth", "degree": 8, "order": 8, "gradient": True}], gradient_torque=True)
+    w.set_gravity_controls(
+        "craft", [{"source": "Earth", "degree": 8, "order": 8, "gradient": True}], gradient_torque=True
+    )
     assert w.gravity_gradient_torque("craft")
     a, g = w.gravity_at_center_of_mass("craft")
     t = w.relative_state("Earth.pfix", "Earth.inertial").matrix  # T_inertial_pfix
@@ -216,13 +214,19 @@ def test_apparent_gravity_in_earth_and_barycentre_frames(solar_world, kernel):
     r_emb = w.relative_state("craft.composite_body", "EMBary.inertial").position
     np.testing.assert_allclose(r_emb, positions["Earth"] - emb + r, rtol=0, atol=1e-3)
     pull = sum(point_mass(mu[s], (emb - positions[s]) + r_emb) for s in positions)
-    earth_pulled = point_mass(mu["Sun"], positions["Earth"] - positions["Sun"]) + point_mass(mu["Moon"], positions["Earth"] - positions["Moon"])
-    moon_pulled = point_mass(mu["Sun"], positions["Moon"] - positions["Sun"]) + point_mass(mu["Earth"], positions["Moon"] - positions["Earth"])
+    earth_pulled = point_mass(mu["Sun"], positions["Earth"] - positions["Sun"]) + point_mass(
+        mu["Moon"], positions["Earth"] - positions["Moon"]
+    )
+    moon_pulled = point_mass(mu["Sun"], positions["Moon"] - positions["Sun"]) + point_mass(
+        mu["Earth"], positions["Moon"] - positions["Earth"]
+    )
     weight = mu["Earth"] / (mu["Earth"] + mu["Moon"])
     expected_emb = pull - (weight * earth_pulled + (1 - weight) * moon_pulled)
     a_emb, _ = w.gravity_at_center_of_mass("craft")
     assert np.linalg.norm(a_emb - expected_emb) <= 1e-12 * np.linalg.norm(expected_emb)
-    print(f"EMBary.inertial apparent gravity: rel diff {np.linalg.norm(a_emb - expected_emb) / np.linalg.norm(expected_emb):.3g}")
+    print(
+        f"EMBary.inertial apparent gravity: rel diff {np.linalg.norm(a_emb - expected_emb) / np.linalg.norm(expected_emb):.3g}"
+    )
     # the barycentre's own acceleration is the Sun's pull on it to ~1e-7 (the Earth–Moon terms
     # cancel): what separates the two frames is the Sun's pull on the Earth vs on the EMB
     barycentre_pull = weight * earth_pulled + (1 - weight) * moon_pulled
@@ -234,10 +238,14 @@ def test_planet_missing_from_the_ephemeris(de421):
     w = dynbody.World()
     w.set_epoch(EPOCH)
     raises_unchanged(w, EphemerisError, "599", lambda: w.set_environment([{"name": "Jupiter"}], ephemeris=de421))
-    raises_unchanged(w, EphemerisError, "Vulcan", lambda: w.set_environment([{"name": "Vulcan", "mu": 1e10}], ephemeris=de421))
+    raises_unchanged(
+        w, EphemerisError, "Vulcan", lambda: w.set_environment([{"name": "Vulcan", "mu": 1e10}], ephemeris=de421)
+    )
     w.set_epoch("1850-01-01T00:00:00 TDB")
     raises_unchanged(w, EphemerisError, "covers", lambda: w.set_environment([{"name": "Earth"}], ephemeris=de421))
-    raises_unchanged(w, DataFileError, "missing.bsp", lambda: w.set_environment([{"name": "Earth"}], ephemeris="missing.bsp"))
+    raises_unchanged(
+        w, DataFileError, "missing.bsp", lambda: w.set_environment([{"name": "Earth"}], ephemeris="missing.bsp")
+    )
 
 
 # --- frame switches -----------------------------------------------------------------------
@@ -343,24 +351,42 @@ def earth_world():
 def test_gravity_control_errors(earth_world):
     w = earth_world
     raises_unchanged(w, UnknownNameError, "Vulcan", lambda: w.set_gravity_control("craft", "Vulcan"))
-    e = raises_unchanged(w, InvalidValueError, "earth_egm2008_36x36", lambda: w.set_gravity_control("craft", "Earth", degree=40))
+    e = raises_unchanged(
+        w, InvalidValueError, "earth_egm2008_36x36", lambda: w.set_gravity_control("craft", "Earth", degree=40)
+    )
     assert "40" in str(e) and "36" in str(e)
     raises_unchanged(w, InvalidValueError, "order", lambda: w.set_gravity_control("craft", "Earth", degree=4, order=5))
     raises_unchanged(w, InvalidValueError, "gradient", lambda: w.set_gravity_gradient_torque("craft", True))
-    raises_unchanged(w, InvalidValueError, "once", lambda: w.set_gravity_controls("craft", [{"source": "Earth"}, {"source": "Earth"}]))
-    raises_unchanged(w, InvalidValueError, "'degre'", lambda: w.set_gravity_controls("craft", [{"source": "Earth", "degre": 2}]))
+    raises_unchanged(
+        w,
+        InvalidValueError,
+        "once",
+        lambda: w.set_gravity_controls("craft", [{"source": "Earth"}, {"source": "Earth"}]),
+    )
+    raises_unchanged(
+        w, InvalidValueError, "'degre'", lambda: w.set_gravity_controls("craft", [{"source": "Earth", "degre": 2}])
+    )
     raises_unchanged(w, InvalidValueError, "source", lambda: w.set_gravity_controls("craft", [{"degree": 2}]))
-    raises_unchanged(w, InvalidValueError, "gradient", lambda: w.set_gravity_controls("craft", [{"source": "Earth"}], gradient_torque=True))
+    raises_unchanged(
+        w,
+        InvalidValueError,
+        "gradient",
+        lambda: w.set_gravity_controls("craft", [{"source": "Earth"}], gradient_torque=True),
+    )
     raises_unchanged(w, UnknownNameError, "nobody", lambda: w.set_gravity_control("nobody", "Earth"))
     raises_unchanged(w, InvalidValueError, "≥ 0", lambda: w.set_gravity_control("craft", "Earth", degree=-1))
-    raises_unchanged(w, TypeError, "bool", lambda: w.set_gravity_controls("craft", [{"source": "Earth", "active": "yes"}]))
+    raises_unchanged(
+        w, TypeError, "bool", lambda: w.set_gravity_controls("craft", [{"source": "Earth", "active": "yes"}])
+    )
     raises_unchanged(w, InvalidValueError, "≥ 0", lambda: w.set_orientation_update_interval(-1.0))
     raises_unchanged(w, TypeError, "int", lambda: w.set_gravity_control("craft", "Earth", degree=4.0))
     assert w.gravity_controls("craft")[0]["degree"] == 4
     w.set_gravity_control("craft", "Earth", degree=np.int64(6))  # numpy integers are integers
     assert w.gravity_controls("craft")[0]["degree"] == 6
     # a valid change takes effect; gradient torque once a control has gradient=True
-    w.set_gravity_controls("craft", [{"source": "Earth", "degree": 2, "order": 0, "gradient": True}], gradient_torque=True)
+    w.set_gravity_controls(
+        "craft", [{"source": "Earth", "degree": 2, "order": 0, "gradient": True}], gradient_torque=True
+    )
     assert w.gravity_gradient_torque("craft")
     w.set_gravity_gradient_torque("craft", False)
     assert not w.gravity_gradient_torque("craft")
@@ -382,13 +408,30 @@ def test_set_environment_errors_change_nothing(de421):
     w = dynbody.World()
     raises_unchanged(w, InvalidValueError, "'gravity'", lambda: w.set_environment([{"name": "Earth", "gravity": 1}]))
     raises_unchanged(w, InvalidValueError, "name", lambda: w.set_environment([{"mu": 1e14}]))
-    raises_unchanged(w, InvalidValueError, "'spinning'", lambda: w.set_environment([{"name": "Earth", "rotation": "spinning"}]))
+    raises_unchanged(
+        w, InvalidValueError, "'spinning'", lambda: w.set_environment([{"name": "Earth", "rotation": "spinning"}])
+    )
     raises_unchanged(w, InvalidValueError, "mu", lambda: w.set_environment([{"name": "Vulcan"}]))
     raises_unchanged(w, InvalidValueError, "mu", lambda: w.set_environment([{"name": "Earth", "mu": -1.0}]))
     raises_unchanged(w, DuplicateNameError, "Earth", lambda: w.set_environment([{"name": "Earth"}, {"name": "Earth"}]))
-    raises_unchanged(w, InvalidValueError, "position", lambda: w.set_environment([{"name": "Earth", "position": [1, 2, 3]}], ephemeris=de421))
-    raises_unchanged(w, InvalidValueError, "eop", lambda: w.set_environment([{"name": "Moon", "rotation": "iau_moon", "eop": "finals2000A.all"}]))
-    raises_unchanged(w, dynbody.DataFileError, "nope_field", lambda: w.set_environment([{"name": "Earth", "gravity_field": "nope_field.txt"}]))
+    raises_unchanged(
+        w,
+        InvalidValueError,
+        "position",
+        lambda: w.set_environment([{"name": "Earth", "position": [1, 2, 3]}], ephemeris=de421),
+    )
+    raises_unchanged(
+        w,
+        InvalidValueError,
+        "eop",
+        lambda: w.set_environment([{"name": "Moon", "rotation": "iau_moon", "eop": "finals2000A.all"}]),
+    )
+    raises_unchanged(
+        w,
+        dynbody.DataFileError,
+        "nope_field",
+        lambda: w.set_environment([{"name": "Earth", "gravity_field": "nope_field.txt"}]),
+    )
     raises_unchanged(w, TypeError, "list", lambda: w.set_environment({"name": "Earth"}))
     raises_unchanged(w, TypeError, "dict", lambda: w.set_environment(["Earth"]))
     raises_unchanged(w, TypeError, "number", lambda: w.set_environment([{"name": "Earth", "mu": "big"}]))
@@ -411,7 +454,9 @@ def test_earth_orientation_in_the_environment():
     w.set_epoch("2019-07-04T12:00:00 TT")
     w.set_environment([{"name": "Earth", "rotation": "iau2006", "eop": table}])
     t_frame = w.relative_state("Earth.pfix", "Earth.inertial").matrix
-    jd_days = dynbody.Epoch("2019-07-04T12:00:00 TT").tt_seconds() - dynbody.Epoch("2000-01-01T12:00:00 TT").tt_seconds()
+    jd_days = (
+        dynbody.Epoch("2019-07-04T12:00:00 TT").tt_seconds() - dynbody.Epoch("2000-01-01T12:00:00 TT").tt_seconds()
+    )
     # The engine splits the TT date as (2451545 + whole days, day fraction), SOFA's
     # recommended split; (2451545, days) would lose ~1e-7 s (1e-11 rad of rotation).
     whole_days, day_fraction = divmod(jd_days / 86400.0, 1.0)
@@ -438,5 +483,7 @@ def test_data_path(monkeypatch, tmp_path):
     dynbody._extend_data_path()
     assert dynbody.data_path() == again
     # a file in a user directory is found by name (first directory first)
-    (tmp_path / "my_field.txt").write_text("# mu = 1.0e14 m^3/s^2\n# reference radius = 6.0e6 m\n2 0 0 0\n2 1 0 0\n2 2 0 0\n")
+    (tmp_path / "my_field.txt").write_text(
+        "# mu = 1.0e14 m^3/s^2\n# reference radius = 6.0e6 m\n2 0 0 0\n2 1 0 0\n2 2 0 0\n"
+    )
     assert dynbody.GravityField.load("my_field.txt").mu == 1.0e14

@@ -18,17 +18,13 @@ the rounding is ≲ N²·ε·|v| = 169 × 1.1e-16 × 3e4 m/s ≈ 6e-10 m/s: the 
 (measured: 1e-11 m/s).
 """
 
-import importlib.util
-import pathlib
 import shutil
 
+import dynbody
+import jplephem.spk as jplephem_spk  # the independent reader (requirements-dev.txt)
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import DataFileError, EphemerisError, UnknownNameError
-
-import jplephem.spk as jplephem_spk  # the independent reader (requirements-dev.txt)
 
 SECONDS_PER_DAY = 86400.0
 J2000_JD = 2451545.0
@@ -37,8 +33,6 @@ VELOCITY_TOLERANCE = 1e-9  # m/s (rounding of the differentiated series, see abo
 
 # (center, target) NAIF pairs, each a segment of DE421.
 PAIRS = [(0, 10), (3, 399), (3, 301), (0, 3), (0, 4), (4, 499)]
-
-
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +76,11 @@ def test_metadata(ephemeris, de421):
     start, end = ephemeris.coverage("Moon")
     assert start == min(s["start"] for s in segments) and end == max(s["end"] for s in segments)
     # 1899-07-29 .. 2053-10-09 (jplephem's listing of the file)
-    assert dynbody.Epoch("1899-07-29T00:00:00 TDB").tdb_seconds() <= start < dynbody.Epoch("1899-07-30T00:00:00 TDB").tdb_seconds()
+    assert (
+        dynbody.Epoch("1899-07-29T00:00:00 TDB").tdb_seconds()
+        <= start
+        < dynbody.Epoch("1899-07-30T00:00:00 TDB").tdb_seconds()
+    )
     assert ephemeris.coverage(0) == (-np.inf, np.inf)
     assert "15 segments" in repr(ephemeris)
 

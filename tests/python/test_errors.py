@@ -4,10 +4,9 @@ unchanged tree afterwards (compared exactly: nothing may have been touched)."""
 import math
 import pickle
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import (
     ActionError,
     DataFileError,
@@ -116,7 +115,9 @@ def test_non_unit_quaternion(tree):
     raises_unchanged(
         tree, InvalidQuaternionError, "right_quaternion", lambda: tree.set_state("body", right_quaternion=[2, 0, 0, 0])
     )
-    raises_unchanged(tree, InvalidQuaternionError, "argument 'q'", lambda: dynbody.matrix_from_left_quaternion([0.5, 0, 0, 0]))
+    raises_unchanged(
+        tree, InvalidQuaternionError, "argument 'q'", lambda: dynbody.matrix_from_left_quaternion([0.5, 0, 0, 0])
+    )
 
 
 def test_non_orthonormal_and_reflection_matrices(tree):
@@ -129,10 +130,17 @@ def test_non_orthonormal_and_reflection_matrices(tree):
         lambda: tree.set_state("body", velocity=[5, 5, 5], matrix=skewed),
     )
     raises_unchanged(
-        tree, InvalidMatrixError, ["frame 'body' matrix", "reflection"], lambda: tree.set_state("body", matrix=np.diag([1.0, 1.0, -1.0]))
+        tree,
+        InvalidMatrixError,
+        ["frame 'body' matrix", "reflection"],
+        lambda: tree.set_state("body", matrix=np.diag([1.0, 1.0, -1.0])),
     )
-    raises_unchanged(tree, InvalidMatrixError, "argument 'm'", lambda: dynbody.left_quaternion_from_matrix(2 * np.eye(3)))
-    raises_unchanged(tree, InvalidMatrixError, "argument 'm'", lambda: dynbody.euler_from_matrix("yaw_pitch_roll", skewed))
+    raises_unchanged(
+        tree, InvalidMatrixError, "argument 'm'", lambda: dynbody.left_quaternion_from_matrix(2 * np.eye(3))
+    )
+    raises_unchanged(
+        tree, InvalidMatrixError, "argument 'm'", lambda: dynbody.euler_from_matrix("yaw_pitch_roll", skewed)
+    )
 
 
 @pytest.mark.parametrize(
@@ -154,10 +162,24 @@ def test_nan_and_inf_inputs(tree, field, value):
 
 
 def test_nan_in_functions_and_clock(tree):
-    raises_unchanged(tree, NonFiniteError, "argument 'angles'", lambda: dynbody.matrix_from_euler("yaw_pitch_roll", [0, math.nan, 0]))
-    raises_unchanged(tree, NonFiniteError, "axis-angle", lambda: dynbody.left_quaternion_from_axis_angle([0, 0, 1], math.inf))
-    raises_unchanged(tree, NonFiniteError, "argument 'ang_vel'", lambda: dynbody.left_quaternion_derivative([1, 0, 0, 0], [math.nan, 0, 0]))
-    raises_unchanged(tree, NonFiniteError, "argument mass", lambda: dynbody.inertia_shifted_from_center_of_mass(np.eye(3), math.nan, [0, 0, 1]))
+    raises_unchanged(
+        tree, NonFiniteError, "argument 'angles'", lambda: dynbody.matrix_from_euler("yaw_pitch_roll", [0, math.nan, 0])
+    )
+    raises_unchanged(
+        tree, NonFiniteError, "axis-angle", lambda: dynbody.left_quaternion_from_axis_angle([0, 0, 1], math.inf)
+    )
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "argument 'ang_vel'",
+        lambda: dynbody.left_quaternion_derivative([1, 0, 0, 0], [math.nan, 0, 0]),
+    )
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "argument mass",
+        lambda: dynbody.inertia_shifted_from_center_of_mass(np.eye(3), math.nan, [0, 0, 1]),
+    )
 
 
 @pytest.mark.parametrize(
@@ -181,7 +203,9 @@ def test_unknown_frame_name(tree, call):
 
 
 def test_unknown_sequence_and_time_scale(tree):
-    raises_unchanged(tree, UnknownNameError, "'yaw_yaw_yaw'", lambda: dynbody.matrix_from_euler("yaw_yaw_yaw", [0, 0, 0]))
+    raises_unchanged(
+        tree, UnknownNameError, "'yaw_yaw_yaw'", lambda: dynbody.matrix_from_euler("yaw_yaw_yaw", [0, 0, 0])
+    )
     raises_unchanged(tree, UnknownNameError, "'XYZ'", lambda: dynbody.Epoch("2026-01-01T00:00:00 UTC").iso("XYZ"))
 
 
@@ -196,9 +220,13 @@ def test_invalid_name(tree, name):
 
 
 def test_reparent_making_a_cycle(tree):
-    raises_unchanged(tree, TopologyError, ["'body.part'", "'body'", "cycle"], lambda: tree.reparent("body", "body.part"))
+    raises_unchanged(
+        tree, TopologyError, ["'body.part'", "'body'", "cycle"], lambda: tree.reparent("body", "body.part")
+    )
     raises_unchanged(tree, TopologyError, ["'body'", "cycle"], lambda: tree.reparent("body", "body"))
-    raises_unchanged(tree, TopologyError, "cycle", lambda: tree.reparent("root", "body.part", preserve_world_state=False))
+    raises_unchanged(
+        tree, TopologyError, "cycle", lambda: tree.reparent("root", "body.part", preserve_world_state=False)
+    )
 
 
 def test_removing_a_frame_with_children(tree):
@@ -207,11 +235,19 @@ def test_removing_a_frame_with_children(tree):
 
 def test_other_topology_rules(tree):
     tree.add_frame("island")
-    raises_unchanged(tree, TopologyError, ["'island'", "'body'", "not connected"], lambda: tree.relative_state("island", "body"))
+    raises_unchanged(
+        tree, TopologyError, ["'island'", "'body'", "not connected"], lambda: tree.relative_state("island", "body")
+    )
     raises_unchanged(tree, TopologyError, "'island'", lambda: tree.reparent("island", "body"))  # other tree
-    raises_unchanged(tree, TopologyError, ["'inertial.child'", "'body'"], lambda: tree.reparent("inertial.child", "body"))
-    raises_unchanged(tree, TopologyError, "'new.inertial'", lambda: tree.add_frame("new.inertial", "body", inertial=True))
-    raises_unchanged(tree, TopologyError, "'inertial.child'", lambda: tree.set_state("inertial.child", ang_vel=[0, 0, 1e-9]))
+    raises_unchanged(
+        tree, TopologyError, ["'inertial.child'", "'body'"], lambda: tree.reparent("inertial.child", "body")
+    )
+    raises_unchanged(
+        tree, TopologyError, "'new.inertial'", lambda: tree.add_frame("new.inertial", "body", inertial=True)
+    )
+    raises_unchanged(
+        tree, TopologyError, "'inertial.child'", lambda: tree.set_state("inertial.child", ang_vel=[0, 0, 1e-9])
+    )
 
 
 def test_root_state_and_root_reparent_rules(tree):
@@ -232,7 +268,9 @@ def test_root_state_and_root_reparent_rules(tree):
     ],
 )
 def test_wrong_array_shape(tree, field, value, shape):
-    e = raises_unchanged(tree, InvalidValueError, [f"frame 'body' {field}", shape], lambda: tree.set_state("body", **{field: value}))
+    e = raises_unchanged(
+        tree, InvalidValueError, [f"frame 'body' {field}", shape], lambda: tree.set_state("body", **{field: value})
+    )
     assert "got shape" in str(e)
 
 
@@ -281,7 +319,13 @@ def test_time_errors():
         dynbody.Epoch("not a date")
     clock = dynbody.SimClock(dynbody.Epoch("2026-01-01T00:00:00 UTC"))
     clock.advance(1.0)
-    for bad, error in [(0.0, TimeError), (-1.0, TimeError), (1e-10, TimeError), (1e11, TimeError), (math.nan, NonFiniteError)]:
+    for bad, error in [
+        (0.0, TimeError),
+        (-1.0, TimeError),
+        (1e-10, TimeError),
+        (1e11, TimeError),
+        (math.nan, NonFiniteError),
+    ]:
         with pytest.raises(error, match="step_seconds"):
             clock.advance(bad)
     assert clock.elapsed_nanoseconds == 1_000_000_000  # rejected steps changed nothing

@@ -8,10 +8,9 @@ largest magnitude involved: errors stay below ~1e-11 m and ~1e-12 m/s. The check
 or missing ω×r term, which would be off by O(1) of the scale.
 """
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from reference_impl import State, compose, hamilton_matrix, inverse, random_unit_quaternion, relative_from_common
 
 N_FRAMES = 9

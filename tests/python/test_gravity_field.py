@@ -21,23 +21,21 @@ rounding in its recursion (≲ n·ε relative in each harmonic term, the harmoni
 
 import math
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache
 from math import comb, factorial
 
+import dynbody
+import mpmath  # the high-precision oracle (requirements-dev.txt)
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import InvalidValueError, NonFiniteError, UnknownNameError
-
-import mpmath  # the high-precision oracle (requirements-dev.txt)
 
 RELATIVE_TOLERANCE = 1e-13  # the issue's
 EPS = np.finfo(float).eps
 DIGITS = 50
 
 
-@lru_cache(maxsize=None)
+@cache
 def legendre(n):
     """Exact coefficients (index = power of t) of P_n(t) = 1/(2^n n!) dⁿ/dtⁿ (t² − 1)ⁿ."""
     coefficients = [Fraction(0)] * (2 * n + 1)
@@ -52,7 +50,7 @@ def derivative(coefficients):
     return [c * p for p, c in enumerate(coefficients)][1:] or [Fraction(0)]
 
 
-@lru_cache(maxsize=None)
+@cache
 def oracle_terms(n, m, digits):
     """(N_nm · Q_nm, N_nm · Q'_nm) as mpf coefficient lists, Q_nm = d^m P_n/dt^m."""
     with mpmath.workdps(digits):
@@ -253,7 +251,9 @@ def test_degree_2_order_0_is_the_j2_formula(egm):
 
 def test_truncation_changes_with_degree_and_order(egm):
     r = random_points(1, seed=5)[0]
-    results = {(n, m): egm.evaluate(r, degree=n, order=m) for n, m in [(8, 8), (9, 8), (8, 7), (9, 9), (2, 2), (2, 0), (0, 0)]}
+    results = {
+        (n, m): egm.evaluate(r, degree=n, order=m) for n, m in [(8, 8), (9, 8), (8, 7), (9, 9), (2, 2), (2, 0), (0, 0)]
+    }
     accelerations = {key: tuple(v["acceleration"]) for key, v in results.items()}
     potentials = {key: v["potential"] for key, v in results.items()}
     assert len(set(accelerations.values())) == len(accelerations)

@@ -15,10 +15,9 @@ the same inputs (attach then detach; a fuel burn versus the same tree built afre
 
 import math
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from reference_impl import (
     elementary,
     euler_matrix,
@@ -207,14 +206,18 @@ def build_random_mass_tree(seed):
         if form == 0:
             tree.add_body(name, mass=mass, center_of_mass=com, inertia=i_body, t_struct_body=t_sb)
         elif form == 1:
-            tree.add_body(name, mass=mass, center_of_mass=com, principal_moments=moments, principal_axes=t_bp, t_struct_body=t_sb)
+            tree.add_body(
+                name, mass=mass, center_of_mass=com, principal_moments=moments, principal_axes=t_bp, t_struct_body=t_sb
+            )
         elif form == 2:
             angles = rng.uniform(-math.pi, math.pi, 3)
             t_sb = euler_matrix("pitch_roll_yaw", angles)
             tree.add_body(name, mass=mass, center_of_mass=com, inertia=i_body, body_euler=("pitch_roll_yaw", angles))
         else:
             i_origin = t_sb.T @ i_body @ t_sb + point_mass_inertia(mass, com)
-            tree.add_body(name, mass=mass, center_of_mass=com, inertia_about_structure_origin=i_origin, t_struct_body=t_sb)
+            tree.add_body(
+                name, mass=mass, center_of_mass=com, inertia_about_structure_origin=i_origin, t_struct_body=t_sb
+            )
         cores[name] = (mass, com, t_sb, t_sb.T @ i_body @ t_sb)
         if k == 0:
             continue
@@ -339,7 +342,9 @@ def test_fuel_burn_updates_the_composites_up_to_the_root():
     before = tree.composite("station")
     assert before.mass == 1250.0
 
-    tree.set_core_properties("tank", mass=10.0, center_of_mass=[0.0, 0.0, 0.0], principal_moments=[0.4 * 10.0 * 0.25] * 3)
+    tree.set_core_properties(
+        "tank", mass=10.0, center_of_mass=[0.0, 0.0, 0.0], principal_moments=[0.4 * 10.0 * 0.25] * 3
+    )
     after = tree.composite("station")
     assert tree.core("tank").mass == 10.0 and tree.composite("module").mass == 210.0
     assert after.mass == 1210.0
@@ -368,7 +373,9 @@ def test_fuel_burn_in_a_random_tree_matches_the_direct_sum():
     mass, com, t_sb, i_struct = cores[leaf]
     new_mass = 0.3 * mass
     new_i_struct = 0.3 * i_struct
-    tree.set_core_properties(leaf, mass=new_mass, center_of_mass=com + 0.1, inertia=t_sb @ new_i_struct @ t_sb.T, t_struct_body=t_sb)
+    tree.set_core_properties(
+        leaf, mass=new_mass, center_of_mass=com + 0.1, inertia=t_sb @ new_i_struct @ t_sb.T, t_struct_body=t_sb
+    )
     cores[leaf] = (new_mass, com + 0.1, t_sb, new_i_struct)
     assert_matches_direct_sum(tree, cores, links)
 
@@ -387,7 +394,14 @@ def test_the_inertia_and_axes_forms_agree():
     i_origin = t_sb.T @ i_body @ t_sb + point_mass_inertia(mass, com)
     tree = dynbody.MassTree()
     tree.add_body("full", mass=mass, center_of_mass=com, inertia=i_body, t_struct_body=t_sb)
-    tree.add_body("principal", mass=mass, center_of_mass=com, principal_moments=moments, principal_axes=t_bp, body_euler=("yaw_roll_yaw", angles))
+    tree.add_body(
+        "principal",
+        mass=mass,
+        center_of_mass=com,
+        principal_moments=moments,
+        principal_axes=t_bp,
+        body_euler=("yaw_roll_yaw", angles),
+    )
     tree.add_body("origin", mass=mass, center_of_mass=com, inertia_about_structure_origin=i_origin, t_struct_body=t_sb)
     for name in ["full", "principal", "origin"]:
         p = tree.core(name)
@@ -409,7 +423,9 @@ def test_inertia_about_the_structure_origin_uses_the_parallel_axis_theorem():
     # A point-like body (tiny own inertia) at [3, 0, 0]: about the origin Iyy = Izz ≈ m·9.
     tree = dynbody.MassTree()
     own = np.diag([1.0, 1.0, 1.0])
-    tree.add_body("x", mass=2.0, center_of_mass=[3.0, 0.0, 0.0], inertia_about_structure_origin=own + np.diag([0.0, 18.0, 18.0]))
+    tree.add_body(
+        "x", mass=2.0, center_of_mass=[3.0, 0.0, 0.0], inertia_about_structure_origin=own + np.diag([0.0, 18.0, 18.0])
+    )
     np.testing.assert_allclose(tree.core("x").inertia, own, rtol=0, atol=1e-14 * 19)
 
 

@@ -4,10 +4,9 @@ names, links, poses, points and every core and composite property compared with 
 
 import math
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import (
     DuplicateNameError,
     DynbodyError,
@@ -29,7 +28,13 @@ GOOD = {"mass": 5.0, "center_of_mass": [0.0, 0.0, 1.0], "inertia": np.diag([1.0,
 def tree():
     """hub ← arm (mated points) ← tip (explicit pose); loose is a separate root."""
     t = dynbody.MassTree()
-    t.add_body("hub", mass=100.0, center_of_mass=[0, 0, 0], principal_moments=[40.0, 50.0, 60.0], body_euler=("yaw_pitch_roll", [0.1, 0.2, 0.3]))
+    t.add_body(
+        "hub",
+        mass=100.0,
+        center_of_mass=[0, 0, 0],
+        principal_moments=[40.0, 50.0, 60.0],
+        body_euler=("yaw_pitch_roll", [0.1, 0.2, 0.3]),
+    )
     t.add_point("hub", "port", position=[0, 0, 2], matrix=PORT)
     t.add_body("arm", mass=10.0, center_of_mass=[1, 0, 0], inertia=np.diag([1.0, 5.0, 5.0]))
     t.add_point("arm", "base", position=[0, 0, 0])
@@ -115,8 +120,12 @@ TRIANGLE = np.diag([1.0, 1.0, 3.0])
     ],
 )
 def test_invalid_inertia(tree, kwargs, rule):
-    raises_unchanged(tree, InvalidInertiaError, ["mass body 'new'", rule], lambda: tree.add_body("new", **body(**kwargs)))
-    raises_unchanged(tree, InvalidInertiaError, ["mass body 'arm'", rule], lambda: tree.set_core_properties("arm", **body(**kwargs)))
+    raises_unchanged(
+        tree, InvalidInertiaError, ["mass body 'new'", rule], lambda: tree.add_body("new", **body(**kwargs))
+    )
+    raises_unchanged(
+        tree, InvalidInertiaError, ["mass body 'arm'", rule], lambda: tree.set_core_properties("arm", **body(**kwargs))
+    )
 
 
 def test_inertia_forms_are_exclusive(tree):
@@ -126,10 +135,23 @@ def test_inertia_forms_are_exclusive(tree):
         ({"inertia": None}, "none was given"),
     ]
     for kwargs, text in cases:
-        raises_unchanged(tree, InvalidValueError, ["mass body 'new'", "exactly one of", text], lambda: tree.add_body("new", **body(**kwargs)))
-        raises_unchanged(tree, InvalidValueError, ["mass body 'hub'", text], lambda: tree.set_core_properties("hub", **body(**kwargs)))
+        raises_unchanged(
+            tree,
+            InvalidValueError,
+            ["mass body 'new'", "exactly one of", text],
+            lambda: tree.add_body("new", **body(**kwargs)),
+        )
+        raises_unchanged(
+            tree,
+            InvalidValueError,
+            ["mass body 'hub'", text],
+            lambda: tree.set_core_properties("hub", **body(**kwargs)),
+        )
     raises_unchanged(
-        tree, InvalidValueError, ["mass body 'new' principal_axes", "principal_moments"], lambda: tree.add_body("new", **body(principal_axes=np.eye(3)))
+        tree,
+        InvalidValueError,
+        ["mass body 'new' principal_axes", "principal_moments"],
+        lambda: tree.add_body("new", **body(principal_axes=np.eye(3))),
     )
     raises_unchanged(
         tree,
@@ -143,25 +165,58 @@ def test_invalid_axes(tree):
     reflection = np.diag([1.0, 1.0, -1.0])
     skewed = np.eye(3)
     skewed[0, 1] = 1e-6
-    raises_unchanged(tree, InvalidMatrixError, ["mass body 'new' T_struct_body", "reflection"], lambda: tree.add_body("new", **body(t_struct_body=reflection)))
-    raises_unchanged(tree, InvalidMatrixError, ["mass body 'new' T_struct_body", "not orthonormal"], lambda: tree.add_body("new", **body(t_struct_body=skewed)))
+    raises_unchanged(
+        tree,
+        InvalidMatrixError,
+        ["mass body 'new' T_struct_body", "reflection"],
+        lambda: tree.add_body("new", **body(t_struct_body=reflection)),
+    )
+    raises_unchanged(
+        tree,
+        InvalidMatrixError,
+        ["mass body 'new' T_struct_body", "not orthonormal"],
+        lambda: tree.add_body("new", **body(t_struct_body=skewed)),
+    )
     raises_unchanged(
         tree,
         InvalidMatrixError,
         "mass body 'new' principal_axes",
         lambda: tree.add_body("new", **body(inertia=None, principal_moments=[1, 2, 2.5], principal_axes=skewed)),
     )
-    raises_unchanged(tree, UnknownNameError, "'yaw_yaw_yaw'", lambda: tree.add_body("new", **body(body_euler=("yaw_yaw_yaw", [0, 0, 0]))))
     raises_unchanged(
-        tree, NonFiniteError, "mass body 'new' body_euler angles", lambda: tree.add_body("new", **body(body_euler=("yaw_pitch_roll", [0, math.nan, 0])))
+        tree,
+        UnknownNameError,
+        "'yaw_yaw_yaw'",
+        lambda: tree.add_body("new", **body(body_euler=("yaw_yaw_yaw", [0, 0, 0]))),
+    )
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "mass body 'new' body_euler angles",
+        lambda: tree.add_body("new", **body(body_euler=("yaw_pitch_roll", [0, math.nan, 0]))),
     )
     for bad in ["yaw_pitch_roll", ("yaw_pitch_roll",), (1, [0, 0, 0]), 3.0]:
-        raises_unchanged(tree, TypeError, ["mass body 'new' body_euler", "sequence_name, angles_rad"], lambda: tree.add_body("new", **body(body_euler=bad)))
+        raises_unchanged(
+            tree,
+            TypeError,
+            ["mass body 'new' body_euler", "sequence_name, angles_rad"],
+            lambda: tree.add_body("new", **body(body_euler=bad)),
+        )
 
 
 def test_non_finite_center_of_mass(tree):
-    raises_unchanged(tree, NonFiniteError, "mass body 'new' center of mass", lambda: tree.add_body("new", **body(center_of_mass=[0, math.nan, 0])))
-    raises_unchanged(tree, NonFiniteError, "mass body 'new' principal_moments", lambda: tree.add_body("new", **body(inertia=None, principal_moments=[1, math.inf, 1])))
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "mass body 'new' center of mass",
+        lambda: tree.add_body("new", **body(center_of_mass=[0, math.nan, 0])),
+    )
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "mass body 'new' principal_moments",
+        lambda: tree.add_body("new", **body(inertia=None, principal_moments=[1, math.inf, 1])),
+    )
 
 
 # --- array shapes and types --------------------------------------------------------------------
@@ -173,8 +228,16 @@ def test_non_finite_center_of_mass(tree):
         ({"center_of_mass": [0, 0]}, "mass body 'new' center_of_mass", "got shape (2,)"),
         ({"inertia": [1, 2, 3]}, "mass body 'new' inertia", "must have shape (3, 3)"),
         ({"inertia": None, "principal_moments": np.eye(3)}, "mass body 'new' principal_moments", "got shape (3, 3)"),
-        ({"inertia": None, "principal_moments": [1, 2, 2.5], "principal_axes": np.eye(2)}, "mass body 'new' principal_axes", "(2, 2)"),
-        ({"inertia": None, "inertia_about_structure_origin": np.ones(9)}, "mass body 'new' inertia_about_structure_origin", "(9,)"),
+        (
+            {"inertia": None, "principal_moments": [1, 2, 2.5], "principal_axes": np.eye(2)},
+            "mass body 'new' principal_axes",
+            "(2, 2)",
+        ),
+        (
+            {"inertia": None, "inertia_about_structure_origin": np.ones(9)},
+            "mass body 'new' inertia_about_structure_origin",
+            "(9,)",
+        ),
         ({"t_struct_body": np.eye(4)}, "mass body 'new' t_struct_body", "(4, 4)"),
         ({"body_euler": ("yaw_pitch_roll", [0, 0])}, "mass body 'new' body_euler angles", "(2,)"),
     ],
@@ -184,17 +247,42 @@ def test_wrong_array_shapes_in_add_body(tree, kwargs, argument, shape):
 
 
 def test_wrong_shapes_and_types_elsewhere(tree):
-    raises_unchanged(tree, InvalidValueError, ["mass point 'hub.p' position", "(4,)"], lambda: tree.add_point("hub", "p", position=[0, 0, 0, 0]))
-    raises_unchanged(tree, InvalidValueError, ["mass point 'hub.p' matrix", "(3,)"], lambda: tree.add_point("hub", "p", position=[0, 0, 0], matrix=[1, 0, 0]))
     raises_unchanged(
-        tree, InvalidValueError, ["mass point 'hub.p' quaternion", "(3,)"], lambda: tree.add_point("hub", "p", position=[0, 0, 0], quaternion=[1, 0, 0])
+        tree,
+        InvalidValueError,
+        ["mass point 'hub.p' position", "(4,)"],
+        lambda: tree.add_point("hub", "p", position=[0, 0, 0, 0]),
     )
     raises_unchanged(
-        tree, InvalidValueError, ["pose of mass body 'loose' in 'hub' quaternion", "(3,)"], lambda: tree.attach("loose", "hub", position=[0, 0, 0], quaternion=[1, 0, 0])
+        tree,
+        InvalidValueError,
+        ["mass point 'hub.p' matrix", "(3,)"],
+        lambda: tree.add_point("hub", "p", position=[0, 0, 0], matrix=[1, 0, 0]),
     )
-    raises_unchanged(tree, InvalidValueError, ["pose of mass body 'loose' in 'hub' position", "(1, 3)"], lambda: tree.attach("loose", "hub", position=[[0, 0, 0]]))
-    raises_unchanged(tree, TypeError, "mass body 'new' center_of_mass", lambda: tree.add_body("new", **body(center_of_mass="abc")))
-    raises_unchanged(tree, TypeError, "mass body 'new' inertia", lambda: tree.add_body("new", **body(inertia=[["a"] * 3] * 3)))
+    raises_unchanged(
+        tree,
+        InvalidValueError,
+        ["mass point 'hub.p' quaternion", "(3,)"],
+        lambda: tree.add_point("hub", "p", position=[0, 0, 0], quaternion=[1, 0, 0]),
+    )
+    raises_unchanged(
+        tree,
+        InvalidValueError,
+        ["pose of mass body 'loose' in 'hub' quaternion", "(3,)"],
+        lambda: tree.attach("loose", "hub", position=[0, 0, 0], quaternion=[1, 0, 0]),
+    )
+    raises_unchanged(
+        tree,
+        InvalidValueError,
+        ["pose of mass body 'loose' in 'hub' position", "(1, 3)"],
+        lambda: tree.attach("loose", "hub", position=[[0, 0, 0]]),
+    )
+    raises_unchanged(
+        tree, TypeError, "mass body 'new' center_of_mass", lambda: tree.add_body("new", **body(center_of_mass="abc"))
+    )
+    raises_unchanged(
+        tree, TypeError, "mass body 'new' inertia", lambda: tree.add_body("new", **body(inertia=[["a"] * 3] * 3))
+    )
     # A scalar argument of the wrong type: PyO3 names it in a note on the TypeError.
     e = raises_unchanged(tree, TypeError, "real number", lambda: tree.add_body("new", **body(mass="heavy")))
     assert any("'mass'" in note for note in getattr(e, "__notes__", []))
@@ -230,21 +318,38 @@ def test_unknown_body(tree, call):
 
 
 def test_unknown_point(tree):
-    e = raises_unchanged(tree, UnknownNameError, ["'loose'", "no mass point 'nope'"], lambda: tree.attach_by_points("loose", "nope", "hub", "port"))
+    e = raises_unchanged(
+        tree,
+        UnknownNameError,
+        ["'loose'", "no mass point 'nope'"],
+        lambda: tree.attach_by_points("loose", "nope", "hub", "port"),
+    )
     assert isinstance(e, LookupError)
-    raises_unchanged(tree, UnknownNameError, ["'hub'", "no mass point 'nope'"], lambda: tree.attach_by_points("loose", "dock", "hub", "nope"))
+    raises_unchanged(
+        tree,
+        UnknownNameError,
+        ["'hub'", "no mass point 'nope'"],
+        lambda: tree.attach_by_points("loose", "dock", "hub", "nope"),
+    )
     raises_unchanged(tree, UnknownNameError, ["'arm'", "no mass point 'port'"], lambda: tree.point("arm", "port"))
 
 
 def test_duplicate_names(tree):
     raises_unchanged(tree, DuplicateNameError, ["mass body", "'arm'"], lambda: tree.add_body("arm", **GOOD))
-    raises_unchanged(tree, DuplicateNameError, ["mass point", "'hub.port'"], lambda: tree.add_point("hub", "port", position=[1, 1, 1]))
+    raises_unchanged(
+        tree,
+        DuplicateNameError,
+        ["mass point", "'hub.port'"],
+        lambda: tree.add_point("hub", "port", position=[1, 1, 1]),
+    )
 
 
 @pytest.mark.parametrize("name", ["", " x", "x ", "\tx"])
 def test_invalid_names(tree, name):
     raises_unchanged(tree, InvalidValueError, ["mass body", f"'{name}'"], lambda: tree.add_body(name, **GOOD))
-    raises_unchanged(tree, InvalidValueError, ["mass point", f"'{name}'"], lambda: tree.add_point("hub", name, position=[0, 0, 0]))
+    raises_unchanged(
+        tree, InvalidValueError, ["mass point", f"'{name}'"], lambda: tree.add_point("hub", name, position=[0, 0, 0])
+    )
 
 
 # --- mass points -------------------------------------------------------------------------------
@@ -257,12 +362,30 @@ def test_invalid_point_orientation(tree):
         ["mass point 'hub.p'", "at most one of matrix, quaternion, euler"],
         lambda: tree.add_point("hub", "p", position=[0, 0, 0], matrix=np.eye(3), euler=("yaw_pitch_roll", [0, 0, 0])),
     )
-    raises_unchanged(tree, InvalidMatrixError, ["mass point 'hub.p' matrix", "reflection"], lambda: tree.add_point("hub", "p", position=[0, 0, 0], matrix=-np.eye(3)))
     raises_unchanged(
-        tree, InvalidQuaternionError, ["mass point 'hub.p' quaternion", "not a unit quaternion"], lambda: tree.add_point("hub", "p", position=[0, 0, 0], quaternion=[1, 0.1, 0, 0])
+        tree,
+        InvalidMatrixError,
+        ["mass point 'hub.p' matrix", "reflection"],
+        lambda: tree.add_point("hub", "p", position=[0, 0, 0], matrix=-np.eye(3)),
     )
-    raises_unchanged(tree, UnknownNameError, "'roll_roll_roll'", lambda: tree.add_point("hub", "p", position=[0, 0, 0], euler=("roll_roll_roll", [0, 0, 0])))
-    raises_unchanged(tree, NonFiniteError, "mass point 'hub.p' position", lambda: tree.add_point("hub", "p", position=[math.inf, 0, 0]))
+    raises_unchanged(
+        tree,
+        InvalidQuaternionError,
+        ["mass point 'hub.p' quaternion", "not a unit quaternion"],
+        lambda: tree.add_point("hub", "p", position=[0, 0, 0], quaternion=[1, 0.1, 0, 0]),
+    )
+    raises_unchanged(
+        tree,
+        UnknownNameError,
+        "'roll_roll_roll'",
+        lambda: tree.add_point("hub", "p", position=[0, 0, 0], euler=("roll_roll_roll", [0, 0, 0])),
+    )
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "mass point 'hub.p' position",
+        lambda: tree.add_point("hub", "p", position=[math.inf, 0, 0]),
+    )
 
 
 # --- topology ----------------------------------------------------------------------------------
@@ -270,21 +393,47 @@ def test_invalid_point_orientation(tree):
 
 def test_attaching_a_body_that_already_has_a_parent(tree):
     e = raises_unchanged(
-        tree, TopologyError, ["'arm'", "'loose'", "already attached to 'hub'", "detach it first"], lambda: tree.attach("arm", "loose", position=[0, 0, 0])
+        tree,
+        TopologyError,
+        ["'arm'", "'loose'", "already attached to 'hub'", "detach it first"],
+        lambda: tree.attach("arm", "loose", position=[0, 0, 0]),
     )
     assert not isinstance(e, ValueError)
     # The attach rules are checked before the pose: the topology error wins over a bad matrix.
-    raises_unchanged(tree, TopologyError, "already attached", lambda: tree.attach("arm", "loose", position=[0, 0, 0], matrix=-np.eye(3)))
-    raises_unchanged(tree, TopologyError, ["'tip'", "already attached to 'arm'"], lambda: tree.attach("tip", "hub", position=[0, 0, 0]))
+    raises_unchanged(
+        tree,
+        TopologyError,
+        "already attached",
+        lambda: tree.attach("arm", "loose", position=[0, 0, 0], matrix=-np.eye(3)),
+    )
+    raises_unchanged(
+        tree,
+        TopologyError,
+        ["'tip'", "already attached to 'arm'"],
+        lambda: tree.attach("tip", "hub", position=[0, 0, 0]),
+    )
     tree.add_point("tip", "end", position=[0, 0, 0])
-    raises_unchanged(tree, TopologyError, ["'tip'", "already attached to 'arm'"], lambda: tree.attach_by_points("tip", "end", "loose", "dock"))
+    raises_unchanged(
+        tree,
+        TopologyError,
+        ["'tip'", "already attached to 'arm'"],
+        lambda: tree.attach_by_points("tip", "end", "loose", "dock"),
+    )
 
 
 def test_cycles_and_self_attachment(tree):
-    raises_unchanged(tree, TopologyError, ["'hub'", "'tip'", "cycle"], lambda: tree.attach("hub", "tip", position=[0, 0, 0]))
-    raises_unchanged(tree, TopologyError, ["'hub'", "'arm'", "cycle"], lambda: tree.attach_by_points("hub", "port", "arm", "base"))
-    raises_unchanged(tree, TopologyError, ["'loose'", "cycle"], lambda: tree.attach("loose", "loose", position=[0, 0, 0]))
-    raises_unchanged(tree, TopologyError, ["'loose'", "cycle"], lambda: tree.attach_by_points("loose", "dock", "loose", "dock"))
+    raises_unchanged(
+        tree, TopologyError, ["'hub'", "'tip'", "cycle"], lambda: tree.attach("hub", "tip", position=[0, 0, 0])
+    )
+    raises_unchanged(
+        tree, TopologyError, ["'hub'", "'arm'", "cycle"], lambda: tree.attach_by_points("hub", "port", "arm", "base")
+    )
+    raises_unchanged(
+        tree, TopologyError, ["'loose'", "cycle"], lambda: tree.attach("loose", "loose", position=[0, 0, 0])
+    )
+    raises_unchanged(
+        tree, TopologyError, ["'loose'", "cycle"], lambda: tree.attach_by_points("loose", "dock", "loose", "dock")
+    )
 
 
 def test_detaching_a_root_and_removing_attached_bodies(tree):
@@ -302,12 +451,23 @@ def test_invalid_attach_pose(tree):
         lambda: tree.attach("loose", "hub", position=[0, 0, 0], matrix=np.eye(3), quaternion=[1, 0, 0, 0]),
     )
     raises_unchanged(
-        tree, InvalidMatrixError, ["pose of mass body 'loose' in 'hub' orientation", "reflection"], lambda: tree.attach("loose", "hub", position=[0, 0, 0], matrix=-np.eye(3))
+        tree,
+        InvalidMatrixError,
+        ["pose of mass body 'loose' in 'hub' orientation", "reflection"],
+        lambda: tree.attach("loose", "hub", position=[0, 0, 0], matrix=-np.eye(3)),
     )
     raises_unchanged(
-        tree, InvalidQuaternionError, "pose of mass body 'loose' in 'hub' quaternion", lambda: tree.attach("loose", "hub", position=[0, 0, 0], quaternion=[2, 0, 0, 0])
+        tree,
+        InvalidQuaternionError,
+        "pose of mass body 'loose' in 'hub' quaternion",
+        lambda: tree.attach("loose", "hub", position=[0, 0, 0], quaternion=[2, 0, 0, 0]),
     )
-    raises_unchanged(tree, NonFiniteError, "pose of mass body 'loose' in 'hub' position", lambda: tree.attach("loose", "hub", position=[0, math.nan, 0]))
+    raises_unchanged(
+        tree,
+        NonFiniteError,
+        "pose of mass body 'loose' in 'hub' position",
+        lambda: tree.attach("loose", "hub", position=[0, math.nan, 0]),
+    )
     with pytest.raises(TypeError):
         tree.attach("loose", "hub")  # the position is required
 
@@ -318,6 +478,8 @@ def test_a_failed_call_after_successful_ones_changes_nothing(tree):
     raises_unchanged(tree, InvalidInertiaError, "'new'", lambda: tree.add_body("new", **body(inertia=INDEFINITE)))
     assert "new" not in tree
     tree.add_body("new", **GOOD)  # the name is still free
-    raises_unchanged(tree, InvalidMatrixError, "'tip'", lambda: tree.set_core_properties("tip", **body(t_struct_body=2 * np.eye(3))))
+    raises_unchanged(
+        tree, InvalidMatrixError, "'tip'", lambda: tree.set_core_properties("tip", **body(t_struct_body=2 * np.eye(3)))
+    )
     tree.attach("new", "tip", position=[0, 0, 1])
     assert tree.composite("hub").mass == pytest.approx(100.0 + 10.0 + 1.0 + 5.0, rel=1e-15)

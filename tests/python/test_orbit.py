@@ -10,10 +10,9 @@ Random orbits (seeded numpy RNG, ≥ 200 per family): elliptical, near-circular
 
 import math
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody.verify import _orbit_oracle as oracle
 
 MU = 3.986004418e14  # Earth GM, m^3/s^2 (WGS-84 / EGM96)
@@ -74,8 +73,14 @@ def set_values(number, o):
         3: {"semi_latus_rectum": p, "eccentricity": e, **angles, "true_anomaly": nu},
         4: {**angles, "periapsis_altitude": hp, "apoapsis_altitude": ha, "true_anomaly": nu},
         5: {**angles, "periapsis_altitude": hp, "apoapsis_altitude": ha, "time_since_periapsis": t},
-        6: {"semi_major_axis": a, "inclination": i, "raan": raan, "arg_latitude": w + nu, "radius": radius,
-            "radial_velocity": rdot},
+        6: {
+            "semi_major_axis": a,
+            "inclination": i,
+            "raan": raan,
+            "arg_latitude": w + nu,
+            "radius": radius,
+            "radial_velocity": rdot,
+        },
         10: {"semi_major_axis": a, "eccentricity": e, **angles, "true_anomaly": nu},
         11: {"apoapsis_altitude": ha, "periapsis_altitude": hp, **angles, "true_anomaly": nu},
     }
@@ -178,8 +183,11 @@ def test_orbital_elements_match_the_oracle(family):
         assert np.allclose(engine["angular_momentum"], np.cross(r, v), rtol=1e-15, atol=0.0)
         assert engine["radius"] == pytest.approx(np.linalg.norm(r), rel=1e-15)
     check_skipped(skipped, compared)
-    print(f"\norbital_elements vs oracle, {family}: " + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
-          + f" ({skipped} of {skipped + compared} angles within {MIN_SIN} of 0 or pi in sine not compared)")
+    print(
+        f"\norbital_elements vs oracle, {family}: "
+        + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
+        + f" ({skipped} of {skipped + compared} angles within {MIN_SIN} of 0 or pi in sine not compared)"
+    )
 
 
 def test_singular_combinations_match_the_oracle():
@@ -225,8 +233,11 @@ def test_singular_combinations_match_the_oracle():
         check("longitude_of_periapsis", found, expected["longitude_of_periapsis"], true, o)
         check("nu", engine["true_anomaly"], expected["true_anomaly"], o["nu"], o)
     check_skipped(skipped, compared)
-    print("\nsingular combinations vs oracle: " + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
-          + f" ({skipped} of {skipped + compared} angles not compared)")
+    print(
+        "\nsingular combinations vs oracle: "
+        + ", ".join(f"{k} {v:.1e}" for k, v in worst.items())
+        + f" ({skipped} of {skipped + compared} angles not compared)"
+    )
 
 
 # --- round trips elements → state → elements through the engine ------------------------------
@@ -257,7 +268,6 @@ def round_trip_errors(family, number, values, back, o):
     radius = p / (1.0 + e * math.cos(o["nu"]))
     speed = math.sqrt(MU * (2.0 / radius - 1.0 / a))
     n = oracle.mean_motion(MU, a)
-    period = 2.0 * math.pi / n
     near_circular = family == "near_circular"
     near_equatorial = family == "near_equatorial"
     retrograde = o["i"] > math.pi / 2
@@ -268,9 +278,14 @@ def round_trip_errors(family, number, values, back, o):
             absolute[key] = abs(found - value)
         elif key == "inclination" and near_equatorial:
             absolute[key] = abs(wrap(found - value))
-        elif key in ("raan", "arg_periapsis", "true_anomaly", "mean_anomaly", "time_since_periapsis", "arg_latitude") and (
-            near_circular or near_equatorial
-        ):
+        elif key in (
+            "raan",
+            "arg_periapsis",
+            "true_anomaly",
+            "mean_anomaly",
+            "time_since_periapsis",
+            "arg_latitude",
+        ) and (near_circular or near_equatorial):
             continue  # compared as combinations below
         elif key == "mean_anomaly" and family == "hyperbolic":
             errors[key] = abs(found - value) / max(1.0, abs(value))  # signed, not an angle mod 2π
@@ -305,13 +320,17 @@ def round_trip_errors(family, number, values, back, o):
         else:
             sign = -1.0 if retrograde else 1.0
             # Prograde: the orientation depends on Ω + ω; retrograde (i ≈ π) on ω − Ω.
-            errors["raan ± phase"] = abs(wrap((sign * back["raan"] + phase(back)) - (sign * values["raan"] + phase(values))))
+            errors["raan ± phase"] = abs(
+                wrap((sign * back["raan"] + phase(back)) - (sign * values["raan"] + phase(values)))
+            )
             if "true_anomaly" in values:
                 errors["true_anomaly"] = abs(wrap(back["true_anomaly"] - values["true_anomaly"]))
             if "mean_anomaly" in values:
                 errors["mean_anomaly"] = abs(wrap(back["mean_anomaly"] - values["mean_anomaly"]))
             if "time_since_periapsis" in values:
-                errors["time_since_periapsis"] = abs(wrap((back["time_since_periapsis"] - values["time_since_periapsis"]) * n)) / (2 * math.pi)
+                errors["time_since_periapsis"] = abs(
+                    wrap((back["time_since_periapsis"] - values["time_since_periapsis"]) * n)
+                ) / (2 * math.pi)
     return errors, absolute
 
 
@@ -337,7 +356,10 @@ def test_round_trips_through_the_engine(family):
     for key, error in worst.items():
         quantity = key.split(" ", 2)[2]
         by_quantity[quantity] = max(by_quantity.get(quantity, 0.0), error)
-    print(f"\nround trips, {family} (relative to the documented scales; absolute where marked): " + ", ".join(f"{k} {v:.1e}" for k, v in by_quantity.items()))
+    print(
+        f"\nround trips, {family} (relative to the documented scales; absolute where marked): "
+        + ", ".join(f"{k} {v:.1e}" for k, v in by_quantity.items())
+    )
 
 
 def test_singular_conventions():
@@ -361,6 +383,7 @@ def test_singular_conventions():
 
 # --- Kepler's equation -------------------------------------------------------------------------
 
+
 def test_kepler_equation_matches_the_oracle():
     """true_from_mean / mean_from_true against the oracle's Newton solutions: 1e-12 rad —
     both solve to round-off (≈ ε·max(|M|, 2π)), amplified by dν/dM ≤ 46 for these e."""
@@ -379,6 +402,7 @@ def test_kepler_equation_matches_the_oracle():
 
 
 # --- Vallado Example 2-5 -------------------------------------------------------------------
+
 
 def test_vallado_example_2_5():
     """Vallado 4th ed. Example 2-5 (RV2COE): r = [6524.834, 6862.875, 6448.296] km,
@@ -409,6 +433,7 @@ def test_vallado_example_2_5():
 
 
 # --- errors ----------------------------------------------------------------------------------
+
 
 def test_errors_are_typed():
     values = set_values(2, orbits("elliptical", 1)[0])
@@ -446,7 +471,16 @@ def test_errors_are_typed():
         dynbody.elements_from_state(4, MU, r, v)
     with pytest.raises(dynbody.InvalidValueError, match="asymptotes"):
         dynbody.state_from_elements(
-            3, {"semi_latus_rectum": 2e7, "eccentricity": 2.0, "inclination": 0.5, "raan": 0.0,
-                "arg_periapsis": 0.0, "true_anomaly": 2.2}, MU)
+            3,
+            {
+                "semi_latus_rectum": 2e7,
+                "eccentricity": 2.0,
+                "inclination": 0.5,
+                "raan": 0.0,
+                "arg_periapsis": 0.0,
+                "true_anomaly": 2.2,
+            },
+            MU,
+        )
     with pytest.raises(dynbody.InvalidValueError, match="e < 0|>= 0"):
         dynbody.mean_from_true(0.3, -0.5)

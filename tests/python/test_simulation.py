@@ -14,10 +14,9 @@ import math
 import pathlib
 import textwrap
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import ScenarioError, UnknownNameError
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -77,13 +76,17 @@ def test_recording_shapes(tug):
     rec = tug.recording
     assert len(rec) == 61
     np.testing.assert_array_equal(rec.times, np.arange(61.0))
-    assert rec.variables == tug.variables == [
-        "tug.composite_body.position",
-        "tug.composite_body.velocity",
-        "tug.composite_body.quaternion",
-        "tug.composite_body.ang_vel",
-        "tug.imu.non_grav_acceleration",
-    ]
+    assert (
+        rec.variables
+        == tug.variables
+        == [
+            "tug.composite_body.position",
+            "tug.composite_body.velocity",
+            "tug.composite_body.quaternion",
+            "tug.composite_body.ang_vel",
+            "tug.imu.non_grav_acceleration",
+        ]
+    )
     assert len(rec.columns) == 3 + 3 + 4 + 3 + 3
     assert rec.columns[6:10] == [f"tug.composite_body.quaternion[{k}]" for k in range(4)]
     assert rec.values.shape == (61, 16) and rec.values.dtype == np.float64
@@ -281,7 +284,9 @@ def test_wrong_type_is_located(tmp_path):
     text = MINIMAL.replace("mass = 2.0", 'mass = "heavy"')
     line = text.splitlines().index('mass = "heavy"') + 1
     column = len("mass = ") + 1  # the value
-    with pytest.raises(ScenarioError, match=rf'file\.toml:{line}:{column}: invalid type: string "heavy", expected f64') as info:
+    with pytest.raises(
+        ScenarioError, match=rf'file\.toml:{line}:{column}: invalid type: string "heavy", expected f64'
+    ) as info:
         dynbody.load_scenario(write(tmp_path, text))
     assert (info.value.line, info.value.column) == (line, column)
 
@@ -303,11 +308,20 @@ def test_unknown_frame_names_the_entry():
 @pytest.mark.parametrize(
     "extra, entry",
     [
-        ('[recording]\ninterval = 0.1\nvariables = ["ball.composite_body.speed"]\n', "recording.variables 'ball.composite_body.speed'"),
+        (
+            '[recording]\ninterval = 0.1\nvariables = ["ball.composite_body.speed"]\n',
+            "recording.variables 'ball.composite_body.speed'",
+        ),
         ('[recording]\ninterval = 0.1\nvariables = ["nowhere.position"]\n', "unknown frame 'nowhere'"),
-        ('[recording]\ninterval = 0.15\nvariables = []\n', "recording.interval: must be a whole multiple"),
-        ('[[events]]\ntime = 0.5\nset_load = { body = "ball", name = "nope" }\n', "events[0] at t = 0.5 s: unknown load 'ball.nope'"),
-        ('[[loads]]\nbody = "ball"\nname = "x"\ncategory = "thrust"\nforce = [1.0, 0.0, 0.0]\n', "loads[0] 'ball.x': unknown load category 'thrust'"),
+        ("[recording]\ninterval = 0.15\nvariables = []\n", "recording.interval: must be a whole multiple"),
+        (
+            '[[events]]\ntime = 0.5\nset_load = { body = "ball", name = "nope" }\n',
+            "events[0] at t = 0.5 s: unknown load 'ball.nope'",
+        ),
+        (
+            '[[loads]]\nbody = "ball"\nname = "x"\ncategory = "thrust"\nforce = [1.0, 0.0, 0.0]\n',
+            "loads[0] 'ball.x': unknown load category 'thrust'",
+        ),
     ],
 )
 def test_build_errors_name_the_entry(extra, entry):

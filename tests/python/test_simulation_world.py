@@ -14,10 +14,9 @@ m/s².
 
 import math
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import (
     DuplicateNameError,
     IncompleteStateError,
@@ -263,7 +262,9 @@ def two_body_tree():
     w.attach_at_initialization("arm", "bus", position=[2.0, 0.0, 0.5], quaternion=q)
     w.add_force("bus", "main", [1.0, 2.0, 3.0])
     w.add_torque("bus", "solar", [0.1, 0.0, 0.0], category="environmental")
-    w.add_wrench("bus", "drag", force=[0, 0, 5.0], point=[1.0, 1.0, 0.0], torque=[0, 0.2, 0], category="non_transmitted")
+    w.add_wrench(
+        "bus", "drag", force=[0, 0, 5.0], point=[1.0, 1.0, 0.0], torque=[0, 0.2, 0], category="non_transmitted"
+    )
     w.add_force("arm", "rcs", [0.0, 1.0, 0.0])
     w.add_wrench("arm", "plume", force=[1.0, 0, 0], point=[0.5, 0, 0], torque=[0, 0, 0.3], category="environmental")
     w.add_torque("arm", "gg", [5.0, 5.0, 5.0], category="non_transmitted")
@@ -301,8 +302,12 @@ def test_collected_loads_of_a_two_body_tree_against_hand_sums():
     for category, (f, tq) in expected_bus.items():
         np.testing.assert_allclose(bus[category]["force"], f, atol=1e-12, err_msg=category)
         np.testing.assert_allclose(bus[category]["torque"], tq, atol=1e-12, err_msg=category)
-    np.testing.assert_allclose(bus["total_force"], sum(np.asarray(v[0], float) for v in expected_bus.values()), atol=1e-12)
-    np.testing.assert_allclose(bus["total_torque"], sum(np.asarray(v[1], float) for v in expected_bus.values()), atol=1e-12)
+    np.testing.assert_allclose(
+        bus["total_force"], sum(np.asarray(v[0], float) for v in expected_bus.values()), atol=1e-12
+    )
+    np.testing.assert_allclose(
+        bus["total_torque"], sum(np.asarray(v[1], float) for v in expected_bus.values()), atol=1e-12
+    )
     assert set(bus) == {"effector", "environmental", "non_transmitted", "total_force", "total_torque"}
 
 
@@ -331,7 +336,15 @@ def test_frame_derivatives_after_a_step():
     for name, position in [("cg", [0.5, 0, 0]), ("tip", [1.5, 0, 0])]:
         w.add_mass_point("probe", name, position=position)
         w.register_vehicle_point("probe", name)
-    w.set_state("probe", "probe.composite_body", "all", position=[0, 0, 0], velocity=[0, 0, 0], quaternion=[1, 0, 0, 0], ang_vel=[0, 0, 0])
+    w.set_state(
+        "probe",
+        "probe.composite_body",
+        "all",
+        position=[0, 0, 0],
+        velocity=[0, 0, 0],
+        quaternion=[1, 0, 0, 0],
+        ang_vel=[0, 0, 0],
+    )
     w.propagate_state("probe")
     w.set_gravity("uniform", acceleration=g)
     w.add_force("probe", "push", [2.0, 0, 0])
@@ -393,15 +406,23 @@ def test_user_states_integrate_with_the_body_and_exceptions_surface():
     0.3 t). RK4 at 0.01 s over 10 s: errors at round-off level (1e-12 is generous)."""
     import math
 
-    import numpy as np
-
     import dynbody
+    import numpy as np
 
     w = dynbody.World()
     w.add_frame("inertial", inertial=True)
-    w.add_body("b", integration_frame="inertial", mass=10.0, center_of_mass=[0, 0, 0], principal_moments=[1.0, 2.0, 3.0])
-    w.set_state("b", "b.composite_body", ["position", "velocity", "attitude", "rate"],
-                position=[0, 0, 0], velocity=[0, 0, 0], quaternion=[1, 0, 0, 0], ang_vel=[0, 0, 0.3])
+    w.add_body(
+        "b", integration_frame="inertial", mass=10.0, center_of_mass=[0, 0, 0], principal_moments=[1.0, 2.0, 3.0]
+    )
+    w.set_state(
+        "b",
+        "b.composite_body",
+        ["position", "velocity", "attitude", "rate"],
+        position=[0, 0, 0],
+        velocity=[0, 0, 0],
+        quaternion=[1, 0, 0, 0],
+        ang_vel=[0, 0, 0.3],
+    )
     w.propagate_full_state("b")
     w.set_user_states("b", [2.0, 0.0], lambda t, r, v, q, omega, y: [-0.1 * y[0], float(np.linalg.norm(omega))])
     w.run(10.0, 0.01)

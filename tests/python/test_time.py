@@ -7,9 +7,8 @@ strings and the nanosecond counts are exact and are compared exactly.
 
 import math
 
-import pytest
-
 import dynbody
+import pytest
 from dynbody import Epoch, SimClock
 
 FLOAT_SECONDS_TOL = 2e-6  # a few float64 spacings at 4e9 s

@@ -17,10 +17,9 @@ aligned, at 1e-15). Exact equality (==) is asserted where the engine computes th
 thing by the same functions (a DynBody's mass against a MassTree built the same way).
 """
 
+import dynbody
 import numpy as np
 import pytest
-
-import dynbody
 from dynbody import IncompleteStateError
 from reference_impl import (
     Pose,
@@ -71,8 +70,14 @@ def test_body_frames_names_and_queries():
     w.add_frame("A", "root", inertial=True)
     w.add_body("hub", integration_frame="root", mass=10.0, center_of_mass=[1, 0, 0], inertia=np.eye(3))
     w.add_body(
-        "zeta", integration_frame="A", mass=1.0, center_of_mass=[0, 0, 0], inertia=np.eye(3), integrated="structure",
-        translational_dynamics=False, compute_point_derivatives=True,
+        "zeta",
+        integration_frame="A",
+        mass=1.0,
+        center_of_mass=[0, 0, 0],
+        inertia=np.eye(3),
+        integrated="structure",
+        translational_dynamics=False,
+        compute_point_derivatives=True,
     )
     w.add_body("arm", integration_frame="root", mass=2.0, center_of_mass=[0, 0, 0], inertia=np.eye(3))
     w.add_mass_point("arm", "tip", position=[1, 0, 0])
@@ -81,12 +86,20 @@ def test_body_frames_names_and_queries():
     assert w.bodies() == ["arm", "hub", "zeta"]  # roots alphabetically
     w.attach_at_initialization("arm", "hub", position=[0, 2, 0])
     assert w.bodies() == ["hub", "arm", "zeta"]  # a child after its parent
-    assert (w.parent_body("arm"), w.parent_body("hub"), w.child_bodies("hub"), w.child_bodies("arm")) == ("hub", None, ["arm"], [])
+    assert (w.parent_body("arm"), w.parent_body("hub"), w.child_bodies("hub"), w.child_bodies("arm")) == (
+        "hub",
+        None,
+        ["arm"],
+        [],
+    )
     assert (w.root_body("arm"), w.root_body("hub"), w.root_body("zeta")) == ("hub", "hub", "zeta")
     assert w.integration_frame("zeta") == "A" and w.integration_frame("arm") == "root"
     assert (w.integrated_frame("hub"), w.integrated_frame("zeta")) == ("hub.composite_body", "zeta.structure")
     assert w.body_options("zeta") == {
-        "integrated": "structure", "translational_dynamics": False, "rotational_dynamics": True, "compute_point_derivatives": True,
+        "integrated": "structure",
+        "translational_dynamics": False,
+        "rotational_dynamics": True,
+        "compute_point_derivatives": True,
     }
     assert w.body_options("hub")["integrated"] == "composite_body"
     assert w.frame_names()[:3] == ["root", "A", "zeta.structure"]
@@ -108,7 +121,12 @@ def test_body_frames_names_and_queries():
 
 def test_mass_of_a_body_equals_a_mass_tree_built_the_same_way():
     """Same engine functions on the same inputs: exact equality."""
-    hub = dict(mass=100.0, center_of_mass=[0.1, 0.2, 0.3], principal_moments=[40.0, 50.0, 60.0], body_euler=("yaw_pitch_roll", [0.1, 0.2, 0.3]))
+    hub = dict(
+        mass=100.0,
+        center_of_mass=[0.1, 0.2, 0.3],
+        principal_moments=[40.0, 50.0, 60.0],
+        body_euler=("yaw_pitch_roll", [0.1, 0.2, 0.3]),
+    )
     arm = dict(mass=10.0, center_of_mass=[1, 0, 0], inertia_about_structure_origin=np.diag([1.0, 20.0, 20.0]))
     w, t = dynbody.World(), dynbody.MassTree()
     w.add_frame("root", inertial=True)
@@ -162,7 +180,14 @@ def veh():
     body frames in the structure)."""
     w = dynbody.World()
     w.add_frame("root", inertial=True)
-    w.add_body("veh", integration_frame="root", mass=50.0, center_of_mass=C_VEH, principal_moments=[10.0, 12.0, 15.0], body_euler=VEH_AXES)
+    w.add_body(
+        "veh",
+        integration_frame="root",
+        mass=50.0,
+        center_of_mass=C_VEH,
+        principal_moments=[10.0, 12.0, 15.0],
+        body_euler=VEH_AXES,
+    )
     w.add_mass_point("veh", "dock", position=DOCK.d, matrix=DOCK.t)
     w.register_vehicle_point("veh", "dock")
     body = Pose(C_VEH, euler_matrix(*VEH_AXES))
@@ -191,7 +216,9 @@ def test_staged_initialization_in_table_3_1_order(veh):
     assert items_everywhere(w, frames) == {f: ["attitude"] for f in frames}
 
     w.set_attitude_rate("veh", "veh.composite_body", W)
-    assert w.initialized_items("veh.composite_body") == ["attitude", "rate"] and w.initialized_items("veh.dock") == ["attitude"]
+    assert w.initialized_items("veh.composite_body") == ["attitude", "rate"] and w.initialized_items("veh.dock") == [
+        "attitude"
+    ]
     assert w.propagate_state("veh") == ["attitude", "rate"]
     assert items_everywhere(w, frames) == {f: ["attitude", "rate"] for f in frames}
 
@@ -294,7 +321,9 @@ def test_core_properties_change_keeps_the_structure_and_moves_the_composite(veh)
     w.propagate_full_state("veh")
     structure = State.of(w.state("veh.structure"))
     new_com = np.array([0.1, 0.1, -0.6])
-    w.set_core_properties("veh", mass=40.0, center_of_mass=new_com, principal_moments=[9.0, 11.0, 14.0], body_euler=VEH_AXES)
+    w.set_core_properties(
+        "veh", mass=40.0, center_of_mass=new_com, principal_moments=[9.0, 11.0, 14.0], body_euler=VEH_AXES
+    )
     assert_state_close(w.state("veh.structure"), structure, 1e-15, "veh.structure")
     moved = Pose(new_com, euler_matrix(*VEH_AXES))
     for f in ["veh.core_body", "veh.composite_body"]:
@@ -304,8 +333,18 @@ def test_core_properties_change_keeps_the_structure_and_moves_the_composite(veh)
 
 # --- propagation through an attached tree ------------------------------------------------------
 
-HUB = dict(mass=500.0, center_of_mass=[0.3, -0.2, 0.5], principal_moments=[300.0, 400.0, 500.0], body_euler=("yaw_pitch_roll", [0.2, -0.1, 0.4]))
-ARM = dict(mass=40.0, center_of_mass=[1.5, 0.1, -0.05], principal_moments=[2.0, 30.0, 31.0], body_euler=("roll_pitch_yaw", [0.3, 0.0, -0.2]))
+HUB = dict(
+    mass=500.0,
+    center_of_mass=[0.3, -0.2, 0.5],
+    principal_moments=[300.0, 400.0, 500.0],
+    body_euler=("yaw_pitch_roll", [0.2, -0.1, 0.4]),
+)
+ARM = dict(
+    mass=40.0,
+    center_of_mass=[1.5, 0.1, -0.05],
+    principal_moments=[2.0, 30.0, 31.0],
+    body_euler=("roll_pitch_yaw", [0.3, 0.0, -0.2]),
+)
 PORT = Pose([0.2, 0.0, 2.0], euler_matrix("yaw_pitch_roll", [0.5, 0.1, -0.3]))
 BASE_Q = dynbody.left_quaternion_from_axis_angle([0.3, 1.0, 0.2], 0.6)
 BASE = Pose([0.0, 0.1, -0.2], hamilton_matrix(BASE_Q))
@@ -422,7 +461,9 @@ def test_attach_at_initialization_by_explicit_pose():
     s = State(R, V, hamilton_matrix(Q), W)
     pod = Pose([0, 3, 0], hamilton_matrix(q))
     assert_state_close(w.state("pod.structure"), rigid_offset(s, pod), 1e-12, "pod.structure")
-    assert_state_close(w.state("pod.core_body"), rigid_offset(s, pod.then(Pose([0, 0, 0.5], np.eye(3)))), 1e-12, "pod.core_body")
+    assert_state_close(
+        w.state("pod.core_body"), rigid_offset(s, pod.then(Pose([0, 0, 0.5], np.eye(3)))), 1e-12, "pod.core_body"
+    )
     m = HUB["mass"] + 5.0
     com = (HUB["mass"] * np.asarray(HUB["center_of_mass"]) + 5.0 * pod.then(Pose([0, 0, 0.5], np.eye(3))).d) / m
     assert w.composite("hub").mass == m and rel_err(w.composite("hub").center_of_mass, com) < 1e-13
@@ -451,12 +492,21 @@ def test_integration_frame_switch_keeps_the_world_states(rotated):
     w.set_frame_state("A", position=[1000.0, -2000.0, 500.0])
     q_b = dynbody.left_quaternion_from_axis_angle([1, 1, 0], 0.9) if rotated else [1.0, 0.0, 0.0, 0.0]
     w.set_frame_state("B", position=[-4000.0, 1500.0, 3000.0], velocity=[7.0, -3.0, 2.0], quaternion=q_b)
-    w.add_body("veh", integration_frame="A", mass=50.0, center_of_mass=C_VEH, principal_moments=[10.0, 12.0, 15.0], body_euler=VEH_AXES)
+    w.add_body(
+        "veh",
+        integration_frame="A",
+        mass=50.0,
+        center_of_mass=C_VEH,
+        principal_moments=[10.0, 12.0, 15.0],
+        body_euler=VEH_AXES,
+    )
     w.add_mass_point("veh", "dock", position=DOCK.d, matrix=DOCK.t)
     w.register_vehicle_point("veh", "dock")
     w.add_body("pod", integration_frame="A", mass=5.0, center_of_mass=[0.0, 0.0, 0.5], inertia=np.eye(3))
     w.attach_at_initialization("pod", "veh", position=[0.0, 3.0, 0.0])
-    w.set_state("veh", "veh.dock", "all", position=[20.0, -5.0, 3.0], velocity=[0.5, 0.2, -0.1], quaternion=Q, ang_vel=W)
+    w.set_state(
+        "veh", "veh.dock", "all", position=[20.0, -5.0, 3.0], velocity=[0.5, 0.2, -0.1], quaternion=Q, ang_vel=W
+    )
     w.propagate_full_state("veh")
     frames = w.body_frames("veh") + w.body_frames("pod")
     before = {f: w.relative_state(f, "root") for f in frames}

@@ -53,7 +53,11 @@ def eccentric_from_mean(mean_anomaly, e):
 
 def hyperbolic_from_mean(mean_anomaly, e):
     """M = e sinh H − H by Newton."""
-    h = mean_anomaly / (e - 1.0) if abs(mean_anomaly) < 1.0 else math.copysign(math.log(2.0 * abs(mean_anomaly) / e + 1.8), mean_anomaly)
+    h = (
+        mean_anomaly / (e - 1.0)
+        if abs(mean_anomaly) < 1.0
+        else math.copysign(math.log(2.0 * abs(mean_anomaly) / e + 1.8), mean_anomaly)
+    )
     for _ in range(200):
         step = (e * math.sinh(h) - h - mean_anomaly) / (e * math.cosh(h) - 1.0)
         h -= step
@@ -117,6 +121,7 @@ def state_from_set(number, values, mu, planet_radius):
 
 def rv_to_coe(mu, r, v):
     """RV2COE: (a, e, i, Ω, ω, ν) of a non-singular orbit (Vallado Algorithm 9)."""
+
     def dot(x, y):
         return sum(p * q for p, q in zip(x, y))
 
@@ -150,7 +155,9 @@ def mean_from_true(true_anomaly, e):
     equation): elliptic M = E − e sin E with tan(E/2) = √((1 − e)/(1 + e)) tan(ν/2), in
     [0, 2π); hyperbolic M = e sinh H − H with tanh(H/2) = √((e − 1)/(e + 1)) tan(ν/2), signed."""
     if e < 1.0:
-        big_e = 2.0 * math.atan2(math.sqrt(1.0 - e) * math.sin(true_anomaly / 2.0), math.sqrt(1.0 + e) * math.cos(true_anomaly / 2.0))
+        big_e = 2.0 * math.atan2(
+            math.sqrt(1.0 - e) * math.sin(true_anomaly / 2.0), math.sqrt(1.0 + e) * math.cos(true_anomaly / 2.0)
+        )
         return (big_e - e * math.sin(big_e)) % TWO_PI
     h = 2.0 * math.atanh(math.sqrt((e - 1.0) / (e + 1.0)) * math.tan(true_anomaly / 2.0))
     return e * math.sinh(h) - h
@@ -172,6 +179,7 @@ def rv_to_coe_full(mu, r, v):
 
     The acos forms lose precision as ε/sin θ near θ = 0 and π (the reason the engine uses
     atan2); callers keep their angles away from those points."""
+
     def dot(x, y):
         return sum(p * q for p, q in zip(x, y))
 

@@ -35,7 +35,8 @@ def states(world, bodies):
 def momenta(world, st, bodies, about, v_about):
     linear = sum(world.core(b).mass * st[b].velocity for b in bodies)
     angular = sum(
-        world.core(b).mass * np.cross(st[b].position - about, st[b].velocity - v_about) + st[b].matrix.T @ (world.core(b).inertia @ st[b].ang_vel)
+        world.core(b).mass * np.cross(st[b].position - about, st[b].velocity - v_about)
+        + st[b].matrix.T @ (world.core(b).inertia @ st[b].ang_vel)
         for b in bodies
     )
     return linear, angular
@@ -43,7 +44,9 @@ def momenta(world, st, bodies, about, v_about):
 
 def com(world, st, bodies):
     m = sum(world.core(b).mass for b in bodies)
-    return sum(world.core(b).mass * st[b].position for b in bodies) / m, sum(world.core(b).mass * st[b].velocity for b in bodies) / m
+    return sum(world.core(b).mass * st[b].position for b in bodies) / m, sum(
+        world.core(b).mass * st[b].velocity for b in bodies
+    ) / m
 
 
 def tree(world, body):
@@ -78,15 +81,23 @@ def run() -> CaseResult:
         mass_error = max(abs(world.composite(b).mass - m) for b, m in masses.items())
         metrics.append(Metric.at_most(f"{label}_composite_mass_error", mass_error, 1e-15))
         p_all_after = sum(world.core(b).mass * after[b].velocity for b in ALL)
-        metrics.append(Metric.at_most(f"{label}_linear_momentum_change", relative_change(p_all_after, p_all_before), 1e-12))
+        metrics.append(
+            Metric.at_most(f"{label}_linear_momentum_change", relative_change(p_all_after, p_all_before), 1e-12)
+        )
         if kind == "attach":
             about, v_about = com(world, after, involved)
             _, l_before = momenta(world, before, involved, about, v_about)
             _, l_after = momenta(world, after, involved, about, v_about)
-            metrics.append(Metric.at_most(f"{label}_angular_momentum_change", relative_change(l_after, l_before), 1e-12))
+            metrics.append(
+                Metric.at_most(f"{label}_angular_momentum_change", relative_change(l_after, l_before), 1e-12)
+            )
         else:
             moved = max(
-                max(float(np.max(np.abs(after[b].position - before[b].position))), float(np.max(np.abs(after[b].velocity - before[b].velocity))), float(np.max(np.abs(after[b].ang_vel - before[b].ang_vel))))
+                max(
+                    float(np.max(np.abs(after[b].position - before[b].position))),
+                    float(np.max(np.abs(after[b].velocity - before[b].velocity))),
+                    float(np.max(np.abs(after[b].ang_vel - before[b].ang_vel))),
+                )
                 for b in ALL
             )
             metrics.append(Metric.at_most(f"{label}_core_state_change", moved, 1e-12))

@@ -76,14 +76,27 @@ def run() -> CaseResult:
     p_before, _, _, _ = momenta(world, VEHICLES)
     pre_states = {b: world.relative_state(f"{b}.core_body", FRAME) for b in VEHICLES}
     apply()
-    metrics.append(Metric("docked_veh1_to_veh2", 1.0 if world.parent_body("veh1") == "veh2" else 0.0, 1.0, world.parent_body("veh1") == "veh2"))
+    metrics.append(
+        Metric(
+            "docked_veh1_to_veh2",
+            1.0 if world.parent_body("veh1") == "veh2" else 0.0,
+            1.0,
+            world.parent_body("veh1") == "veh2",
+        )
+    )
     comp = world.composite("veh2")
     metrics.append(Metric.at_most("composite_mass_error", abs(comp.mass - 3.0), 1e-15))
-    metrics.append(Metric.at_most("composite_center_of_mass_error", float(np.max(np.abs(comp.center_of_mass - [5.0 / 3.0, 0, 0]))), 1e-12))
+    metrics.append(
+        Metric.at_most(
+            "composite_center_of_mass_error", float(np.max(np.abs(comp.center_of_mass - [5.0 / 3.0, 0, 0]))), 1e-12
+        )
+    )
     p_after, l_after, com_after, v_after = momenta(world, VEHICLES)
     # The pre-docking angular momentum about the post-docking CoM (moving with it).
     parts = [(world.core(b).mass, pre_states[b], world.core(b).inertia) for b in VEHICLES]
-    l_before = sum(m * np.cross(s.position - com_after, s.velocity - v_after) + s.matrix.T @ (i @ s.ang_vel) for m, s, i in parts)
+    l_before = sum(
+        m * np.cross(s.position - com_after, s.velocity - v_after) + s.matrix.T @ (i @ s.ang_vel) for m, s, i in parts
+    )
     metrics.append(Metric.at_most("dock_linear_momentum_change", relative_change(p_after, p_before), 1e-12))
     metrics.append(Metric.at_most("dock_angular_momentum_change", relative_change(l_after, l_before), 1e-12))
 
@@ -92,7 +105,9 @@ def run() -> CaseResult:
     p_before, l_before, _, _ = momenta(world, VEHICLES)
     cores_before = {b: world.relative_state(f"{b}.core_body", FRAME) for b in VEHICLES}
     apply()
-    metrics.append(Metric("undocked", 1.0 if world.parent_body("veh1") is None else 0.0, 1.0, world.parent_body("veh1") is None))
+    metrics.append(
+        Metric("undocked", 1.0 if world.parent_body("veh1") is None else 0.0, 1.0, world.parent_body("veh1") is None)
+    )
     p_after, l_after, _, _ = momenta(world, VEHICLES)
     metrics.append(Metric.at_most("undock_linear_momentum_change", relative_change(p_after, p_before), 1e-12))
     metrics.append(Metric.at_most("undock_angular_momentum_change", relative_change(l_after, l_before), 1e-12))
@@ -105,7 +120,10 @@ def run() -> CaseResult:
 
     # 30 s: rate override, propagated to every frame of veh1.
     sim.run_until(30.0)
-    worst = max(float(np.max(np.abs(world.state(f).ang_vel - [0.0, 1.0, 0.0]))) for f in ("veh1.composite_body", "veh1.core_body", "veh1.structure", "veh1.node12"))
+    worst = max(
+        float(np.max(np.abs(world.state(f).ang_vel - [0.0, 1.0, 0.0])))
+        for f in ("veh1.composite_body", "veh1.core_body", "veh1.structure", "veh1.node12")
+    )
     metrics.append(Metric.at_most("rate_override_in_every_frame", worst, 1e-15))
 
     # 35–40 s: veh2 held to veh1's node13.
@@ -114,23 +132,53 @@ def run() -> CaseResult:
     masses = (world.composite("veh1").mass, world.composite("veh2").mass)
     sim.run_until(39.0)
     rel = world.relative_state("veh2.node21", "veh1.node13")
-    held = max(float(np.max(np.abs(rel.position))), float(np.max(np.abs(rel.velocity))), float(np.max(np.abs(rel.ang_vel))), float(np.max(np.abs(rel.matrix - np.diag([-1.0, -1.0, 1.0])))))
+    held = max(
+        float(np.max(np.abs(rel.position))),
+        float(np.max(np.abs(rel.velocity))),
+        float(np.max(np.abs(rel.ang_vel))),
+        float(np.max(np.abs(rel.matrix - np.diag([-1.0, -1.0, 1.0])))),
+    )
     metrics.append(Metric.at_most("veh2_static_on_veh1_node13", held, 1e-12))
-    metrics.append(Metric.at_most("veh1_undisturbed_velocity_change", float(np.max(np.abs(world.relative_state("veh1.composite_body", FRAME).velocity - v1_35))), 1e-12))
-    metrics.append(Metric.at_most("mass_properties_unchanged", max(abs(world.composite("veh1").mass - masses[0]), abs(world.composite("veh2").mass - masses[1])), 0.0))
+    metrics.append(
+        Metric.at_most(
+            "veh1_undisturbed_velocity_change",
+            float(np.max(np.abs(world.relative_state("veh1.composite_body", FRAME).velocity - v1_35))),
+            1e-12,
+        )
+    )
+    metrics.append(
+        Metric.at_most(
+            "mass_properties_unchanged",
+            max(abs(world.composite("veh1").mass - masses[0]), abs(world.composite("veh2").mass - masses[1])),
+            0.0,
+        )
+    )
 
     # 40–50 s: everything static.
     sim.run_until(40.0)
-    snapshot = {f: world.relative_state(f, FRAME) for f in ("veh1.composite_body", "veh2.composite_body", "veh1.node12")}
+    snapshot = {
+        f: world.relative_state(f, FRAME) for f in ("veh1.composite_body", "veh2.composite_body", "veh1.node12")
+    }
     sim.run_until(49.0)
     static = 0.0
     for f, s in snapshot.items():
         a = world.relative_state(f, FRAME)
-        static = max(static, float(np.max(np.abs(a.position - s.position))), float(np.max(np.abs(a.velocity))), float(np.max(np.abs(a.ang_vel))))
+        static = max(
+            static,
+            float(np.max(np.abs(a.position - s.position))),
+            float(np.max(np.abs(a.velocity))),
+            float(np.max(np.abs(a.ang_vel))),
+        )
     metrics.append(Metric.at_most("static_while_held_to_inertial", static, 1e-12))
 
     # 50–60 s: node12 held at the origin.
     sim.run()
     node = world.relative_state("veh1.node12", FRAME)
-    metrics.append(Metric.at_most("node12_at_origin_at_rest", max(float(np.max(np.abs(node.position))), float(np.max(np.abs(node.velocity)))), 1e-12))
+    metrics.append(
+        Metric.at_most(
+            "node12_at_origin_at_rest",
+            max(float(np.max(np.abs(node.position))), float(np.max(np.abs(node.velocity)))),
+            1e-12,
+        )
+    )
     return CaseResult(NAME, metrics)

@@ -38,7 +38,9 @@ import numpy as np
 from . import CaseResult, Metric, scenario_file
 
 NAME = "force_torque"
-DESCRIPTION = "spec Test DynBody_3: loads in every category, transmission, detach/re-attach, turns, back at rest at the origin"
+DESCRIPTION = (
+    "spec Test DynBody_3: loads in every category, transmission, detach/re-attach, turns, back at rest at the origin"
+)
 SCENARIO = "force_torque.toml"
 LIMIT = 1e-9
 
@@ -107,10 +109,14 @@ def run() -> CaseResult:
     close("back_at_origin_27s", np.concatenate([p[at[27.0]], v[at[27.0]]]), [0] * 6)
     close("x_excursion_32s", p[at[32.0]], [2, 0, 0])
     close("yaw_rate_42s", np.linalg.norm(w[at[42.0]]), 0.05 * math.pi)
-    metrics.append(Metric.at_most("yaw_angle_32_to_52s", abs(angle_between(q[at[32.0]], q[at[52.0]]) - math.pi / 2), LIMIT))
+    metrics.append(
+        Metric.at_most("yaw_angle_32_to_52s", abs(angle_between(q[at[32.0]], q[at[52.0]]) - math.pi / 2), LIMIT)
+    )
     close("x_excursion_52s", p[at[52.0]], [42, 0, 0])
     close("velocity_56s", v[at[56.0]], [-2, 0, 0])
-    metrics.append(Metric.at_most("roll_angle_56_to_76s", abs(angle_between(q[at[56.0]], q[at[76.0]]) - math.pi / 2), LIMIT))
+    metrics.append(
+        Metric.at_most("roll_angle_56_to_76s", abs(angle_between(q[at[56.0]], q[at[76.0]]) - math.pi / 2), LIMIT)
+    )
     metrics.append(Metric.at_most("final_distance_from_origin", float(np.linalg.norm(p[-1])), LIMIT))
     metrics.append(Metric.at_most("final_speed", float(np.linalg.norm(v[-1])), LIMIT))
     metrics.append(Metric.at_most("final_rate", float(np.linalg.norm(w[-1])), LIMIT))

@@ -26,9 +26,9 @@ Each metric is named ``<initializer>.<quantity>``.
 from __future__ import annotations
 
 import math
-import tomllib
 
 import numpy as np
+import tomllib
 
 from . import CaseResult, Metric, scenario_file
 from ._orbit_oracle import state_from_set
@@ -54,11 +54,32 @@ SET_FIELDS = {
     1: ["semi_major_axis", "eccentricity", "inclination_deg", "raan_deg", "arg_periapsis_deg", "time_since_periapsis"],
     2: ["semi_major_axis", "eccentricity", "inclination_deg", "raan_deg", "arg_periapsis_deg", "mean_anomaly_deg"],
     3: ["semi_latus_rectum", "eccentricity", "inclination_deg", "raan_deg", "arg_periapsis_deg", "true_anomaly_deg"],
-    4: ["inclination_deg", "raan_deg", "periapsis_altitude", "apoapsis_altitude", "arg_periapsis_deg", "true_anomaly_deg"],
-    5: ["inclination_deg", "raan_deg", "periapsis_altitude", "apoapsis_altitude", "arg_periapsis_deg", "time_since_periapsis"],
+    4: [
+        "inclination_deg",
+        "raan_deg",
+        "periapsis_altitude",
+        "apoapsis_altitude",
+        "arg_periapsis_deg",
+        "true_anomaly_deg",
+    ],
+    5: [
+        "inclination_deg",
+        "raan_deg",
+        "periapsis_altitude",
+        "apoapsis_altitude",
+        "arg_periapsis_deg",
+        "time_since_periapsis",
+    ],
     6: ["semi_major_axis", "inclination_deg", "raan_deg", "arg_latitude_deg", "radius", "radial_velocity"],
     10: ["semi_major_axis", "eccentricity", "inclination_deg", "true_anomaly_deg", "raan_deg", "arg_periapsis_deg"],
-    11: ["apoapsis_altitude", "periapsis_altitude", "inclination_deg", "true_anomaly_deg", "raan_deg", "arg_periapsis_deg"],
+    11: [
+        "apoapsis_altitude",
+        "periapsis_altitude",
+        "inclination_deg",
+        "true_anomaly_deg",
+        "raan_deg",
+        "arg_periapsis_deg",
+    ],
 }
 
 AXES = {"roll": 0, "pitch": 1, "yaw": 2}
@@ -121,20 +142,26 @@ def ned_site(ned: dict):
     """Position (Earth.pfix) and T_pfix_NED of a site."""
     lat, lon, alt = math.radians(ned["latitude_deg"]), math.radians(ned["longitude_deg"]), ned["altitude"]
     if ned.get("shape", "wgs84") == "spherical":
-        r = (EARTH_RADIUS + alt) * np.array([math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)])
+        r = (EARTH_RADIUS + alt) * np.array(
+            [math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)]
+        )
     else:
         e2 = WGS84_F * (2.0 - WGS84_F)
         n = WGS84_A / math.sqrt(1.0 - e2 * math.sin(lat) ** 2)
-        r = np.array([
-            (n + alt) * math.cos(lat) * math.cos(lon),
-            (n + alt) * math.cos(lat) * math.sin(lon),
-            (n * (1.0 - e2) + alt) * math.sin(lat),
-        ])
-    t = np.array([
-        [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)],
-        [-math.sin(lon), math.cos(lon), 0.0],
-        [-math.cos(lat) * math.cos(lon), -math.cos(lat) * math.sin(lon), -math.sin(lat)],
-    ])
+        r = np.array(
+            [
+                (n + alt) * math.cos(lat) * math.cos(lon),
+                (n + alt) * math.cos(lat) * math.sin(lon),
+                (n * (1.0 - e2) + alt) * math.sin(lat),
+            ]
+        )
+    t = np.array(
+        [
+            [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)],
+            [-math.sin(lon), math.cos(lon), 0.0],
+            [-math.cos(lat) * math.cos(lon), -math.cos(lat) * math.sin(lon), -math.sin(lat)],
+        ]
+    )
     return r, t
 
 
@@ -190,11 +217,19 @@ def run() -> CaseResult:
         name = init["name"]
         for quantity, (expected, found) in rebuild(world, init, mu).items():
             if quantity == "position":
-                metrics.append(Metric.at_most(f"{name}.position", float(np.max(np.abs(found - expected))), POSITION_LIMIT))
+                metrics.append(
+                    Metric.at_most(f"{name}.position", float(np.max(np.abs(found - expected))), POSITION_LIMIT)
+                )
             elif quantity == "velocity":
-                metrics.append(Metric.at_most(f"{name}.velocity", float(np.max(np.abs(found - expected))), VELOCITY_LIMIT))
+                metrics.append(
+                    Metric.at_most(f"{name}.velocity", float(np.max(np.abs(found - expected))), VELOCITY_LIMIT)
+                )
             elif quantity == "attitude":
-                metrics.append(Metric.at_most(f"{name}.attitude", math.degrees(rotation_angle(found, expected)), ATTITUDE_LIMIT))
+                metrics.append(
+                    Metric.at_most(f"{name}.attitude", math.degrees(rotation_angle(found, expected)), ATTITUDE_LIMIT)
+                )
             else:
-                metrics.append(Metric.at_most(f"{name}.ang_vel", float(np.degrees(np.max(np.abs(found - expected)))), RATE_LIMIT))
+                metrics.append(
+                    Metric.at_most(f"{name}.ang_vel", float(np.degrees(np.max(np.abs(found - expected)))), RATE_LIMIT)
+                )
     return CaseResult(NAME, metrics)
