@@ -2,24 +2,27 @@
 
 Subcommands:
 
-- ``run SCENARIO [--out DIR] [--format parquet|csv] [--output FILE]``: runs a scenario
-  with a progress bar and writes its recording (Parquet by default).
+- ``run SCENARIO [--out DIR] [--format parquet|csv] [--output FILE] [--no-progress]
+  [--quiet]``: runs a scenario file, or a shipped example by name (``dynbody run docking``),
+  with a progress bar, writes its recording (Parquet by default, CSV with ``--format csv``
+  or an ``--output`` ending in ``.csv``) named after the scenario's ``[recording] file``
+  (or the scenario) in ``--out`` (default: the scenario's directory; the current directory
+  for a shipped example), and prints a summary: steps, simulated time, wall time, and the
+  last recorded sample of every variable. ``--quiet`` prints nothing but errors. The
+  writer is checked before the run starts, so no run ends with its results lost.
+- ``examples``: lists the shipped example scenarios; ``examples copy NAME [DIR]
+  [--force]`` copies one into DIR (default: the current directory) to edit and run.
 - ``demo [--output DIR] [--no-plots] [--tug]``: the main demonstration, a visiting vehicle
   docking to a station and undocking, with a conservation report per event and plots
   (:mod:`dynbody.docking_demo`); ``--tug``: a docked tug and payload spun up and stopped by
   thruster burns, checked against the analytic answer (:mod:`dynbody.flight_demo`).
 - ``frames-demo [--epoch TEXT]``: the reference-frame demonstration (:mod:`dynbody.demo`).
-- ``run SCENARIO.toml [--output CSV] [--quiet]``: runs a TOML scenario
-  (``docs/scenarios.md``), writes its recording as CSV to ``--output`` or to the scenario's
-  ``[recording] file`` (relative to the scenario file's directory), and prints a summary:
-  steps, simulated time, wall time, and the last recorded sample of every variable.
-  ``--quiet`` prints nothing but errors.
 - ``verify [CASE ...] [--json] [--list] [--scenarios DIR]``: runs verification cases
   (:mod:`dynbody.verify`; all when none is named) and prints a table ``case, metric,
   value, limit, PASS/FAIL``, or with ``--json`` exactly ``{"cases": [{"name", "pass",
   "metrics": [{"name", "value", "limit", "pass"}]}]}``. ``--list`` lists the cases.
-  ``--scenarios DIR``: the verification scenario directory (default: ``scenarios/vv``
-  found above the package, or ``$DYNBODY_SCENARIOS``).
+  ``--scenarios DIR``: the verification scenario directory (default: the scenarios shipped
+  in the package, or ``$DYNBODY_SCENARIOS``).
 
 Exit codes: 0 success; 1 the demo's self-check failed, or a verification case failed; 2
 invalid input (a command-line error, an unknown case, a scenario that cannot be read or
@@ -34,8 +37,8 @@ import json
 import math
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Sequence
 
 from . import __version__
 from .errors import DynbodyError
@@ -62,17 +65,34 @@ def _parser() -> argparse.ArgumentParser:
     )
 
     run = sub.add_parser("run", help="run a TOML scenario and write its recording (Parquet or CSV)")
-    run.add_argument("scenario", metavar="SCENARIO.toml", help="the scenario file")
+    run.add_argument(
+        "scenario",
+        metavar="SCENARIO",
+        help="the scenario file, or the name of a shipped example (see `dynbody examples`)",
+    )
     run.add_argument(
         "--out",
         metavar="DIR",
         help="directory for the recording (default: the scenario's directory); the file is "
         "named after the scenario's [recording] file, or the scenario, with the format's extension",
     )
-    run.add_argument("--format", choices=("parquet", "csv"), default="parquet", help="recording format (default: parquet)")
-    run.add_argument("--output", "-o", metavar="FILE", help="write the recording to exactly this file (overrides --out)")
+    run.add_argument(
+        "--format",
+        choices=("parquet", "csv"),
+        help="recording format (default: the suffix of --output or of the scenario's [recording] file, else parquet)",
+    )
+    run.add_argument(
+        "--output", "-o", metavar="FILE", help="write the recording to exactly this file (overrides --out)"
+    )
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
     run.add_argument("--quiet", "-q", action="store_true", help="print nothing but errors")
+
+    examples = sub.add_parser("examples", help="list the shipped example scenarios, or copy one out to edit")
+    examples_sub = examples.add_subparsers(dest="examples_command", metavar="ACTION")
+    copy = examples_sub.add_parser("copy", help="copy an example scenario into a directory")
+    copy.add_argument("name", metavar="NAME", help="the example's name (see `dynbody examples`)")
+    copy.add_argument("directory", metavar="DIR", nargs="?", default=".", help="target directory (default: .)")
+    copy.add_argument("--force", action="store_true", help="overwrite an existing file")
 
     verify = sub.add_parser("verify", help="run verification cases (exit code 1 if one fails)")
     verify.add_argument("cases", nargs="*", metavar="CASE", help="cases to run (default: all)")
@@ -81,7 +101,7 @@ def _parser() -> argparse.ArgumentParser:
     verify.add_argument(
         "--scenarios",
         metavar="DIR",
-        help="directory of the verification scenarios (default: scenarios/vv of the source tree)",
+        help="directory of the verification scenarios (default: the scenarios shipped in the package)",
     )
     return parser
 
@@ -90,27 +110,45 @@ def _fmt(x: float) -> str:
     return f"{x:.9g}"
 
 
+def _scenario_file(text: str) -> tuple[Path, bool]:
+    """The scenario file named on the command line and whether it is a shipped example
+    (a name that is not a file, e.g. ``docking``)."""
+    path = Path(text)
+    if path.exists() or path.suffix == ".toml" and path.parent != Path("."):
+        return path, False
+    from .examples import ExampleError, example_path
+
+    try:
+        return example_path(text), True
+    except ExampleError:
+        return path, False  # load_scenario reports the missing file
+
+
 def _run(args: argparse.Namespace) -> int:
     from ._core import load_scenario
-    from .output import write
+    from .output import check_writer, write
 
-    scenario = Path(args.scenario)
+    scenario, shipped = _scenario_file(args.scenario)
     sim = load_scenario(scenario)
-    start = time.perf_counter()
-    _run_with_progress(sim, show=not (args.quiet or args.no_progress))
-    wall = time.perf_counter() - start
-    rec = sim.recording
-    suffix = "." + args.format
+    named = Path(args.output) if args.output is not None else Path(sim.recording_file or "")
+    fmt = args.format or ("csv" if named.suffix == ".csv" else "parquet")
     if args.output is not None:
         output: Path | None = Path(args.output)
     elif sim.interval is None:
         output = None
     else:
         stem = Path(sim.recording_file).stem if sim.recording_file else scenario.stem
-        directory = Path(args.out) if args.out is not None else scenario.parent
-        output = directory / (stem + suffix)
+        default_directory = Path.cwd() if shipped else scenario.parent
+        directory = Path(args.out) if args.out is not None else default_directory
+        output = directory / (stem + "." + fmt)
     if output is not None:
-        write(rec, output, "csv" if output.suffix == ".csv" else args.format)
+        check_writer(output, fmt)  # before the run: a missing writer must not lose a run's results
+    start = time.perf_counter()
+    _run_with_progress(sim, show=not (args.quiet or args.no_progress))
+    wall = time.perf_counter() - start
+    rec = sim.recording
+    if output is not None:
+        write(rec, output, fmt)
     if args.quiet:
         return 0
     world = sim.world
@@ -146,6 +184,21 @@ def _run_with_progress(sim, show: bool, chunks: int = 100) -> None:
             bar.update(sim.time - done)
             done = sim.time
     sim.run()  # reaches the exact end whatever the chunk rounding
+
+
+def _examples(args: argparse.Namespace) -> int:
+    from .examples import copy_example, examples
+
+    if args.examples_command == "copy":
+        target = copy_example(args.name, args.directory, overwrite=args.force)
+        print(f"{target}  (run it with: dynbody run {target})")
+        return 0
+    listed = examples()
+    width = max(len(e.name) for e in listed)
+    for e in listed:
+        print(f"{e.name:<{width}}  {e.description}")
+    print("copy one to edit it: dynbody examples copy NAME [DIR]; run one as it is: dynbody run NAME")
+    return 0
 
 
 def _verify(args: argparse.Namespace) -> int:
@@ -194,6 +247,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exit_:  # --help, --version, usage errors: argparse has printed
         return int(exit_.code) if isinstance(exit_.code, int) else 2
+    from .examples import ExampleError
     from .verify import VerifyError
 
     try:
@@ -213,16 +267,28 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _run(args)
         if args.command == "verify":
             return _verify(args)
+        if args.command == "examples":
+            return _examples(args)
         print(f"dynbody: error: unknown command {args.command!r}", file=sys.stderr)
         return 2
-    except (DynbodyError, VerifyError, OSError, RuntimeError) as err:
-        print(f"dynbody: error: {err}", file=sys.stderr)
-        return 2
-    except BrokenPipeError:  # output piped into e.g. `head`
+    except BrokenPipeError:  # output piped into e.g. `head`: a closed reader is no error
+        _silence_stdout()
         return 0
-    except OSError as err:  # e.g. the CSV cannot be written
+    except (DynbodyError, VerifyError, ExampleError, OSError, RuntimeError) as err:  # e.g. a file cannot be written
         print(f"dynbody: error: {err}", file=sys.stderr)
         return 2
+
+
+def _silence_stdout() -> None:
+    """Points stdout at /dev/null so that the interpreter's final flush of a closed pipe
+    raises nothing more."""
+    import os
+
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 """The main demonstration (``make demo`` / ``dynbody demo``): a visiting vehicle docks to a
-station and later undocks (``scenarios/examples/docking.toml``).
+station and later undocks (the shipped example ``docking``: ``dynbody examples copy docking``).
 
 It prints a conservation report for each event — the total linear momentum and the angular
 momentum about the system's centre of mass just before and just after, summed here over
@@ -16,8 +16,8 @@ import time
 import numpy as np
 
 from . import _core
+from .examples import example_path
 
-SCENARIO = pathlib.Path("scenarios") / "examples" / "docking.toml"
 FRAME = "space.inertial"
 VEHICLES = ("station", "visitor")
 DOCK, UNDOCK = 695.0, 1500.0
@@ -159,10 +159,4 @@ def run(output: str | pathlib.Path = "demo_output", plots: bool = True) -> bool:
 
 
 def _find() -> pathlib.Path:
-    bases = [pathlib.Path.cwd(), pathlib.Path(__file__).resolve().parent]
-    for base in bases:
-        for directory in [base, *base.parents]:
-            candidate = directory / SCENARIO
-            if candidate.is_file():
-                return candidate
-    raise FileNotFoundError(f"cannot find {SCENARIO}")
+    return example_path("docking")

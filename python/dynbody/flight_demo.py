@@ -1,7 +1,7 @@
 """The main demonstration (``make demo`` / ``dynbody demo``): a tug with a payload docked at
 its nose, in empty space, spun up by an off-axis jet and stopped by the opposite burn.
 
-It runs ``scenarios/examples/tumbling_tug.toml`` through the engine, checks the result
+It runs the shipped example ``tumbling_tug`` through the engine, checks the result
 against the analytic answer (a torque about a principal axis changes only that rate:
 ω_z = −F·d·Δt / I_zz), prints a short report and writes plots to ``demo_output/``.
 """
@@ -14,22 +14,12 @@ import time
 import numpy as np
 
 from . import _core
+from .examples import example_path
 
-SCENARIO = pathlib.Path("scenarios") / "examples" / "tumbling_tug.toml"
 
-
-def find_scenario(start: pathlib.Path | None = None) -> pathlib.Path:
-    """The example scenario, searched upward from the package (editable install in the
-    repository) and from the working directory."""
-    bases = [pathlib.Path.cwd(), pathlib.Path(__file__).resolve().parent]
-    if start is not None:
-        bases.insert(0, start)
-    for base in bases:
-        for directory in [base, *base.parents]:
-            candidate = directory / SCENARIO
-            if candidate.is_file():
-                return candidate
-    raise FileNotFoundError(f"cannot find {SCENARIO} above {bases[0]}")
+def find_scenario() -> pathlib.Path:
+    """The shipped example scenario ``tumbling_tug``."""
+    return example_path("tumbling_tug")
 
 
 def _plots(out: pathlib.Path, times, rates, accel, quaternions) -> list[pathlib.Path]:

@@ -11,6 +11,22 @@ import pathlib
 FORMATS = ("parquet", "csv")
 
 
+def check_writer(path: str | pathlib.Path, fmt: str) -> None:
+    """Raises (RuntimeError, ValueError, OSError) if a recording could not be written to
+    ``path`` as ``fmt``: an unknown format, a missing pyarrow for Parquet, a directory that
+    cannot be created. Called before a run, so that no run ends with its results lost."""
+    if fmt not in FORMATS:
+        raise ValueError(f"unknown format {fmt!r}: use one of {', '.join(FORMATS)}")
+    if fmt == "parquet":
+        try:
+            import pyarrow.parquet  # noqa: F401
+        except ImportError as err:
+            raise RuntimeError(
+                "writing Parquet needs pyarrow (pip install pyarrow, a dependency of dynbody), or use --format csv"
+            ) from err
+    pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
+
+
 def write(recording, path: str | pathlib.Path, fmt: str) -> pathlib.Path:
     """Writes ``recording`` to ``path`` as ``fmt`` ("parquet" or "csv"); returns the path."""
     path = pathlib.Path(path)

@@ -62,6 +62,8 @@ def test_run_writes_the_scenarios_csv_next_to_it(example, tmp_path):
 def test_default_is_parquet_in_the_out_directory(example, tmp_path):
     import pyarrow.parquet as pq
 
+    # Without a `[recording] file` the recording is named after the scenario, in Parquet.
+    example.write_text(example.read_text().replace('file = "tumbling_tug.csv"\n', ""))
     out_dir = tmp_path / "results"
     assert cli.main(["run", str(example), "--out", str(out_dir), "-q"]) == 0
     table = pq.read_table(out_dir / "tumbling_tug.parquet")

@@ -9,7 +9,7 @@ import sys
 import dynbody
 import numpy as np
 import pytest
-from dynbody import cli, verify
+from dynbody import cli, examples, verify
 from dynbody.verify import torque_free
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -106,7 +106,9 @@ def test_list_and_unknown_cases(capsys):
 
 def test_scenarios_dir_is_found_and_can_be_given(tmp_path, monkeypatch, capsys):
     monkeypatch.delenv(verify.SCENARIOS_ENV, raising=False)
-    assert verify.scenarios_dir() == REPO / "scenarios" / "vv"
+    # The default: the scenarios shipped in the package (the repository's scenarios/ links there).
+    assert verify.scenarios_dir() == examples.verification_scenarios_dir()
+    assert verify.scenarios_dir().resolve() == (REPO / "scenarios" / "vv").resolve()
     # --scenarios: the directory of the case files, or the scenarios directory above it.
     for given in [REPO / "scenarios", REPO / "scenarios" / "vv"]:
         verify.set_scenarios_dir(given)

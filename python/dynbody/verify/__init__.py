@@ -10,7 +10,7 @@ Each case is a module of this package (``torque_free.py``, ...) exposing
 A :class:`Metric` is one checked number: its ``value``, the ``limit`` it must not exceed
 and whether it ``passed``; a :class:`CaseResult` passes when every metric does. Cases find
 their scenario files with :func:`scenario_file`, in the directory of the verification
-scenarios (``scenarios/vv`` of the repository; see :func:`scenarios_dir`).
+scenarios (shipped in the package, ``dynbody/scenarios/vv``; see :func:`scenarios_dir`).
 
 ``dynbody verify [CASE ...] [--json] [--list] [--scenarios DIR]`` runs them (:mod:`dynbody.cli`).
 """
@@ -21,10 +21,12 @@ import importlib
 import math
 import os
 import pkgutil
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
-from typing import Iterable
+
+from ..examples import verification_scenarios_dir
 
 __all__ = [
     "Metric",
@@ -67,7 +69,7 @@ class Metric:
     passed: bool
 
     @classmethod
-    def at_most(cls, name: str, value: float, limit: float) -> "Metric":
+    def at_most(cls, name: str, value: float, limit: float) -> Metric:
         """A metric that passes when ``value`` is finite and ``value <= limit`` (NaN fails)."""
         value, limit = float(value), float(limit)
         return cls(name, value, limit, bool(value <= limit))
@@ -107,11 +109,7 @@ class CaseResult:
 def case_names() -> list[str]:
     """The names of the cases of this package (its public modules; helpers start with
     ``_``), sorted."""
-    return sorted(
-        m.name
-        for m in pkgutil.iter_modules(__path__)
-        if not m.name.startswith("_") and not m.ispkg
-    )
+    return sorted(m.name for m in pkgutil.iter_modules(__path__) if not m.name.startswith("_") and not m.ispkg)
 
 
 def load_case(name: str) -> ModuleType:
@@ -162,34 +160,21 @@ def _as_vv(directory: Path) -> Path | None:
     return None
 
 
-def _search_upwards(start: Path) -> Path | None:
-    for d in [start, *start.parents]:
-        candidate = d / "scenarios" / "vv"
-        if candidate.is_dir():
-            return candidate
-    return None
-
-
 def scenarios_dir() -> Path:
     """The directory of the verification scenarios, the first of: the directory given to
-    :func:`set_scenarios_dir` (``--scenarios``); ``$DYNBODY_SCENARIOS``; ``scenarios/vv`` in
-    the package's directory or one of its parents (a source checkout, installed editable);
-    ``scenarios/vv`` in the current directory or one of its parents. VerifyError if none
-    exists."""
+    :func:`set_scenarios_dir` (``--scenarios``); ``$DYNBODY_SCENARIOS``; the scenarios
+    shipped in the package (``dynbody/scenarios/vv``). VerifyError if a given directory does
+    not exist."""
     for given, origin in [(_override, "--scenarios"), (os.environ.get(SCENARIOS_ENV), SCENARIOS_ENV)]:
         if given:
             found = _as_vv(Path(given))
             if found is None:
                 raise VerifyError(f"{origin}: {given} is not a directory")
             return found
-    for start in [Path(__file__).resolve().parent, Path.cwd().resolve()]:
-        found = _search_upwards(start)
-        if found is not None:
-            return found
-    raise VerifyError(
-        "cannot find the verification scenarios (scenarios/vv above the dynbody package or the "
-        f"current directory); give --scenarios DIR or set {SCENARIOS_ENV}"
-    )
+    shipped = verification_scenarios_dir()
+    if not shipped.is_dir():  # a broken installation
+        raise VerifyError(f"the shipped verification scenarios are missing ({shipped}); reinstall dynbody")
+    return shipped
 
 
 def scenario_file(name: str) -> Path:
@@ -208,4 +193,3 @@ def run_cases(names: Iterable[str] | None = None) -> list[CaseResult]:
     for n in chosen:  # every name checked before anything runs
         load_case(n)
     return [run_case(n) for n in chosen]
-

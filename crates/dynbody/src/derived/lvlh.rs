@@ -246,8 +246,10 @@ mod tests {
             prop_assert_eq!(frame.velocity, velocity);
         }
 
-        /// Any state with an orbital plane gives an orthonormal, proper attitude (each
-        /// element of T Tᵀ − I ≲ 4ε after the quaternion round trip: 1e-15).
+        /// Any state with an orbital plane gives an orthonormal, proper attitude. The matrix is
+        /// rebuilt from the state's quaternion: each element is a sum of quaternion products
+        /// with ≤ 4ε of round-off, and an element of T Tᵀ sums three products of two such
+        /// elements, so |T Tᵀ − I| ≤ 3·2·4ε = 24ε (5.3e-15); 1e-15 was exceeded in practice.
         #[test]
         fn orthonormal_and_proper(
             rx in -1e8..1e8_f64, ry in -1e8..1e8_f64, rz in -1e8..1e8_f64,
@@ -257,7 +259,7 @@ mod tests {
             prop_assume!(position.cross(&velocity).norm() > 1e-6 * position.norm() * velocity.norm());
             let frame = lvlh_frame_state(&position, &velocity).unwrap();
             let t = frame.matrix();
-            prop_assert!((t * t.transpose() - Matrix3::identity()).abs().max() <= 1e-15);
+            prop_assert!((t * t.transpose() - Matrix3::identity()).abs().max() <= 24.0 * EPS);
             // The determinant by cofactors sums six triple products of entries ≤ 1 (≈ 8ε of
             // round-off) on top of the orthonormality deviation (≈ 4ε): 16ε.
             prop_assert!((t.determinant() - 1.0).abs() <= 16.0 * EPS);

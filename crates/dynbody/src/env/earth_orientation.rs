@@ -774,28 +774,14 @@ mod tests {
     /// ERFA gmst06 and gmst82 there (deg).
     const VALLADO_GMST06_ERFA_DEG: f64 = 152.57879754007934;
     const VALLADO_GMST82_ERFA_DEG: f64 = 152.57878785165767;
-    /// finals2000A.all rows as read by this script: (MJD, x_p arcsec, y_p arcsec,
-    /// UT1-UTC s, LOD ms or NaN, dX mas or NaN, dY mas or NaN).
-    const FINALS_ROWS: [(f64, f64, f64, f64, f64, f64, f64); 6] = [
-        (44313.0, 0.040406, 0.178617, 0.4642916, 2.7904, -0.666, -0.395),
-        (57753.0, 0.0814, 0.263094, -0.4077601, 0.8842, 0.025, -0.169),
-        (57754.0, 0.080504, 0.263145, 0.5912821, 1.0342, 0.012, -0.168),
-        (60440.0, 0.013023, 0.418688, -0.0213943, -0.3411, 0.285, -0.07),
-        (61345.0, 0.138024, 0.31793, -0.0547089, 0.874, 0.238, 0.058),
-        (
-            61431.0,
-            0.071901,
-            0.389621,
-            -0.1380478,
-            f64::NAN,
-            f64::NAN,
-            f64::NAN,
-        ),
-    ];
-    /// First and last MJD with polar motion and UT1-UTC.
-    const FINALS_SPAN: (f64, f64) = (41684.0, 61721.0);
-    /// UT1-UTC at MJD 57753.5 (2016-12-31 12:00 UTC) from UT1-TAI interpolated linearly.
-    const FINALS_LEAP_MIDDAY_UT1_MINUS_UTC: f64 = -0.4082389999999947;
+    /// Rows of finals2000A.all (astropy-iers-data 0.2026.12.14) around 2024-05-10, committed
+    /// so that the comparison with ERFA through the table does not depend on the installed
+    /// release (Bulletin A values of past dates are revised now and then).
+    const SAMPLE_2024_LINES: &str = "\
+24 5 9 60439.00 I  0.012613 0.000019  0.417407 0.000025  I-0.0216175 0.0000093 -0.0766 0.0069  I     0.296    0.308    -0.088    0.145  0.012646  0.417387 -0.0216091     0.277    -0.038  
+24 510 60440.00 I  0.013023 0.000020  0.418688 0.000025  I-0.0213943 0.0000103 -0.3411 0.0071  I     0.285    0.308    -0.070    0.145  0.012979  0.418733 -0.0213867     0.269     0.035  
+24 511 60441.00 I  0.013599 0.000007  0.420283 0.000024  I-0.0209972 0.0000108 -0.4198 0.0067  I     0.275    0.322    -0.055    0.027  0.013640  0.420261 -0.0209932     0.260     0.054  
+";
 
     /// Rows of finals2000A.all around the 2016-12-31 leap second, as in the file (187 columns,
     /// with the Bulletin B columns), and prediction rows as some copies have them (trailing
@@ -852,16 +838,63 @@ mod tests {
         iau2006_slow_terms(case.tt_jd1, case.tt_jd2, case.ut1_minus_tt, &values)
     }
 
-    /// The path of the real finals2000A.all from `DYNBODY_FINALS2000A`, or `None` (with a
-    /// printed line) when the variable is not set.
-    fn finals_path() -> Option<std::path::PathBuf> {
-        match std::env::var_os("DYNBODY_FINALS2000A") {
-            Some(path) => Some(path.into()),
-            None => {
-                println!("DYNBODY_FINALS2000A not set: skipping the finals2000A.all checks");
+    /// The path of the real finals2000A.all from `DYNBODY_FINALS2000A`; a missing variable or
+    /// file fails the test (`make test` sets it; a skip would hide the checks).
+    fn finals_path() -> std::path::PathBuf {
+        let Some(path) = std::env::var_os("DYNBODY_FINALS2000A") else {
+            panic!(
+                "DYNBODY_FINALS2000A is not set: point it at finals2000A.all of the PyPI package \
+                 astropy-iers-data (pip install astropy-iers-data; `make test` sets it)"
+            )
+        };
+        let path = std::path::PathBuf::from(path);
+        assert!(
+            path.is_file(),
+            "DYNBODY_FINALS2000A = {} is not a file (it comes from the PyPI package astropy-iers-data)",
+            path.display()
+        );
+        path
+    }
+
+    /// One Bulletin A row of a finals2000A file, read here by its fixed columns (IERS
+    /// readme.finals2000A), independently of `EopTable::parse`: MJD, x_p and y_p (arcsec),
+    /// UT1 − UTC (s), LOD (ms), dX and dY (mas); `None` for a blank field.
+    type FinalsRow = (f64, f64, f64, f64, Option<f64>, Option<f64>, Option<f64>);
+
+    /// The rows of `text` up to the first without polar motion or UT1 − UTC.
+    fn independent_finals_rows(text: &str) -> Vec<FinalsRow> {
+        let field = |line: &str, first: usize, last: usize| -> Option<f64> {
+            let text = line.get(first - 1..last.min(line.len()))?.trim();
+            if text.is_empty() {
                 None
+            } else {
+                Some(
+                    text.parse()
+                        .unwrap_or_else(|_| panic!("bad field {text:?} in {line:?}")),
+                )
             }
+        };
+        let mut rows = Vec::new();
+        for line in text.lines().filter(|line| !line.trim().is_empty()) {
+            let (Some(mjd), Some(x), Some(y), Some(dut)) = (
+                field(line, 8, 15),
+                field(line, 19, 27),
+                field(line, 38, 46),
+                field(line, 59, 68),
+            ) else {
+                break;
+            };
+            rows.push((
+                mjd,
+                x,
+                y,
+                dut,
+                field(line, 80, 86),
+                field(line, 98, 106),
+                field(line, 117, 125),
+            ));
         }
+        rows
     }
 
     /// ERA at J2000.0 UT1 is 2π × 0.7790572732640 (IERS Conventions 2010 eq. 5.15 at
@@ -1221,23 +1254,33 @@ mod tests {
             .is_ok());
     }
 
-    /// The real finals2000A.all (path in `DYNBODY_FINALS2000A`): span, rows against the
-    /// values tools/make_orientation_fixture.py reads from the file, the leap-second day,
-    /// and the full matrix through the table against ERFA at 0h UTC of 2024-05-10 (where the
-    /// interpolated EOP are that row's values), to 1e-12 as in `full_matrix_matches_erfa`.
+    /// The real finals2000A.all (path in `DYNBODY_FINALS2000A`), whatever its release: the
+    /// span and every 50th row (and the last) against the file's own columns read
+    /// independently here, and UT1 − UTC across the 2016-12-31 leap second interpolated in
+    /// UT1 − TAI (from those columns and the leap second). Nothing here depends on the span
+    /// or the values of one release.
     #[test]
     fn reads_the_real_finals2000a_file() {
-        let Some(path) = finals_path() else { return };
+        let path = finals_path();
         let table = match EopTable::load(&path) {
             Ok(table) => table,
             Err(error) => panic!("{error}"),
         };
-        assert_eq!(table.span_mjd(), FINALS_SPAN);
-        for &(mjd, x, y, ut1_minus_utc, lod, dx, dy) in &FINALS_ROWS {
+        let text = match std::fs::read_to_string(&path) {
+            Ok(text) => text,
+            Err(error) => panic!("{}: {error}", path.display()),
+        };
+        let rows = independent_finals_rows(&text);
+        assert!(rows.len() > 18_000, "{} rows in {}", rows.len(), path.display());
+        let (first, last) = (rows[0].0, rows[rows.len() - 1].0);
+        assert_eq!(table.span_mjd(), (first, last));
+        let checked = rows.iter().step_by(50).chain(rows.last());
+        for &(mjd, x, y, ut1_minus_utc, lod, dx, dy) in checked {
             let Ok(values) = table.at_mjd_utc(mjd) else {
                 panic!("row {mjd}")
             };
-            let or_zero = |v: f64| if v.is_nan() { 0.0 } else { v };
+            // The reader and this parse turn the same decimal text into the same doubles,
+            // then scale by the same constants: only the scaling's rounding remains.
             assert!(
                 (values.x_pole - x * RADIANS_PER_ARCSECOND).abs() < 1e-20,
                 "x_p at {mjd}"
@@ -1246,27 +1289,40 @@ mod tests {
                 (values.y_pole - y * RADIANS_PER_ARCSECOND).abs() < 1e-20,
                 "y_p at {mjd}"
             );
+            // UT1 − UTC goes through UT1 − TAI and back (two additions of ≤ 37 s: 1e-14 s).
             assert!(
                 (values.ut1_minus_utc - ut1_minus_utc).abs() < 1e-13,
                 "UT1-UTC at {mjd}"
             );
-            assert!(
-                (values.length_of_day_excess - or_zero(lod) * 1e-3).abs() < 1e-18,
-                "LOD {mjd}"
-            );
-            assert!(
-                (values.dx - or_zero(dx) * RADIANS_PER_MILLIARCSECOND).abs() < 1e-24,
-                "dX {mjd}"
-            );
-            assert!(
-                (values.dy - or_zero(dy) * RADIANS_PER_MILLIARCSECOND).abs() < 1e-24,
-                "dY {mjd}"
-            );
+            let lod = lod.unwrap_or(0.0) * 1e-3;
+            assert!((values.length_of_day_excess - lod).abs() < 1e-18, "LOD {mjd}");
+            let dx = dx.unwrap_or(0.0) * RADIANS_PER_MILLIARCSECOND;
+            let dy = dy.unwrap_or(0.0) * RADIANS_PER_MILLIARCSECOND;
+            assert!((values.dx - dx).abs() < 1e-24, "dX {mjd}");
+            assert!((values.dy - dy).abs() < 1e-24, "dY {mjd}");
         }
+        // 2016-12-31 12:00 UTC: UT1 − TAI is interpolated linearly between the two days, with
+        // TAI − UTC = 36 s on 2016-12-31 and 37 s from 2017-01-01.
+        let dut = |mjd: f64| match rows.iter().find(|row| row.0 == mjd) {
+            Some(row) => row.3,
+            None => panic!("no row for MJD {mjd}"),
+        };
+        let expected = 0.5 * ((dut(57_753.0) - 36.0) + (dut(57_754.0) - 37.0)) + 36.0;
         let Ok(leap_day) = table.at_mjd_utc(57_753.5) else {
             panic!("57753.5")
         };
-        assert!((leap_day.ut1_minus_utc - FINALS_LEAP_MIDDAY_UT1_MINUS_UTC).abs() < 1e-12);
+        assert!((leap_day.ut1_minus_utc - expected).abs() < 1e-12);
+    }
+
+    /// The full matrix through a table (the committed rows around 2024-05-10) against ERFA at
+    /// 0h UTC of 2024-05-10, where the interpolated EOP are that row's values, to 1e-12 as in
+    /// `full_matrix_matches_erfa`; and the slow terms held over a minute.
+    #[test]
+    fn matrix_through_the_table_matches_erfa() {
+        let table = match EopTable::parse(SAMPLE_2024_LINES, "sample 2024") {
+            Ok(table) => table,
+            Err(error) => panic!("{error}"),
+        };
         let orientation = EarthOrientation::new(EarthRotationModel::Iau2006, Some(table));
         let (tt_jd1, tt_jd2) = ERFA_TABLE_TT;
         let Ok(slow) = orientation.slow_terms(tt_jd1, tt_jd2) else {

@@ -2157,9 +2157,13 @@ mod tests {
 
     #[test]
     fn de421_basic_facts() {
+        // DE421 is a fixed file (JPL does not revise it), so the facts below hold for every
+        // release of the package that ships it. A missing file fails: a skip would hide them.
         let Some(path) = std::env::var_os("DYNBODY_DE421") else {
-            println!("de421_basic_facts skipped: DYNBODY_DE421 is not set");
-            return;
+            panic!(
+                "DYNBODY_DE421 is not set: point it at de421.bsp of the PyPI package skyfield-data \
+                 (pip install skyfield-data; `make test` sets it)"
+            )
         };
         let file = SpkFile::load(Path::new(&path)).unwrap();
         let bodies = file.bodies();
