@@ -48,8 +48,8 @@ test: build lint test-rust test-python docs wheel-smoke
 lint: setup
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --locked --release -- -D warnings
-	$(VENV)/bin/ruff check python tests tools docs
-	$(VENV)/bin/ruff format --check python tests tools docs
+	$(VENV)/bin/ruff check python tests tools
+	$(VENV)/bin/ruff format --check python tests tools
 
 # The Rust tests that read real data files (de421.bsp, finals2000A.all) find them in the
 # Python data packages installed by `setup` (skyfield-data, astropy-iers-data).
@@ -64,7 +64,8 @@ test-python: build
 	$(PY) -m pytest -q tests/python
 
 # The documentation site (Sphinx, Markdown pages, the API from the docstrings) in
-# target/docs/html; any warning is an error.
+# target/docs/html; any warning is an error. The pages live in python/dynbody/docs (docs/
+# links there) because they ship in the wheel (`dynbody docs`).
 docs: build
 	$(PY) -m sphinx -q -W --keep-going -b html docs target/docs/html
 
@@ -97,7 +98,7 @@ bench: build
 
 fmt: setup
 	$(CARGO) fmt --all
-	$(VENV)/bin/ruff format python tests tools docs
+	$(VENV)/bin/ruff format python tests tools
 
 clean:
 	$(CARGO) clean

@@ -1,7 +1,7 @@
 """dynbody: spacecraft rigid-body dynamics — NASA JEOD's Dynamic Body Model rebuilt as a
 Rust engine with this Python API.
 
-Conventions (the same as JEOD's; see ``docs/conventions.md``):
+Conventions (the same as JEOD's; ``dynbody docs conventions`` prints them all):
 
 - SI units throughout: m, m/s, rad, rad/s, kg, kg·m², s.
 - A frame's state is relative to its parent: the position and velocity of its origin
@@ -32,7 +32,7 @@ Conventions (the same as JEOD's; see ``docs/conventions.md``):
   loads (forces, torques, wrenches in the body's structural frame, in the categories
   effector / environmental / non_transmitted) and the gravity field of the world;
   :func:`load_scenario` builds a :class:`Simulation` from a TOML scenario
-  (``docs/scenarios.md``) whose ``run()`` records a :class:`Recording`. The command line
+  (``dynbody docs scenarios``) whose ``run()`` records a :class:`Recording`. The command line
   ``dynbody run SCENARIO.toml`` and ``dynbody verify`` (:mod:`dynbody.verify`) use them.
 
 - Initial conditions: :meth:`World.apply_actions` applies body actions (mass properties,

@@ -17,6 +17,9 @@ Subcommands:
   (:mod:`dynbody.docking_demo`); ``--tug``: a docked tug and payload spun up and stopped by
   thruster burns, checked against the analytic answer (:mod:`dynbody.flight_demo`).
 - ``frames-demo [--epoch TEXT]``: the reference-frame demonstration (:mod:`dynbody.demo`).
+- ``docs [PAGE] [--path]``: lists the documentation pages shipped with the package (the
+  sources of the Sphinx site: installation, tutorial, scenarios, conventions, api,
+  verification), or prints one as Markdown.
 - ``verify [CASE ...] [--json] [--list] [--scenarios DIR]``: runs verification cases
   (:mod:`dynbody.verify`; all when none is named) and prints a table ``case, metric,
   value, limit, PASS/FAIL``, or with ``--json`` exactly ``{"cases": [{"name", "pass",
@@ -94,6 +97,10 @@ def _parser() -> argparse.ArgumentParser:
     copy.add_argument("directory", metavar="DIR", nargs="?", default=".", help="target directory (default: .)")
     copy.add_argument("--force", action="store_true", help="overwrite an existing file")
 
+    docs = sub.add_parser("docs", help="list the documentation pages shipped with the package, or print one")
+    docs.add_argument("page", metavar="PAGE", nargs="?", help="the page to print (e.g. scenarios, conventions)")
+    docs.add_argument("--path", action="store_true", help="print the page's file path (or the pages' directory)")
+
     verify = sub.add_parser("verify", help="run verification cases (exit code 1 if one fails)")
     verify.add_argument("cases", nargs="*", metavar="CASE", help="cases to run (default: all)")
     verify.add_argument("--json", action="store_true", help="print the results as JSON")
@@ -153,7 +160,7 @@ def _run(args: argparse.Namespace) -> int:
         return 0
     world = sim.world
     print(
-        f"{scenario}: {sim.steps_taken} steps of {_fmt(sim.step)} s ({world.integrator}), "
+        f"{args.scenario if shipped else scenario}: {sim.steps_taken} steps of {_fmt(sim.step)} s ({world.integrator}), "
         f"{_fmt(sim.time)} s simulated in {wall:.3f} s wall time"
     )
     if output is not None:
@@ -198,6 +205,24 @@ def _examples(args: argparse.Namespace) -> int:
     for e in listed:
         print(f"{e.name:<{width}}  {e.description}")
     print("copy one to edit it: dynbody examples copy NAME [DIR]; run one as it is: dynbody run NAME")
+    return 0
+
+
+def _docs(args: argparse.Namespace) -> int:
+    from .examples import DOCS_ROOT, doc_page, doc_pages
+
+    if args.page is None:
+        if args.path:
+            print(DOCS_ROOT)
+            return 0
+        pages = doc_pages()
+        width = max(len(name) for name, _ in pages)
+        for name, title in pages:
+            print(f"{name:<{width}}  {title}")
+        print("print one: dynbody docs PAGE (Markdown); in a clone, `make docs` builds the HTML site")
+        return 0
+    path = doc_page(args.page)
+    print(path if args.path else path.read_text(encoding="utf-8"), end="" if not args.path else "\n")
     return 0
 
 
@@ -269,6 +294,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _verify(args)
         if args.command == "examples":
             return _examples(args)
+        if args.command == "docs":
+            return _docs(args)
         print(f"dynbody: error: unknown command {args.command!r}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into e.g. `head`: a closed reader is no error

@@ -1,12 +1,13 @@
-"""The scenarios shipped inside the package: the example scenarios and the verification
-scenarios.
+"""What ships inside the package besides the code: the example scenarios, the verification
+scenarios and the documentation pages.
 
 They are package data (``dynbody/scenarios/examples/*.toml`` and
 ``dynbody/scenarios/vv/*.toml`` in the installed package; ``scenarios/`` in a source
 checkout is the same directory), so a user with only the wheel can run, list and copy them:
 ``dynbody examples``, ``dynbody examples copy NAME [DIR]``, ``dynbody run NAME``.
 
-An example's description is the first comment line of its file.
+An example's description is the first sentence of its file's leading comment. The documentation pages
+(``dynbody/docs/*.md``, the sources of the Sphinx site) are printed by ``dynbody docs PAGE``.
 """
 
 from __future__ import annotations
@@ -23,6 +24,9 @@ __all__ = [
     "example_path",
     "copy_example",
     "verification_scenarios_dir",
+    "DOCS_ROOT",
+    "doc_pages",
+    "doc_page",
 ]
 
 #: The directory of the shipped scenarios (``examples/`` and ``vv/`` below it).
@@ -44,14 +48,17 @@ class Example:
 
 
 def _description(path: Path) -> str:
+    """The first sentence of the file's leading comment block."""
+    words: list[str] = []
     with path.open(encoding="utf-8") as handle:
         for line in handle:
             text = line.strip()
-            if text.startswith("#"):
-                return text.lstrip("#").strip()
-            if text:
+            if not text.startswith("#") or not text.lstrip("#").strip():
                 break
-    return ""
+            words.append(text.lstrip("#").strip())
+    block = " ".join(words)
+    end = block.find(". ")
+    return block if end < 0 else block[: end + 1]
 
 
 def examples() -> list[Example]:
@@ -88,3 +95,28 @@ def copy_example(name: str, directory: str | Path = ".", *, overwrite: bool = Fa
 def verification_scenarios_dir() -> Path:
     """The directory of the shipped verification scenarios."""
     return SCENARIOS_ROOT / "vv"
+
+
+#: The directory of the documentation pages shipped with the package (Markdown).
+DOCS_ROOT = Path(__file__).resolve().parent / "docs"
+
+
+def doc_pages() -> list[tuple[str, str]]:
+    """The shipped documentation pages: ``(name, title)`` in the site's order (the index
+    first), the title being the page's first heading."""
+    pages = []
+    for path in sorted(DOCS_ROOT.glob("*.md"), key=lambda p: (p.stem != "index", p.stem)):
+        title = next((line.lstrip("#").strip() for line in path.open(encoding="utf-8") if line.startswith("#")), "")
+        pages.append((path.stem, title))
+    return pages
+
+
+def doc_page(name: str) -> Path:
+    """The file of the documentation page ``name`` (``"scenarios"``);
+    :class:`ExampleError` naming the pages if there is none."""
+    stem = name[:-3] if name.endswith(".md") else name
+    path = DOCS_ROOT / f"{stem}.md"
+    if not path.is_file():
+        names = ", ".join(n for n, _ in doc_pages())
+        raise ExampleError(f"no documentation page named {name!r}; the pages are: {names}")
+    return path

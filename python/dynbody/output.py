@@ -1,7 +1,7 @@
 """Writing recordings: Parquet (pyarrow) and CSV, one column per component.
 
 Columns: ``time`` (s from the start) then ``<variable>[k]`` for every recorded component,
-e.g. ``tug.composite_body.ang_vel[2]`` (units as in docs/scenarios.md: SI).
+e.g. ``tug.composite_body.ang_vel[2]`` (SI units; `dynbody docs scenarios`).
 """
 
 from __future__ import annotations

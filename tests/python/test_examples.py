@@ -4,10 +4,10 @@ check before a run, and the lock files in step with pyproject.toml."""
 import pathlib
 import re
 import sys
+import tomllib
 
 import dynbody
 import pytest
-import tomllib
 from dynbody import cli, examples, verify
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
@@ -120,3 +120,17 @@ def test_every_locked_requirement_is_pinned_with_hashes():
     runtime = dict(re.findall(r"^([A-Za-z0-9_.\-]+)==(\S+)", (REPO / "requirements.lock").read_text(), re.M))
     for name, version in runtime.items():
         assert dev.get(name) == version, (name, version, dev.get(name))
+
+
+def test_docs_pages_ship_and_print(capsys):
+    pages = dict(examples.doc_pages())
+    assert next(iter(pages)) == "index"
+    assert {"installation", "tutorial", "scenarios", "conventions", "api", "verification"} <= set(pages)
+    assert pages["scenarios"].startswith("Scenario files")
+    assert (REPO / "docs").resolve() == examples.DOCS_ROOT
+    assert cli.main(["docs"]) == 0
+    assert "conventions" in capsys.readouterr().out
+    assert cli.main(["docs", "scenarios"]) == 0
+    assert capsys.readouterr().out == examples.doc_page("scenarios").read_text(encoding="utf-8")
+    assert cli.main(["docs", "nope"]) == 2
+    assert "the pages are: index" in capsys.readouterr().err

@@ -216,7 +216,7 @@ impl PyRecording {
     }
 }
 
-/// A ready-to-run simulation built from a TOML scenario (``docs/scenarios.md``): a World
+/// A ready-to-run simulation built from a TOML scenario (``dynbody docs scenarios``): a World
 /// with its bodies, states and loads, the step, the run length, the timed events and what to
 /// record. Make one with :func:`load_scenario` (a file) or ``Simulation.from_toml`` (text).
 ///
@@ -530,7 +530,7 @@ impl PySimulation {
     }
 }
 
-/// Reads the scenario file ``path`` (a TOML scenario, ``docs/scenarios.md``) and builds its
+/// Reads the scenario file ``path`` (a TOML scenario, ``dynbody docs scenarios``) and builds its
 /// :class:`Simulation`. Raises ScenarioError naming the file: it cannot be read, it is
 /// malformed (``path:line:column: ...``), or an entry names something that does not exist
 /// or breaks an engine rule (``path: bodies[1] 'payload': ...``).

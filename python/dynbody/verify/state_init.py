@@ -26,9 +26,9 @@ Each metric is named ``<initializer>.<quantity>``.
 from __future__ import annotations
 
 import math
+import tomllib
 
 import numpy as np
-import tomllib
 
 from . import CaseResult, Metric, scenario_file
 from ._orbit_oracle import state_from_set
