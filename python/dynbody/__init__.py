@@ -137,6 +137,7 @@ from .errors import (
     InvalidValueError,
     NonFiniteError,
     ScenarioError,
+    SurfaceImpactError,
     TimeError,
     TopologyError,
     UnknownNameError,
@@ -304,5 +305,6 @@ __all__ = [
     "EphemerisError",
     "ActionError",
     "ScenarioError",
+    "SurfaceImpactError",
     "__version__",
 ]

@@ -95,6 +95,7 @@ __all__ = [
     "EphemerisError",
     "ActionError",
     "ScenarioError",
+    "SurfaceImpactError",
     "FrameTree",
     "FrameState",
     "MassTree",
@@ -164,6 +165,8 @@ class ScenarioError(DynbodyError, ValueError):
     file: str
     line: int | None
     column: int | None
+
+class SurfaceImpactError(DynbodyError): ...
 
 @final
 class FrameState:
@@ -554,6 +557,8 @@ class Recording:
     def values(self) -> _Vec: ...
     @property
     def variables(self) -> list[str]: ...
+    @property
+    def reference_frames(self) -> dict[str, list[tuple[float, str]]]: ...
     def column(self, name: str) -> _Vec: ...
     def variable(self, name: str) -> _Vec: ...
     def to_dataframe(self) -> Any: ...  # pandas.DataFrame (pandas is optional)
@@ -590,6 +595,10 @@ class Simulation:
     def source(self) -> str: ...
     @property
     def recording_file(self) -> str | None: ...
+    @property
+    def surface_check(self) -> bool: ...
+    @surface_check.setter
+    def surface_check(self, value: bool) -> None: ...
     def add_frame_switch(
         self,
         body: str,

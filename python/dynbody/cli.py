@@ -151,7 +151,18 @@ def _run(args: argparse.Namespace) -> int:
     if output is not None:
         check_writer(output, fmt)  # before the run: a missing writer must not lose a run's results
     start = time.perf_counter()
-    _run_with_progress(sim, show=not (args.quiet or args.no_progress))
+    try:
+        _run_with_progress(sim, show=not (args.quiet or args.no_progress))
+    except DynbodyError as err:
+        # A failed run keeps what it recorded: write it, and say so.
+        rec = sim.recording
+        where = f"the run stopped at t = {_fmt(sim.time)} s after {sim.steps_taken} steps"
+        if output is not None and len(rec):
+            write(rec, output, fmt)
+            kept = f"the partial recording ({len(rec)} samples to t = {_fmt(rec.times[-1])} s) was written to {output}"
+        else:
+            kept = "nothing was recorded"
+        raise type(err)(f"{err} ({where}; {kept})") from err
     wall = time.perf_counter() - start
     rec = sim.recording
     if output is not None:

@@ -26,10 +26,12 @@
     ├── ActionError                        body actions (staged initializations) that never
     │                                      become ready: waiting for each other in a cycle,
     │                                      or for a state that no action sets
-    └── ScenarioError          ValueError  a scenario file that cannot be read, is malformed
-                                           (unknown key, wrong type, missing field) or names
-                                           something that does not exist; attributes
-                                           ``file``, ``line``, ``column`` (None if unknown)
+    ├── ScenarioError          ValueError  a scenario file that cannot be read, is malformed
+    │                                      (unknown key, wrong type, missing field) or names
+    │                                      something that does not exist; attributes
+    │                                      ``file``, ``line``, ``column`` (None if unknown)
+    └── SurfaceImpactError                 a body's centre of mass went below a planet's
+                                           reference surface during a run
 
 Each message is the engine's text and names the offending frame or argument. A
 ``ScenarioError`` reads ``file:line:column: message`` for a malformed file and
@@ -50,6 +52,7 @@ from ._core import (
     InvalidValueError,
     NonFiniteError,
     ScenarioError,
+    SurfaceImpactError,
     TimeError,
     TopologyError,
     UnknownNameError,
@@ -71,4 +74,5 @@ __all__ = [
     "EphemerisError",
     "ActionError",
     "ScenarioError",
+    "SurfaceImpactError",
 ]

@@ -6,6 +6,7 @@ e.g. ``tug.composite_body.ang_vel[2]`` (SI units; `dynbody docs scenarios`).
 
 from __future__ import annotations
 
+import json
 import pathlib
 
 FORMATS = ("parquet", "csv")
@@ -44,6 +45,9 @@ def write(recording, path: str | pathlib.Path, fmt: str) -> pathlib.Path:
         for k, name in enumerate(recording.columns):
             columns[name] = values[:, k]
         table = pa.table(columns)
+        # Each variable's reference frame (and when it changed): see Recording.reference_frames.
+        frames = json.dumps(recording.reference_frames, sort_keys=True)
+        table = table.replace_schema_metadata({"dynbody.reference_frames": frames})
         pq.write_table(table, path)
     else:
         raise ValueError(f"unknown format {fmt!r}: use one of {', '.join(FORMATS)}")

@@ -255,6 +255,8 @@ SWITCH_SCENARIO = """
 epoch = "2020-01-01T00:00:00 TDB"
 duration = 600.0
 step = 10.0
+# A toy geometry with the probe inside both "planets": no surface check.
+surface_check = false
 
 [environment]
 

@@ -28,10 +28,12 @@
 //!     ├── ActionError                             body actions (staged initializations) that
 //!     │                                           never become ready: waiting for each other
 //!     │                                           in a cycle, or for a state no action sets
-//!     └── ScenarioError           (+ValueError)   a scenario file that cannot be read, is
+//!     ├── ScenarioError           (+ValueError)   a scenario file that cannot be read, is
 //!                                                 malformed (unknown key, wrong type, missing
 //!                                                 field) or names something that does not
 //!                                                 exist; attributes `file`, `line`, `column`
+//!     └── SurfaceImpactError                      a body's centre of mass went below a
+//!                                                 planet's reference surface during a run
 //! ```
 //!
 //! The classes need two bases each (a `DynbodyError` *and* the matching built-in), which
@@ -62,6 +64,7 @@ pub struct Exceptions {
     pub ephemeris: Py<PyType>,
     pub action: Py<PyType>,
     pub scenario: Py<PyType>,
+    pub surface_impact: Py<PyType>,
 }
 
 static EXCEPTIONS: PyOnceLock<Exceptions> = PyOnceLock::new();
@@ -85,6 +88,7 @@ enum Kind {
     Ephemeris,
     Action,
     Scenario,
+    SurfaceImpact,
 }
 
 fn kind_of(err: &dynbody::Error) -> Kind {
@@ -115,7 +119,9 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         E::ActionsNotReady { .. } | E::ActionCycle { .. } => Kind::Action,
         // An error inside a body action is of its own kind (the message names the action).
         E::InAction { error, .. } => kind_of(error),
+        E::InBody { source, .. } => kind_of(source),
         E::Scenario { .. } => Kind::Scenario,
+        E::BelowSurface { .. } => Kind::SurfaceImpact,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,
     }
@@ -231,6 +237,17 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
              Attributes: file (the file name given), line and column (1-based; None when the \
              error is not tied to a place in the text).",
         )?,
+        surface_impact: new_class(
+            py,
+            "SurfaceImpactError",
+            "A run stopped because a body's composite centre of mass went below the reference \
+             surface (ellipsoid or sphere) of an installed planet: the message names the body, \
+             the planet, the altitude and the time. Usually an input in the wrong unit (a \
+             periapsis in km instead of m). The World keeps the state of the step that went \
+             below, and the samples recorded so far are kept. A scenario's [simulation] \
+             surface_check = false (Simulation.surface_check = False) turns the check off.",
+            &[b],
+        )?,
         base,
     })
 }
@@ -260,6 +277,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
         &e.ephemeris,
         &e.action,
         &e.scenario,
+        &e.surface_impact,
     ] {
         let class = class.bind(py);
         m.add(class.name()?, class)?;
@@ -324,6 +342,7 @@ pub fn to_py(err: dynbody::Error) -> PyErr {
             Kind::Ephemeris => &e.ephemeris,
             Kind::Action => &e.action,
             Kind::Scenario => &e.scenario,
+            Kind::SurfaceImpact => &e.surface_impact,
         };
         PyErr::from_type(class.bind(py).clone(), (err.to_string(),))
     })

@@ -36,6 +36,12 @@ use crate::world::PyWorld;
 /// - ``column(name)`` / ``variable(name)``: one column (n,), or a variable's block
 ///   (n, width) — width 4 for a quaternion (JEOD left quaternion, scalar first), else 3.
 ///
+/// - ``reference_frames``: for each variable, the frame its values are relative to, as
+///   ``[(from_time_s, frame_name), ...]``: a ``<frame>.<item>`` variable is relative to the
+///   frame's parent at each sample (a body frame's current integration frame), so a frame
+///   switch adds an entry; ``<frame>@<reference>.<item>`` keeps its reference. Variables
+///   without a reference (accelerations) are absent.
+///
 /// ``to_csv(path)`` writes ``time`` and the columns (round-trip exact numbers);
 /// ``to_dataframe()`` needs pandas (not a dependency of dynbody).
 #[pyclass(name = "Recording", module = "dynbody", frozen)]
@@ -46,6 +52,8 @@ pub struct PyRecording {
     values: Vec<f64>,
     /// Each variable with its first column and width.
     variables: Vec<(String, usize, usize)>,
+    /// `(variable index, from time, frame name)`, as in the engine's recording.
+    reference_frames: Vec<(usize, f64, String)>,
 }
 
 impl PyRecording {
@@ -65,6 +73,7 @@ impl PyRecording {
             times: sim.recording.times.clone(),
             values: sim.recording.values.clone(),
             variables,
+            reference_frames: sim.recording.reference_frames.clone(),
         }
     }
 
@@ -103,6 +112,19 @@ impl PyRecording {
     #[getter]
     fn values<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         self.block(py, 0, self.columns.len())
+    }
+
+    /// For each variable with a reference frame, ``[(from_time_s, frame_name), ...]`` (see
+    /// the class documentation).
+    #[getter]
+    fn reference_frames(&self) -> std::collections::HashMap<String, Vec<(f64, String)>> {
+        let mut out: std::collections::HashMap<String, Vec<(f64, String)>> = std::collections::HashMap::new();
+        for (index, time, frame) in &self.reference_frames {
+            if let Some((name, ..)) = self.variables.get(*index) {
+                out.entry(name.clone()).or_default().push((*time, frame.clone()));
+            }
+        }
+        out
     }
 
     /// The recorded variable names, in recording order.
@@ -308,7 +330,11 @@ impl PySimulation {
     }
 
     /// Runs up to ``seconds`` from the start (clamped to the end), as ``run()`` does; call
-    /// it again with a later time to continue (e.g. in chunks, for a progress bar).
+    /// it again with a later time to continue (e.g. in chunks, for a progress bar). It never
+    /// shortens a step: it takes the steps of the whole run that end at or before
+    /// ``seconds`` and stops after the last of them, so a run split into any pieces ends
+    /// bit-identical to one ``run()``; ``time`` may stop short of a ``seconds`` that is not a
+    /// step end (an event there makes a step end).
     fn run_until(&mut self, py: Python<'_>, seconds: f64) -> PyResult<()> {
         let until = if seconds <= 0.0 && seconds.is_finite() {
             dynbody::time::Duration::ZERO
@@ -515,6 +541,19 @@ impl PySimulation {
     #[getter]
     fn recording_file(&self) -> Option<String> {
         self.sim.recording_file.clone()
+    }
+
+    /// Whether the run stops with SurfaceImpactError when a body's composite centre of mass
+    /// goes below the reference surface of an installed planet (checked after every step;
+    /// the scenario's ``[simulation] surface_check``, default True).
+    #[getter]
+    fn surface_check(&self) -> bool {
+        self.sim.surface_check
+    }
+
+    #[setter]
+    fn set_surface_check(&mut self, value: bool) {
+        self.sim.surface_check = value;
     }
 
     fn __repr__(&self) -> String {

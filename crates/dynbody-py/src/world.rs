@@ -1145,11 +1145,12 @@ impl PyWorld {
         self.world.step(step).map_err(|e| self.step_error(e))
     }
 
-    /// Attaches user states to the root body ``body``: values ``initial`` (floats) integrated
-    /// with the body by the same integrator, at the same stages (spec §3.1's associated
-    /// integrable objects). ``derivative(t, position, velocity, quaternion, ang_vel, values)``
-    /// gets the stage time (s), the body's integrated-frame state at that stage (numpy-free
-    /// lists: m, m/s, left quaternion, rad/s in body axes) and the values, and returns their
+    /// Attaches user states to the body ``body``: values ``initial`` (floats) integrated
+    /// with the body's tree by the same integrator, at the same stages (spec §3.1's associated
+    /// integrable objects), also while the body is attached to another (JEOD moves them to the
+    /// root). ``derivative(t, position, velocity, quaternion, ang_vel, values)`` gets the stage
+    /// time (s), the integrated-frame state of the body's tree at that stage (its root's;
+    /// numpy-free lists: m, m/s, left quaternion, rad/s in body axes) and the values, and returns their
     /// time derivatives (a sequence of the same length). An exception it raises is re-raised
     /// by the step, which then changes nothing. Replaces any user states the body had.
     fn set_user_states(&mut self, body: &str, initial: Vec<f64>, derivative: Py<PyAny>) -> PyResult<()> {

@@ -325,6 +325,34 @@ pub enum Error {
         error: Box<Error>,
     },
 
+    /// An error while integrating a body's tree over a step (the inner error keeps its kind):
+    /// names the root body and the time the step started.
+    #[error("body '{body}', step from t = {time} s: {source}")]
+    InBody {
+        /// The root body of the tree.
+        body: String,
+        /// Elapsed time at the start of the step, s.
+        time: f64,
+        /// What went wrong.
+        source: Box<Error>,
+    },
+
+    /// A body's composite centre of mass is below the reference surface of a planet (an
+    /// altitude typed in the wrong unit, a periapsis inside the planet): the run stops.
+    #[error("body '{body}' is {depth:.3} m below the reference surface of {planet} at t = {time} s (altitude {altitude:.3} m); check the initial state's units, or set [simulation] surface_check = false to fly through")]
+    BelowSurface {
+        /// The body (the root of its tree).
+        body: String,
+        /// The planet.
+        planet: String,
+        /// Altitude of the composite CoM above the planet's reference ellipsoid, m (< 0).
+        altitude: f64,
+        /// The same as a positive depth, m.
+        depth: f64,
+        /// Elapsed time, s.
+        time: f64,
+    },
+
     /// An epoch string could not be parsed, or a time computation overflowed.
     #[error("time: {what}: {reason}")]
     Time {

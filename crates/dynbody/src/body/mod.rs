@@ -55,9 +55,10 @@ pub enum IntegratedFrame {
 pub struct BodyOptions {
     /// Which frame is integrated.
     pub integrated: IntegratedFrame,
-    /// Integrate the translational state.
+    /// Integrate the translational state; `false` holds position and velocity (JEOD
+    /// `DynBody::translational_dynamics`: the loads are still collected).
     pub translational_dynamics: bool,
-    /// Integrate the rotational state.
+    /// Integrate the rotational state; `false` holds attitude and rate.
     pub rotational_dynamics: bool,
     /// Compute vehicle-point derivatives for this body when it is an attached child.
     pub compute_point_derivatives: bool,

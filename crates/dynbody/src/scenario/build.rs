@@ -419,6 +419,7 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
     }
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
+    simulation.surface_check = file.simulation.surface_check.unwrap_or(true);
     simulation.triggers = triggers;
     simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
     Ok(simulation)
@@ -654,6 +655,9 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
     if let Some(which) = item.strip_prefix("lvlh_") {
         return lvlh_probe(world, source, &at, frame, reference_name, which);
     }
+    // Without '@reference' the reference is the frame's parent at each sample (a body
+    // frame's current integration frame, also after a switch).
+    let follow = reference_name.is_none();
     let reference = match reference_name {
         Some(r) => located(source, &at, world.frame_id(r))?,
         None => match located(source, &at, world.frames().get(frame))?.parent() {
@@ -681,10 +685,10 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
         Ok(Probe::Derivative { frame, item })
     };
     match item {
-        "position" => Ok(Probe::State { frame, reference, item: 0 }),
-        "velocity" => Ok(Probe::State { frame, reference, item: 1 }),
-        "quaternion" => Ok(Probe::State { frame, reference, item: 2 }),
-        "ang_vel" => Ok(Probe::State { frame, reference, item: 3 }),
+        "position" => Ok(Probe::State { frame, reference, follow, item: 0 }),
+        "velocity" => Ok(Probe::State { frame, reference, follow, item: 1 }),
+        "quaternion" => Ok(Probe::State { frame, reference, follow, item: 2 }),
+        "ang_vel" => Ok(Probe::State { frame, reference, follow, item: 3 }),
         "orbital_elements" => {
             let (planet, _) = planet_frame(world, source, &at, reference)?;
             let mu = located(source, &at, planet_environment(world, source, &at)?.mu(&planet))?;
@@ -706,7 +710,12 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
         }
         euler if euler.starts_with("euler_") => {
             let sequence: EulerSequence = located(source, &at, euler["euler_".len()..].parse())?;
-            Ok(Probe::Euler { frame, reference, sequence })
+            Ok(Probe::Euler {
+                frame,
+                reference,
+                follow,
+                sequence,
+            })
         }
         "acceleration" => derivative(0),
         "non_grav_acceleration" => derivative(1),

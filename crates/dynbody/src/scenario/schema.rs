@@ -310,6 +310,9 @@ pub struct SimulationSpec {
     pub integrator: Option<String>,
     /// Gravity hook (default none).
     pub gravity: Option<GravitySpec>,
+    /// Stop the run when a body's composite CoM goes below an installed planet's reference
+    /// surface (default true).
+    pub surface_check: Option<bool>,
 }
 
 /// `gravity = { kind = "none" | "uniform" | "point_mass", ... }`.

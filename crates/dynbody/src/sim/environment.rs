@@ -208,6 +208,56 @@ impl World {
     }
 
     /// Sets the planetary frames from the scratch snapshot (taken at the clock's time).
+    /// `Err(BelowSurface)` for the first root body (in body order) whose composite CoM is
+    /// below the reference surface of an installed planet: the Earth's WGS-84 ellipsoid in
+    /// `Earth.pfix` (or a sphere of its equatorial radius without one), every other planet a
+    /// sphere of its equatorial radius (its field's reference radius, else the IAU value of
+    /// [`crate::env::default_radius`]). Planets of unknown radius are not checked; a body
+    /// held kinematically is not checked.
+    pub fn check_above_surfaces(&self) -> Result<()> {
+        let Some(environment) = &self.environment else {
+            return Ok(());
+        };
+        for (id, body) in self.bodies.iter() {
+            if body.parent.is_some() || body.kinematic.is_some() {
+                continue;
+            }
+            let composite = body.frames[crate::body::COMPOSITE_BODY].frame;
+            for planet in environment.planet_names() {
+                let (Ok(radius), Some((inertial, fixed))) =
+                    (environment.radius(planet), environment.frames_of(planet))
+                else {
+                    continue;
+                };
+                let earth = planet == "Earth";
+                let reference = if earth {
+                    fixed.unwrap_or(inertial)
+                } else {
+                    inertial
+                };
+                let position = self.frames.relative_state(composite, reference)?.position;
+                if position.norm() >= radius {
+                    continue; // outside the sphere through the equator: above any ellipsoid
+                }
+                let shape = match (earth, fixed) {
+                    (true, Some(_)) => crate::derived::PlanetShape::wgs84(),
+                    _ => crate::derived::PlanetShape::Spherical { radius },
+                };
+                let altitude = shape.position_to_geodetic(&position)?.altitude;
+                if altitude < 0.0 {
+                    return Err(Error::BelowSurface {
+                        body: self.bodies[id].name.clone(),
+                        planet: planet.to_owned(),
+                        altitude,
+                        depth: -altitude,
+                        time: self.clock.elapsed_seconds(),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
     pub(crate) fn set_environment_frames_from_snapshot(&mut self) {
         let Some(environment) = &self.environment else {
             return;

@@ -178,8 +178,11 @@ pub enum Probe {
     State {
         /// Subject.
         frame: FrameId,
-        /// Reference (the subject's parent when recorded as `<frame>.<item>`).
+        /// Reference (the subject's parent when the probe was made, if `follow`).
         reference: FrameId,
+        /// Recorded as `<frame>.<item>`: relative to the subject's parent *at each sample*
+        /// (for a body frame, its current integration frame, also after a frame switch).
+        follow: bool,
         /// 0 position, 1 velocity, 2 quaternion, 3 angular velocity.
         item: u8,
     },
@@ -196,8 +199,10 @@ pub enum Probe {
     Euler {
         /// Subject.
         frame: FrameId,
-        /// Reference.
+        /// Reference (the subject's parent when the probe was made, if `follow`).
         reference: FrameId,
+        /// Relative to the subject's parent at each sample (no `@reference` given).
+        follow: bool,
         /// The sequence.
         sequence: crate::math::EulerSequence,
     },
@@ -250,6 +255,41 @@ pub enum Probe {
 }
 
 impl Probe {
+    /// The frame this probe's values are relative to now (`None` for probes without one:
+    /// accelerations), and whether it can change during a run.
+    pub fn reference_frame(&self, world: &World) -> Option<FrameId> {
+        let current_parent = |frame: FrameId, fallback: FrameId| {
+            world
+                .frames()
+                .get(frame)
+                .ok()
+                .and_then(|f| f.parent())
+                .unwrap_or(fallback)
+        };
+        match *self {
+            Probe::State {
+                frame,
+                reference,
+                follow,
+                ..
+            }
+            | Probe::Euler {
+                frame,
+                reference,
+                follow,
+                ..
+            } => Some(if follow {
+                current_parent(frame, reference)
+            } else {
+                reference
+            }),
+            Probe::Elements { reference, .. } => Some(reference),
+            Probe::Geodetic { fixed, .. } | Probe::Ned { fixed, .. } => Some(fixed),
+            Probe::Lvlh { vehicle, .. } => Some(vehicle),
+            Probe::Derivative { .. } => None,
+        }
+    }
+
     /// Number of columns.
     pub fn width(&self) -> usize {
         match self {
@@ -285,6 +325,12 @@ pub struct Recording {
     pub times: Vec<f64>,
     /// Row-major samples, `times.len() × columns.len()`.
     pub values: Vec<f64>,
+    /// The frame each variable's values are relative to, as it changes: `(probe index,
+    /// time from which it holds (s), frame name)`, one entry at the first sample of every
+    /// probe that has a reference (an LVLH probe names the vehicle frame, a derivative has
+    /// none) and one each time it changes (a `<frame>.<item>` variable follows its frame's
+    /// parent, which a frame switch changes).
+    pub reference_frames: Vec<(usize, f64, String)>,
 }
 
 /// Appends position (0), velocity (1), quaternion (2) or angular velocity (3) of a state.
@@ -322,6 +368,9 @@ pub struct Simulation {
     pub frame_switches: Vec<FrameSwitchTrigger>,
     /// Condition-triggered actions (checked after every step, after the frame switches).
     pub triggers: Vec<Trigger>,
+    /// Stop with [`Error::BelowSurface`] when a body's composite CoM goes below the
+    /// reference surface of an installed planet (checked after every step; default on).
+    pub surface_check: bool,
     next_event: usize,
 }
 
@@ -355,6 +404,7 @@ impl Simulation {
             steps_taken: 0,
             frame_switches: Vec::new(),
             triggers: Vec::new(),
+            surface_check: true,
             next_event: 0,
         }
     }
@@ -369,28 +419,54 @@ impl Simulation {
 
     /// [`Self::run`] up to `until` (clamped to the end); may be called again to continue (a
     /// run resumed after an error continues from the last good state).
+    ///
+    /// `run_until` never shortens a step: it takes the steps of the whole run (on the step
+    /// grid, ending on event times and on the end) that end at or before `until`, and stops
+    /// at the last of them. So a run split into any pieces takes exactly the steps of one
+    /// [`Self::run`] and ends bit-identical to it; the clock may stop short of an `until`
+    /// that is not a step end (put an event there to stop exactly).
     pub fn run_until(&mut self, until: Duration) -> Result<()> {
         let until = until.min(self.duration);
         self.apply_due_events()?;
         self.record_if_due()?;
-        while self.world.clock.elapsed() < until {
-            let now = self.world.clock.elapsed();
-            let step_ns = self.step.total_nanoseconds();
-            let grid = Duration::from_total_nanoseconds((now.total_nanoseconds() / step_ns + 1) * step_ns);
-            let mut stop = grid.min(until);
-            if let Some((t, _)) = self.events.get(self.next_event) {
-                if *t > now && *t < stop {
-                    stop = *t;
-                }
+        if self.surface_check {
+            self.world.check_above_surfaces()?;
+        }
+        while let Some(stop) = self.next_step_end() {
+            if stop > until {
+                break;
             }
+            let now = self.world.clock.elapsed();
             self.world.step(stop - now)?;
             self.steps_taken += 1;
             self.apply_due_events()?;
             self.apply_frame_switches()?;
             self.apply_triggers()?;
             self.record_if_due()?;
+            // After the sample, so that the recording shows the step that went below.
+            if self.surface_check {
+                self.world.check_above_surfaces()?;
+            }
         }
         Ok(())
+    }
+
+    /// The end of the next step of the run: the next point of the step grid, or the next
+    /// event time or the end of the run when either comes first; `None` at the end.
+    fn next_step_end(&self) -> Option<Duration> {
+        let now = self.world.clock.elapsed();
+        if now >= self.duration {
+            return None;
+        }
+        let step_ns = self.step.total_nanoseconds();
+        let grid = Duration::from_total_nanoseconds((now.total_nanoseconds() / step_ns + 1) * step_ns);
+        let mut stop = grid.min(self.duration);
+        if let Some((t, _)) = self.events.get(self.next_event) {
+            if *t > now && *t < stop {
+                stop = *t;
+            }
+        }
+        Some(stop)
     }
 
     fn apply_due_events(&mut self) -> Result<()> {
@@ -527,13 +603,12 @@ impl Simulation {
             return Ok(());
         }
         self.recording.times.push(now.to_seconds());
+        self.note_reference_frames(now.to_seconds());
         for (_, probe) in &self.probes {
+            let current = probe.reference_frame(&self.world);
             match *probe {
-                Probe::State {
-                    frame,
-                    reference,
-                    item,
-                } => {
+                Probe::State { frame, item, .. } => {
+                    let reference = current.unwrap_or(frame);
                     let s = self.world.relative_state(frame, reference)?;
                     match item {
                         0 => self.recording.values.extend_from_slice(s.position.as_slice()),
@@ -545,12 +620,8 @@ impl Simulation {
                         _ => self.recording.values.extend_from_slice(s.ang_vel.as_slice()),
                     }
                 }
-                Probe::Euler {
-                    frame,
-                    reference,
-                    sequence,
-                } => {
-                    let s = self.world.relative_state(frame, reference)?;
+                Probe::Euler { frame, sequence, .. } => {
+                    let s = self.world.relative_state(frame, current.unwrap_or(frame))?;
                     self.recording
                         .values
                         .extend_from_slice(&sequence.from_matrix(s.matrix()));
@@ -615,6 +686,31 @@ impl Simulation {
             }
         }
         Ok(())
+    }
+
+    /// Adds an entry to [`Recording::reference_frames`] for every probe whose reference frame
+    /// is new at this sample (allocates only then).
+    fn note_reference_frames(&mut self, time: f64) {
+        for (index, (_, probe)) in self.probes.iter().enumerate() {
+            let Some(frame) = probe.reference_frame(&self.world) else {
+                continue;
+            };
+            let Ok(name) = self.world.frames.name(frame) else {
+                continue;
+            };
+            let last = self
+                .recording
+                .reference_frames
+                .iter()
+                .rev()
+                .find(|(k, _, _)| *k == index)
+                .map(|(_, _, n)| n.as_str());
+            if last != Some(name) {
+                self.recording
+                    .reference_frames
+                    .push((index, time, name.to_owned()));
+            }
+        }
     }
 
     /// The recorded column of `variable[k]`, if recorded.

@@ -65,10 +65,31 @@ impl BodyEnvironment<'_> {
     }
 }
 
-/// The equations of motion of one root body (and its user states), as the integrator sees them.
+/// The user states of one body tree during a step: every body's values occupy a range of
+/// the tree's extra states (its segment, offset by the tree's start).
+struct TreeUserStates<'a> {
+    states: &'a slotmap::SecondaryMap<BodyId, super::UserStates>,
+    segments: &'a [(BodyId, std::ops::Range<usize>)],
+    start: usize,
+}
+
+impl TreeUserStates<'_> {
+    /// Each body's derivative at a stage, all given the tree's integrated-frame state.
+    fn derivative(&self, t: f64, state: &RigidState, extra: &[f64], extra_derivative: &mut [f64]) {
+        for (body, range) in self.segments {
+            let local = range.start - self.start..range.end - self.start;
+            if let Some(derivative) = self.states.get(*body).and_then(|u| u.derivative.as_ref()) {
+                derivative(t, state, &extra[local.clone()], &mut extra_derivative[local]);
+            }
+        }
+    }
+}
+
+/// The equations of motion of one root body (and its tree's user states), as the integrator
+/// sees them.
 struct BodyDynamics<'a> {
     model: &'a RigidBodyModel,
-    user: Option<&'a super::UserStateDerivative>,
+    user: TreeUserStates<'a>,
     environment: Option<BodyEnvironment<'a>>,
 }
 
@@ -80,9 +101,7 @@ impl Dynamics for BodyDynamics<'_> {
         extra: &[f64],
         extra_derivative: &mut [f64],
     ) -> Result<RigidDerivative> {
-        if let Some(user) = self.user {
-            user(t, state, extra, extra_derivative);
-        }
+        self.user.derivative(t, state, extra, extra_derivative);
         let t_ix = *state.attitude.to_rotation_matrix().matrix();
         let terms = match &mut self.environment {
             Some(e) => e.terms(self.model, t, &state.position, &t_ix)?.0,
@@ -118,6 +137,7 @@ impl World {
         );
         self.pending.clear();
         self.pending_user_states.clear();
+        self.pending_user_segments.clear();
         // The environment's time arguments (only with planets: the TDB conversion costs).
         let step_start = match self.environment {
             Some(_) => {
@@ -140,22 +160,27 @@ impl World {
                 ang_vel: s.ang_vel,
             };
             let kind = self.integrator_kind;
+            // The user states of every body of the tree, integrated with it in lockstep
+            // (JEOD moves a child's integrable objects to its root on attach).
             let start = self.pending_user_states.len();
-            let user = match self.user_states.get(root) {
-                Some(u) => {
-                    self.pending_user_states.extend_from_slice(&u.values);
-                    match &u.derivative {
-                        Some(d) => Some(d),
-                        None => {
-                            return Err(Error::InvalidValue {
-                                what: format!("user states of body '{}'", self.bodies[root].name),
-                                rule: "their derivative was not restored with the World: set it again with set_user_states".into(),
-                            })
-                        }
-                    }
+            let first_segment = self.pending_user_segments.len();
+            for &body in &self.bodies[root].tree {
+                let Some(u) = self.user_states.get(body) else {
+                    continue;
+                };
+                if u.derivative.is_none() {
+                    return Err(Error::InvalidValue {
+                        what: format!("user states of body '{}'", self.bodies[body].name),
+                        rule: "their derivative was not restored with the World: set it again with set_user_states"
+                            .into(),
+                    });
                 }
-                None => None,
-            };
+                let at = self.pending_user_states.len();
+                self.pending_user_states.extend_from_slice(&u.values);
+                self.pending_user_segments
+                    .push((body, at..self.pending_user_states.len()));
+            }
+            let segments = first_segment..self.pending_user_segments.len();
             let range = start..self.pending_user_states.len();
             let integrator = match self.integrators.get_mut(root) {
                 Some(i) if i.kind() == kind && i.extra_len() == range.len() => i,
@@ -180,17 +205,38 @@ impl World {
                 }),
                 _ => None,
             };
-            integrator.step(
-                t,
-                h,
-                &mut state,
-                &mut self.pending_user_states[range.clone()],
-                &mut BodyDynamics {
-                    model: &model,
-                    user,
-                    environment,
-                },
-            )?;
+            let user = TreeUserStates {
+                states: &self.user_states,
+                segments: &self.pending_user_segments[segments.clone()],
+                start,
+            };
+            integrator
+                .step(
+                    t,
+                    h,
+                    &mut state,
+                    &mut self.pending_user_states[range.clone()],
+                    &mut BodyDynamics {
+                        model: &model,
+                        user,
+                        environment,
+                    },
+                )
+                .map_err(|error| Error::InBody {
+                    body: self.bodies[root].name.clone(),
+                    time: t,
+                    source: Box::new(error),
+                })?;
+            // A part whose dynamics is off is held, not integrated (JEOD DynBody): its loads
+            // are still collected, and its rates stay what they were.
+            if !model.translational {
+                state.position = s.position;
+                state.velocity = s.velocity;
+            }
+            if !model.rotational {
+                state.attitude = *s.attitude().as_unit_quaternion();
+                state.ang_vel = s.ang_vel;
+            }
             if !self.pending_user_states[range.clone()]
                 .iter()
                 .all(|x| x.is_finite())
@@ -217,7 +263,7 @@ impl World {
                         .into(),
                 });
             }
-            self.pending.push((root, state, model, range));
+            self.pending.push((root, state, model, segments));
         }
         // The planets at the step's end (before anything is committed: an ephemeris error
         // leaves the World as it was).
@@ -232,9 +278,11 @@ impl World {
         }
         // Commit.
         for k in 0..self.pending.len() {
-            let (root, state, _, range) = self.pending[k].clone();
-            if let Some(u) = self.user_states.get_mut(root) {
-                u.values.copy_from_slice(&self.pending_user_states[range]);
+            let (root, state, _, segments) = self.pending[k].clone();
+            for (body, range) in &self.pending_user_segments[segments] {
+                if let Some(u) = self.user_states.get_mut(*body) {
+                    u.values.copy_from_slice(&self.pending_user_states[range.clone()]);
+                }
             }
             let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
             if let Some(target) = self.frames.state_mut(frame) {

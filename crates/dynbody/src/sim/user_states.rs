@@ -1,6 +1,10 @@
-//! User states: an ODE of the user's integrated in lockstep with a root body, by the same
+//! User states: an ODE of the user's integrated in lockstep with a body, by the same
 //! integrator and at the same stages (JEOD's associated integrable objects, spec §3.1), e.g.
 //! a propellant tank's mass, a battery's charge or an accumulated sensor angle.
+//!
+//! The user states of every body of a tree are integrated with the tree's root, whatever
+//! attaches or detaches: JEOD moves a child's integrable objects to its root on attach and
+//! back on detach, so a child's states never stop.
 
 use std::sync::Arc;
 
@@ -12,8 +16,9 @@ use crate::integ::RigidState;
 use crate::sim::World;
 
 /// `derivative(t, body_state, values, derivative_out)`: the time derivative of the user's
-/// values at a stage, given the stage time (s from the start), the root body's integrated
-/// frame state at that stage, and the values at that stage.
+/// values at a stage, given the stage time (s from the start), the integrated frame state of
+/// the body's tree at that stage (its root's: for an attached body, the composite's), and
+/// the values at that stage.
 pub type UserStateDerivative = Arc<dyn Fn(f64, &RigidState, &[f64], &mut [f64]) + Send + Sync>;
 
 /// A body's user states.
@@ -36,8 +41,8 @@ impl std::fmt::Debug for UserStates {
 }
 
 impl World {
-    /// Attaches user states to a root body: `initial` values (finite) and their derivative.
-    /// They are integrated with the body from the next step on (the body's multi-step
+    /// Attaches user states to a body: `initial` values (finite) and their derivative. They
+    /// are integrated with the body's tree from the next step on (the tree's multi-step
     /// history restarts). Replaces any user states the body had.
     pub fn set_user_states(
         &mut self,
@@ -46,13 +51,8 @@ impl World {
         derivative: UserStateDerivative,
     ) -> Result<()> {
         let b = self.body(body)?;
-        if b.parent.is_some() {
-            return Err(Error::InvalidValue {
-                what: format!("user states of body '{}'", b.name),
-                rule: "they are integrated with a root body; this body is attached to a parent".into(),
-            });
-        }
         Error::check_finite(|| format!("user states of body '{}'", b.name), &initial)?;
+        let root = self.root_body(body)?;
         self.user_states.insert(
             body,
             UserStates {
@@ -60,7 +60,7 @@ impl World {
                 derivative: Some(derivative),
             },
         );
-        self.integrators.remove(body);
+        self.integrators.remove(root);
         Ok(())
     }
 

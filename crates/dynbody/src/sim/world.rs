@@ -38,13 +38,17 @@ pub struct World {
     /// Step scratch: the roots (reused, so the step loop allocates nothing after the first step).
     #[serde(skip)]
     pub(crate) roots: Vec<BodyId>,
-    /// Step scratch: new states before they are committed (with the range of their user
-    /// states in `pending_user_states`).
+    /// Step scratch: new states before they are committed (with the range of their tree's
+    /// user-state segments in `pending_user_segments`).
     #[serde(skip)]
     pub(crate) pending: Vec<(BodyId, RigidState, RigidBodyModel, std::ops::Range<usize>)>,
     /// Step scratch: new user-state values, all roots in a row.
     #[serde(skip)]
     pub(crate) pending_user_states: Vec<f64>,
+    /// Scratch of the step: which body's user states occupy which range of
+    /// `pending_user_states` (every body of a tree, in the tree's pre-order).
+    #[serde(skip)]
+    pub(crate) pending_user_segments: Vec<(BodyId, std::ops::Range<usize>)>,
     /// User states of root bodies.
     pub(crate) user_states: SecondaryMap<BodyId, super::UserStates>,
     /// The planets, if installed ([`World::set_environment`]).
@@ -87,6 +91,7 @@ impl Default for World {
             roots: Vec::new(),
             pending: Vec::new(),
             pending_user_states: Vec::new(),
+            pending_user_segments: Vec::new(),
             user_states: Default::default(),
             environment: None,
             body_gravity: Default::default(),
