@@ -303,3 +303,26 @@ def test_item10_divergence_names_the_body_and_the_time():
     with pytest.raises(dynbody.NonFiniteError, match=r"body 'b', step from t = 0\.5 s: .*NaN or infinity"):
         w.step(0.1)
     assert (w.state("b.composite_body").position.tolist(), w.time) == before
+
+
+def test_item10_a_closed_output_pipe_is_not_an_error(tmp_path, monkeypatch, capsys):
+    """`dynbody run … | head -c1`: the reader closing the pipe early ends the command quietly
+    with exit 0 (it printed `[Errno 32] Broken pipe` and exited 2: the `except
+    BrokenPipeError` came after an `except OSError` that caught it first). The closed pipe is
+    a stdout whose writes raise BrokenPipeError, as they do after the reader exits."""
+    import io
+
+    from dynbody import cli
+    from dynbody.examples import example_path
+
+    class ClosedPipe(io.TextIOBase):
+        def write(self, text):
+            raise BrokenPipeError(32, "Broken pipe")
+
+        def fileno(self):
+            raise io.UnsupportedOperation("no file descriptor")
+
+    monkeypatch.setattr(sys, "stdout", ClosedPipe())
+    code = cli.main(["run", str(example_path("tumbling_tug")), "--out", str(tmp_path), "--no-progress"])
+    assert code == 0
+    assert "Broken pipe" not in capsys.readouterr().err
