@@ -394,7 +394,7 @@ fn bad_input_is_rejected() {
     // Missing and corrupt files: DataFile errors naming the path (and the rule).
     let missing = SphericalHarmonicField::load(&table("no_such_field.txt")).unwrap_err();
     assert!(
-        matches!(&missing, Error::DataFile { path, reason } if path.contains("no_such_field.txt") && reason == "not found"),
+        matches!(&missing, Error::DataFile { path, reason } if path.contains("no_such_field.txt") && reason.starts_with("not found")),
         "{missing}"
     );
     let dir = std::env::temp_dir().join(format!("dynbody_gravity_{}", std::process::id()));

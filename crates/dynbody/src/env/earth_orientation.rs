@@ -68,6 +68,7 @@ use hifitime::leap_seconds::LatestLeapSeconds;
 use hifitime::Epoch;
 use serde::{Deserialize, Serialize};
 
+use super::data_file::number as shown;
 use crate::error::{Error, Result};
 use crate::math::{Matrix3, Vector3};
 
@@ -208,83 +209,201 @@ fn lerp_optional(a: Option<f64>, b: Option<f64>, fraction: f64) -> f64 {
     }
 }
 
+/// MJD of 1960-01-01, when UTC began: the earliest day an EOP row may have.
+const MIN_MJD: f64 = 36_934.0;
+/// MJD of 2100-01-01: the latest day an EOP row may have (the IERS predicts one year ahead).
+const MAX_MJD: f64 = 88_069.0;
+/// Largest |x_p|, |y_p| accepted, arcsec. The pole has stayed within 0.6″ of the ITRF pole
+/// since 1962 (finals2000A.all: |x_p| ≤ 0.33″, |y_p| ≤ 0.60″); a larger value is a damaged
+/// column.
+const MAX_POLE_ARCSECONDS: f64 = 2.0;
+/// Largest |LOD| accepted, ms (finals2000A.all: |LOD| ≤ 4.1 ms since 1973).
+const MAX_LOD_MILLISECONDS: f64 = 10.0;
+/// Largest |dX|, |dY| accepted, mas (finals2000A.all: ≤ 9 mas since 1973).
+const MAX_POLE_OFFSET_MILLIARCSECONDS: f64 = 100.0;
+
+/// A column field of a finals2000A line: its label, 1-based inclusive columns, and the
+/// largest magnitude accepted (`f64::INFINITY`: any).
+struct Field {
+    label: &'static str,
+    first: usize,
+    last: usize,
+    limit: f64,
+    unit: &'static str,
+}
+
+const MJD_FIELD: Field = Field {
+    label: "MJD",
+    first: 8,
+    last: 15,
+    limit: f64::INFINITY,
+    unit: "",
+};
+const X_POLE_FIELD: Field = Field {
+    label: "x_p",
+    first: 19,
+    last: 27,
+    limit: MAX_POLE_ARCSECONDS,
+    unit: "arcsec",
+};
+const Y_POLE_FIELD: Field = Field {
+    label: "y_p",
+    first: 38,
+    last: 46,
+    limit: MAX_POLE_ARCSECONDS,
+    unit: "arcsec",
+};
+const UT1_FIELD: Field = Field {
+    label: "UT1-UTC",
+    first: 59,
+    last: 68,
+    limit: f64::INFINITY,
+    unit: "s",
+};
+const LOD_FIELD: Field = Field {
+    label: "LOD",
+    first: 80,
+    last: 86,
+    limit: MAX_LOD_MILLISECONDS,
+    unit: "ms",
+};
+const DX_FIELD: Field = Field {
+    label: "dX",
+    first: 98,
+    last: 106,
+    limit: MAX_POLE_OFFSET_MILLIARCSECONDS,
+    unit: "mas",
+};
+const DY_FIELD: Field = Field {
+    label: "dY",
+    first: 117,
+    last: 125,
+    limit: MAX_POLE_OFFSET_MILLIARCSECONDS,
+    unit: "mas",
+};
+
 impl EopTable {
     /// Reads an IERS `finals2000A` file (`.all`, `.data` or `.daily`).
     ///
-    /// Errors: [`Error::DataFile`] naming the path when the file is missing or unreadable, or
-    /// when its content is corrupt (see [`EopTable::parse`]).
+    /// Errors: [`Error::DataFile`] naming the path when the file is missing (the message
+    /// names the package that ships finals2000A.all) or unreadable, or when its content is
+    /// corrupt (see [`EopTable::parse`]).
     pub fn load(path: &Path) -> Result<Self> {
-        let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| Error::DataFile {
-            path: shown.clone(),
-            reason: if error.kind() == std::io::ErrorKind::NotFound {
-                "file not found".to_string()
-            } else {
-                format!("cannot be read: {error}")
-            },
-        })?;
-        Self::parse(&text, &shown)
+        let bytes = super::data_file::read(path)?;
+        Self::from_bytes(&bytes, &path.display().to_string())
     }
 
     /// Parses the text of a `finals2000A` file; `name` names it in errors and in
+    /// [`EopTable::name`]. See [`EopTable::from_bytes`].
+    pub fn parse(text: &str, name: &str) -> Result<Self> {
+        Self::from_bytes(text.as_bytes(), name)
+    }
+
+    /// Parses the bytes of a `finals2000A` file; `name` names it in errors and in
     /// [`EopTable::name`].
     ///
     /// Per line (columns of `ReadMe.finals2000A`): MJD (8–15), Bulletin A x_p (19–27, arcsec),
     /// y_p (38–46, arcsec), UT1 − UTC (59–68, s), LOD (80–86, ms, may be blank), dX (98–106,
-    /// mas, may be blank), dY (117–125, mas, may be blank). Blank lines are skipped; the first
-    /// line with blank polar motion or UT1 − UTC ends the table.
+    /// mas, may be blank), dY (117–125, mas, may be blank). Lines end with LF or CR LF;
+    /// blank lines are skipped; the first line with blank polar motion or UT1 − UTC ends the
+    /// table.
     ///
-    /// Errors ([`Error::DataFile`], `path` = `name`): a line that is not ASCII or has a
-    /// malformed or non-finite number (line and columns named), |UT1 − UTC| ≥ 1 s, MJDs not
-    /// strictly increasing, a step of UT1 − TAI between rows that is not explained by
-    /// hifitime's leap seconds (> 0.5 s), fewer than two rows.
-    pub fn parse(text: &str, name: &str) -> Result<Self> {
+    /// Errors ([`Error::DataFile`], `path` = `name`, naming the line and the rule): a line
+    /// that is not ASCII (the column of the first other byte named); a malformed or
+    /// non-finite number (columns named); a line that ends inside a field (truncated); an MJD
+    /// outside 1960–2100 (MJD 36934 to 88069), MJDs not strictly increasing;
+    /// |UT1 − UTC| ≥ 1 s; |x_p|, |y_p| above 2″, |LOD| above 10 ms or |dX|, |dY| above 100 mas
+    /// (several times the largest observed values: a damaged column); a step of UT1 − TAI
+    /// between rows that is not explained by hifitime's leap seconds (> 0.5 s); fewer than
+    /// two rows.
+    ///
+    /// Memory: one row (88 bytes) per line of at least 59 characters, reserved exactly, so at
+    /// most 1.5 × the file's size.
+    pub fn from_bytes(bytes: &[u8], name: &str) -> Result<Self> {
         let corrupt = |reason: String| Error::DataFile {
             path: name.to_string(),
             reason,
         };
+        let lines = || {
+            bytes
+                .split(|&b| b == b'\n')
+                .map(|line| line.strip_suffix(b"\r").unwrap_or(line))
+        };
+        // Rows need the UT1 − UTC columns, so only lines reaching column 59 can be rows.
+        let candidates = lines().filter(|line| line.len() >= UT1_FIELD.first).count();
         let mut rows: Vec<EopRow> = Vec::new();
-        for (index, line) in text.lines().enumerate() {
+        rows.try_reserve_exact(candidates)
+            .map_err(|error| corrupt(format!("cannot hold {candidates} rows ({error})")))?;
+        for (index, raw) in lines().enumerate() {
             let line_number = index + 1;
+            if let Some(column) = raw.iter().position(|b| !b.is_ascii()) {
+                return Err(corrupt(format!(
+                    "line {line_number}: byte 0x{:02x} at column {} is not ASCII text (not an IERS \
+                     finals2000A file?)",
+                    raw.get(column).copied().unwrap_or(0),
+                    column + 1
+                )));
+            }
+            let Ok(line) = std::str::from_utf8(raw) else {
+                return Err(corrupt(format!("line {line_number} is not text")));
+            };
             if line.trim().is_empty() {
                 continue;
             }
-            if !line.is_ascii() {
-                return Err(corrupt(format!(
-                    "line {line_number} is not ASCII text (not an IERS finals2000A file?)"
-                )));
-            }
-            let number = |first: usize, last: usize, label: &str| -> Result<Option<f64>> {
-                let field = columns(line, first, last);
-                if field.is_empty() {
+            let number = |field: &Field| -> Result<Option<f64>> {
+                let text = columns(line, field.first, field.last);
+                if text.is_empty() {
                     return Ok(None);
                 }
-                match field.parse::<f64>() {
-                    Ok(value) if value.is_finite() => Ok(Some(value)),
+                let (first, last, label) = (field.first, field.last, field.label);
+                let length = line.len();
+                if (first..last).contains(&length) {
+                    return Err(corrupt(format!(
+                        "line {line_number} ends at column {length}, inside the {label} field \
+                         (columns {first}-{last}): the line is truncated"
+                    )));
+                }
+                match text.parse::<f64>() {
+                    Ok(value) if value.is_finite() && value.abs() <= field.limit => Ok(Some(value)),
+                    Ok(value) if value.is_finite() => Err(corrupt(format!(
+                        "line {line_number}: {label} (columns {first}-{last}) = {} {}: |{label}| \
+                         must not exceed {} {} (a damaged column?)",
+                        shown(value),
+                        field.unit,
+                        field.limit,
+                        field.unit
+                    ))),
                     _ => Err(corrupt(format!(
-                        "line {line_number}: {label} (columns {first}-{last}) '{field}' is not a number"
+                        "line {line_number}: {label} (columns {first}-{last}) '{text}' is not a finite number"
                     ))),
                 }
             };
-            let Some(mjd_utc) = number(8, 15, "MJD")? else {
+            let Some(mjd_utc) = number(&MJD_FIELD)? else {
                 return Err(corrupt(format!(
                     "line {line_number}: MJD (columns 8-15) is blank"
                 )));
             };
-            let x_pole = number(19, 27, "x_p")?;
-            let y_pole = number(38, 46, "y_p")?;
-            let ut1_minus_utc = number(59, 68, "UT1-UTC")?;
+            if !(MIN_MJD..=MAX_MJD).contains(&mjd_utc) {
+                return Err(corrupt(format!(
+                    "line {line_number}: MJD {} is outside MJD {MIN_MJD} to {MAX_MJD} (1960 to 2100)",
+                    shown(mjd_utc)
+                )));
+            }
+            let x_pole = number(&X_POLE_FIELD)?;
+            let y_pole = number(&Y_POLE_FIELD)?;
+            let ut1_minus_utc = number(&UT1_FIELD)?;
             let (Some(x_pole), Some(y_pole), Some(ut1_minus_utc)) = (x_pole, y_pole, ut1_minus_utc) else {
                 break;
             };
             if ut1_minus_utc.abs() >= 1.0 {
                 return Err(corrupt(format!(
-                    "line {line_number}: UT1-UTC = {ut1_minus_utc} s, but |UT1-UTC| stays below 0.9 s"
+                    "line {line_number}: UT1-UTC = {} s, but |UT1-UTC| stays below 0.9 s",
+                    shown(ut1_minus_utc)
                 )));
             }
-            let length_of_day_excess = number(80, 86, "LOD")?.map(|ms| ms * 1e-3);
-            let dx = number(98, 106, "dX")?.map(|mas| mas * RADIANS_PER_MILLIARCSECOND);
-            let dy = number(117, 125, "dY")?.map(|mas| mas * RADIANS_PER_MILLIARCSECOND);
+            let length_of_day_excess = number(&LOD_FIELD)?.map(|ms| ms * 1e-3);
+            let dx = number(&DX_FIELD)?.map(|mas| mas * RADIANS_PER_MILLIARCSECOND);
+            let dy = number(&DY_FIELD)?.map(|mas| mas * RADIANS_PER_MILLIARCSECOND);
             let tai_minus_utc = tai_minus_utc_at_mjd_utc(mjd_utc);
             if let Some(previous) = rows.last() {
                 if mjd_utc <= previous.mjd_utc {

@@ -182,225 +182,80 @@ impl SphericalHarmonicField {
     ///   `# mu … = <value> m^3/s^2` and `# reference radius … = <value> m` give μ (m³/s²) and
     ///   R (m), then rows `n m C̄nm S̄nm`;
     /// - ICGEM `.gfc` files (static fields): header keys `earth_gravity_constant`, `radius`,
-    ///   `norm` (must be `fully_normalized` when present), `end_of_head`, then rows
+    ///   `max_degree` (when present, the rows must end at that degree), `norm` (must be
+    ///   `fully_normalized` when present), `end_of_head`, then rows
     ///   `gfc n m C̄nm S̄nm [σC σS]`. `D` exponents (`1.0D-06`) are accepted.
     ///
     /// Coefficients are fully normalized. `C̄_00 = 1` is implicit (a listed `0 0` row must be
     /// `1 0`); degree-1 rows are optional (zero when absent); every `(n, m)` with
-    /// `2 ≤ n ≤ n_max` must be listed exactly once. `n_max ≤` [`MAX_DEGREE`].
+    /// `2 ≤ n ≤ n_max` must be listed exactly once, and at least one row must be given.
+    /// `n_max ≤` [`MAX_DEGREE`].
     ///
     /// Errors ([`Error::InvalidValue`], `what` names `name` and the 1-based line number):
-    /// unparsable rows, `m > n`, degree above [`MAX_DEGREE`], non-finite values, duplicates;
-    /// also missing μ/R or missing rows (without a line number).
+    /// unparsable rows, `m > n`, degree above [`MAX_DEGREE`] (in a row or in the header),
+    /// non-finite values, duplicates; also missing μ/R, no rows, missing rows or rows that
+    /// do not end at the header's `max_degree` (without a line number).
+    ///
+    /// Memory: the coefficients are held in arrays for [`MAX_DEGREE`] (2,145 entries each)
+    /// whatever the text, so a table costs the same bounded amount however long it is.
     pub fn from_table(text: &str, name: &str) -> Result<Self> {
-        let line_err = |line: usize, rule: String| Error::InvalidValue {
-            what: format!("gravity table '{name}' line {line}"),
-            rule,
-        };
-        let mut mu: Option<f64> = None;
-        let mut radius: Option<f64> = None;
-        let mut rows: Vec<(usize, usize, usize, f64, f64)> = Vec::new(); // (line, n, m, C, S)
-                                                                         // An ICGEM file may start with free text; everything before `end_of_head` is header.
-        let mut in_icgem_head = text
-            .lines()
-            .any(|l| l.split_whitespace().next() == Some("begin_of_head"));
-        const ICGEM_KEYS: [&str; 11] = [
-            "begin_of_head",
-            "product_type",
-            "modelname",
-            "model_name",
-            "earth_gravity_constant",
-            "gravity_constant",
-            "radius",
-            "max_degree",
-            "norm",
-            "tide_system",
-            "errors",
-        ];
-        for (k, raw) in text.lines().enumerate() {
-            let lineno = k + 1;
-            let line = raw.trim();
-            if line.is_empty() {
-                continue;
-            }
-            if let Some(comment) = line.strip_prefix('#') {
-                let comment = comment.trim();
-                let value_after_eq = || -> Result<f64> {
-                    let rest = comment.split_once('=').map(|(_, r)| r.trim()).unwrap_or("");
-                    let tok = rest.split_whitespace().next().unwrap_or("");
-                    parse_number(tok).ok_or_else(|| {
-                        line_err(
-                            lineno,
-                            format!("cannot read a number after '=' in header line '{comment}'"),
-                        )
-                    })
-                };
-                if comment.starts_with("mu") && comment.contains('=') && mu.is_none() {
-                    mu = Some(value_after_eq()?);
-                } else if comment.starts_with("reference radius") && comment.contains('=') && radius.is_none()
-                {
-                    radius = Some(value_after_eq()?);
-                }
-                continue;
-            }
-            let mut toks = line.split_whitespace();
-            let first = toks.next().unwrap_or("");
-            if first == "end_of_head" {
-                in_icgem_head = false;
-                continue;
-            }
-            if ICGEM_KEYS.contains(&first) && rows.is_empty() {
-                in_icgem_head = true;
-            }
-            if in_icgem_head {
-                let value = toks.next().unwrap_or("");
-                match first {
-                    "earth_gravity_constant" | "gravity_constant" => {
-                        mu = Some(parse_number(value).ok_or_else(|| {
-                            line_err(lineno, format!("'{first}' needs a number, found '{value}'"))
-                        })?);
-                    }
-                    "radius" => {
-                        radius = Some(parse_number(value).ok_or_else(|| {
-                            line_err(lineno, format!("'radius' needs a number, found '{value}'"))
-                        })?);
-                    }
-                    "norm" if value != "fully_normalized" => {
-                        return Err(line_err(
-                            lineno,
-                            format!("only fully normalized coefficients are supported, found norm '{value}'"),
-                        ));
-                    }
-                    _ => {}
-                }
-                continue;
-            }
-            let fields: Vec<&str> = if first == "gfc" {
-                toks.collect()
-            } else if first == "gfct" || first == "trnd" || first == "asin" || first == "acos" {
-                return Err(line_err(
-                    lineno,
-                    format!("time-variable ICGEM rows ('{first}') are not supported"),
-                ));
-            } else {
-                line.split_whitespace().collect()
-            };
-            if fields.len() < 4 {
-                return Err(line_err(
-                    lineno,
-                    format!("expected 'n m Cnm Snm', found '{line}' ({} fields)", fields.len()),
-                ));
-            }
-            let n: usize = fields[0].parse().map_err(|_| {
-                line_err(
-                    lineno,
-                    format!("degree '{}' is not a non-negative integer", fields[0]),
-                )
-            })?;
-            let m: usize = fields[1].parse().map_err(|_| {
-                line_err(
-                    lineno,
-                    format!("order '{}' is not a non-negative integer", fields[1]),
-                )
-            })?;
-            let cnm = parse_number(fields[2])
-                .ok_or_else(|| line_err(lineno, format!("Cnm '{}' is not a number", fields[2])))?;
-            let snm = parse_number(fields[3])
-                .ok_or_else(|| line_err(lineno, format!("Snm '{}' is not a number", fields[3])))?;
-            if m > n {
-                return Err(line_err(lineno, format!("order {m} exceeds degree {n}")));
-            }
-            if n > MAX_DEGREE {
-                return Err(line_err(
-                    lineno,
-                    format!("degree {n} exceeds the supported maximum {MAX_DEGREE}"),
-                ));
-            }
-            if !cnm.is_finite() || !snm.is_finite() {
-                return Err(line_err(lineno, "coefficients must be finite".to_string()));
-            }
-            if n == 0 && ((cnm - 1.0).abs() > 1e-12 || snm != 0.0) {
-                return Err(line_err(
-                    lineno,
-                    format!("C00 must be 1 and S00 0, found {cnm} {snm}"),
-                ));
-            }
-            rows.push((lineno, n, m, cnm, snm));
-        }
-        let what = || format!("gravity table '{name}'");
-        let mu = mu.ok_or_else(|| Error::InvalidValue {
-            what: what(),
-            rule: "no gravitational parameter (a '# mu ... = <value> m^3/s^2' line or \
-                   'earth_gravity_constant')"
-                .into(),
+        let table = parse_table(text).map_err(|fault| Error::InvalidValue {
+            what: match (fault.line, fault.subject) {
+                (Some(line), _) => format!("gravity table '{name}' line {line}"),
+                (None, Some(subject)) => format!("gravity table '{name}' {subject}"),
+                (None, None) => format!("gravity table '{name}'"),
+            },
+            rule: fault.rule,
         })?;
-        let radius = radius.ok_or_else(|| Error::InvalidValue {
-            what: what(),
-            rule: "no reference radius (a '# reference radius ... = <value> m' line or 'radius')".into(),
-        })?;
-        if !(mu.is_finite() && mu > 0.0) {
-            return Err(Error::InvalidValue {
-                what: format!("{} mu", what()),
-                rule: format!("must be > 0, is {mu}"),
-            });
-        }
-        if !(radius.is_finite() && radius > 0.0) {
-            return Err(Error::InvalidValue {
-                what: format!("{} reference radius", what()),
-                rule: format!("must be > 0, is {radius}"),
-            });
-        }
-        let max_degree = rows.iter().map(|r| r.1).max().unwrap_or(0);
-        let np = idx(max_degree, max_degree) + 1;
-        let mut c = vec![0.0; np];
-        let mut s = vec![0.0; np];
-        let mut seen: Vec<Option<usize>> = vec![None; np];
-        c[0] = 1.0;
-        for &(lineno, n, m, cnm, snm) in &rows {
-            let i = idx(n, m);
-            if let Some(first) = seen[i] {
-                return Err(line_err(
-                    lineno,
-                    format!("coefficient ({n}, {m}) already given on line {first}"),
-                ));
-            }
-            seen[i] = Some(lineno);
-            c[i] = cnm;
-            s[i] = if m == 0 { 0.0 } else { snm };
-        }
-        for n in 2..=max_degree {
-            for m in 0..=n {
-                if seen[idx(n, m)].is_none() {
-                    return Err(Error::InvalidValue {
-                        what: what(),
-                        rule: format!("coefficient ({n}, {m}) is missing (max degree {max_degree})"),
-                    });
-                }
-            }
-        }
-        Ok(Self::build(name.to_string(), mu, radius, max_degree, c, s))
+        Ok(Self::build(
+            name.to_string(),
+            table.mu,
+            table.radius,
+            table.max_degree,
+            table.c,
+            table.s,
+        ))
     }
 
-    /// Reads and parses a table file (see [`Self::from_table`]); the field is named after the
-    /// file stem. A missing, unreadable or malformed file is [`Error::DataFile`] naming the
-    /// path (and, for a malformed one, the rule it breaks).
-    pub fn load(path: &Path) -> Result<Self> {
+    /// Parses the bytes of a table file at `path` (see [`Self::from_table`]); the field is
+    /// named after the file stem.
+    ///
+    /// Errors: [`Error::DataFile`] naming `path`, the line and the rule: a line that is not
+    /// UTF-8 text, or any rule of [`Self::from_table`].
+    pub fn from_file_bytes(bytes: &[u8], path: &Path) -> Result<Self> {
+        let shown = path.display().to_string();
         let data_file = |reason: String| Error::DataFile {
-            path: path.display().to_string(),
-            reason,
+            path: shown.clone(),
+            reason: format!("not a valid gravity table: {reason}"),
         };
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            data_file(if e.kind() == std::io::ErrorKind::NotFound {
-                "not found".into()
-            } else {
-                format!("cannot be read as a gravity table: {e}")
+        let text = super::data_file::utf8(bytes, &shown)?;
+        let table = parse_table(text).map_err(|fault| {
+            data_file(match (fault.line, fault.subject) {
+                (Some(line), _) => format!("line {line}: {}", fault.rule),
+                (None, Some(subject)) => format!("{subject} {}", fault.rule),
+                (None, None) => fault.rule,
             })
         })?;
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
-        Self::from_table(&text, &name).map_err(|e| data_file(format!("not a valid gravity table: {e}")))
+        Ok(Self::build(
+            name,
+            table.mu,
+            table.radius,
+            table.max_degree,
+            table.c,
+            table.s,
+        ))
+    }
+
+    /// Reads and parses a table file (see [`Self::from_table`]); the field is named after the
+    /// file stem. A missing, unreadable or malformed file is [`Error::DataFile`] naming the
+    /// path (and, for a malformed one, the line and the rule it breaks).
+    pub fn load(path: &Path) -> Result<Self> {
+        let bytes = super::data_file::read(path)?;
+        Self::from_file_bytes(&bytes, path)
     }
 
     /// Names of the tables shipped inside the library (copies of `data/gravity/`).
@@ -660,6 +515,310 @@ impl SphericalHarmonicField {
             }
         }
     }
+}
+
+/// A rule a coefficient table breaks: where (a 1-based line, or a subject such as `"mu"`)
+/// and the rule.
+struct TableFault {
+    line: Option<usize>,
+    subject: Option<&'static str>,
+    rule: String,
+}
+
+impl TableFault {
+    fn at(line: usize, rule: String) -> Self {
+        TableFault {
+            line: Some(line),
+            subject: None,
+            rule,
+        }
+    }
+
+    fn table(subject: Option<&'static str>, rule: String) -> Self {
+        TableFault {
+            line: None,
+            subject,
+            rule,
+        }
+    }
+}
+
+/// A table's content, checked.
+struct ParsedTable {
+    mu: f64,
+    radius: f64,
+    max_degree: usize,
+    c: Vec<f64>,
+    s: Vec<f64>,
+}
+
+/// Coefficients of degrees `0..=MAX_DEGREE`, packed.
+const PACKED_COEFFICIENTS: usize = (MAX_DEGREE + 1) * (MAX_DEGREE + 2) / 2;
+
+/// The ICGEM header keys (a line starting with one of them before any row is header).
+const ICGEM_KEYS: [&str; 11] = [
+    "begin_of_head",
+    "product_type",
+    "modelname",
+    "model_name",
+    "earth_gravity_constant",
+    "gravity_constant",
+    "radius",
+    "max_degree",
+    "norm",
+    "tide_system",
+    "errors",
+];
+
+/// Parses the text of a coefficient table (the rules of
+/// [`SphericalHarmonicField::from_table`]).
+fn parse_table(text: &str) -> std::result::Result<ParsedTable, TableFault> {
+    use super::data_file::quoted;
+    let mut mu: Option<f64> = None;
+    let mut radius: Option<f64> = None;
+    // (max_degree, line) of an ICGEM header.
+    let mut header_degree: Option<(usize, usize)> = None;
+    // Fixed-size arrays for the largest accepted degree: the memory does not depend on
+    // what the text claims.
+    let mut c = vec![0.0; PACKED_COEFFICIENTS];
+    let mut s = vec![0.0; PACKED_COEFFICIENTS];
+    // The line (1-based) that gave each coefficient; 0: not given.
+    let mut seen = vec![0_usize; PACKED_COEFFICIENTS];
+    c[0] = 1.0;
+    let mut max_degree = 0;
+    let mut rows = 0_usize;
+    // An ICGEM file may start with free text; everything before `end_of_head` is header.
+    let mut in_icgem_head = text
+        .lines()
+        .any(|l| l.split_whitespace().next() == Some("begin_of_head"));
+    for (k, raw) in text.lines().enumerate() {
+        let lineno = k + 1;
+        let line = raw.trim();
+        if line.is_empty() {
+            continue;
+        }
+        if let Some(comment) = line.strip_prefix('#') {
+            let comment = comment.trim();
+            let value_after_eq = || -> std::result::Result<f64, TableFault> {
+                let rest = comment.split_once('=').map(|(_, r)| r.trim()).unwrap_or("");
+                let tok = rest.split_whitespace().next().unwrap_or("");
+                parse_number(tok).ok_or_else(|| {
+                    TableFault::at(
+                        lineno,
+                        format!(
+                            "cannot read a number after '=' in header line '{}'",
+                            quoted(comment)
+                        ),
+                    )
+                })
+            };
+            if comment.starts_with("mu") && comment.contains('=') && mu.is_none() {
+                mu = Some(value_after_eq()?);
+            } else if comment.starts_with("reference radius") && comment.contains('=') && radius.is_none() {
+                radius = Some(value_after_eq()?);
+            }
+            continue;
+        }
+        let mut toks = line.split_whitespace();
+        let first = toks.next().unwrap_or("");
+        if first == "end_of_head" {
+            in_icgem_head = false;
+            continue;
+        }
+        if ICGEM_KEYS.contains(&first) && rows == 0 {
+            in_icgem_head = true;
+        }
+        if in_icgem_head {
+            let value = toks.next().unwrap_or("");
+            let number = |key: &str| {
+                parse_number(value).ok_or_else(|| {
+                    TableFault::at(
+                        lineno,
+                        format!("'{key}' needs a number, found '{}'", quoted(value)),
+                    )
+                })
+            };
+            match first {
+                "earth_gravity_constant" | "gravity_constant" => mu = Some(number(first)?),
+                "radius" => radius = Some(number(first)?),
+                "max_degree" => {
+                    let degree: usize = value.parse().map_err(|_| {
+                        TableFault::at(
+                            lineno,
+                            format!(
+                                "'max_degree' needs a non-negative integer, found '{}'",
+                                quoted(value)
+                            ),
+                        )
+                    })?;
+                    if degree > MAX_DEGREE {
+                        return Err(TableFault::at(
+                            lineno,
+                            format!("max_degree {degree} exceeds the supported maximum {MAX_DEGREE}"),
+                        ));
+                    }
+                    header_degree = Some((degree, lineno));
+                }
+                "norm" if value != "fully_normalized" => {
+                    return Err(TableFault::at(
+                        lineno,
+                        format!(
+                            "only fully normalized coefficients are supported, found norm '{}'",
+                            quoted(value)
+                        ),
+                    ));
+                }
+                _ => {}
+            }
+            continue;
+        }
+        if first == "gfct" || first == "trnd" || first == "asin" || first == "acos" {
+            return Err(TableFault::at(
+                lineno,
+                format!("time-variable ICGEM rows ('{first}') are not supported"),
+            ));
+        }
+        // The first four fields of the row (after `gfc`), and how many there are.
+        let mut fields = [""; 4];
+        let mut count = 0;
+        let row_tokens = if first == "gfc" {
+            toks
+        } else {
+            line.split_whitespace()
+        };
+        for token in row_tokens {
+            if let Some(slot) = fields.get_mut(count) {
+                *slot = token;
+            }
+            count += 1;
+        }
+        if count < 4 {
+            return Err(TableFault::at(
+                lineno,
+                format!(
+                    "expected 'n m Cnm Snm', found '{}' ({count} fields)",
+                    quoted(line)
+                ),
+            ));
+        }
+        let [degree, order, c_text, s_text] = fields;
+        let n: usize = degree.parse().map_err(|_| {
+            TableFault::at(
+                lineno,
+                format!("degree '{}' is not a non-negative integer", quoted(degree)),
+            )
+        })?;
+        let m: usize = order.parse().map_err(|_| {
+            TableFault::at(
+                lineno,
+                format!("order '{}' is not a non-negative integer", quoted(order)),
+            )
+        })?;
+        let cnm = parse_number(c_text)
+            .ok_or_else(|| TableFault::at(lineno, format!("Cnm '{}' is not a number", quoted(c_text))))?;
+        let snm = parse_number(s_text)
+            .ok_or_else(|| TableFault::at(lineno, format!("Snm '{}' is not a number", quoted(s_text))))?;
+        if m > n {
+            return Err(TableFault::at(lineno, format!("order {m} exceeds degree {n}")));
+        }
+        if n > MAX_DEGREE {
+            return Err(TableFault::at(
+                lineno,
+                format!("degree {n} exceeds the supported maximum {MAX_DEGREE}"),
+            ));
+        }
+        if !cnm.is_finite() || !snm.is_finite() {
+            return Err(TableFault::at(lineno, "coefficients must be finite".to_string()));
+        }
+        if n == 0 && ((cnm - 1.0).abs() > 1e-12 || snm != 0.0) {
+            return Err(TableFault::at(
+                lineno,
+                format!("C00 must be 1 and S00 0, found {cnm} {snm}"),
+            ));
+        }
+        // n ≤ MAX_DEGREE and m ≤ n: inside the arrays.
+        let i = idx(n, m);
+        if let Some(&first_line) = seen.get(i).filter(|&&line| line != 0) {
+            return Err(TableFault::at(
+                lineno,
+                format!("coefficient ({n}, {m}) already given on line {first_line}"),
+            ));
+        }
+        if let (Some(seen), Some(c), Some(s)) = (seen.get_mut(i), c.get_mut(i), s.get_mut(i)) {
+            *seen = lineno;
+            *c = cnm;
+            *s = if m == 0 { 0.0 } else { snm };
+        }
+        rows += 1;
+        max_degree = max_degree.max(n);
+    }
+    let mu = mu.ok_or_else(|| {
+        TableFault::table(
+            None,
+            "no gravitational parameter (a '# mu ... = <value> m^3/s^2' line or \
+             'earth_gravity_constant')"
+                .into(),
+        )
+    })?;
+    let radius = radius.ok_or_else(|| {
+        TableFault::table(
+            None,
+            "no reference radius (a '# reference radius ... = <value> m' line or 'radius')".into(),
+        )
+    })?;
+    if !(mu.is_finite() && mu > 0.0) {
+        return Err(TableFault::table(Some("mu"), format!("must be > 0, is {mu}")));
+    }
+    if !(radius.is_finite() && radius > 0.0) {
+        return Err(TableFault::table(
+            Some("reference radius"),
+            format!("must be > 0, is {radius}"),
+        ));
+    }
+    if rows == 0 {
+        return Err(TableFault::table(
+            None,
+            "the table lists no coefficients (a header without rows: a truncated file?)".into(),
+        ));
+    }
+    if let Some((degree, line)) = header_degree {
+        if degree != max_degree {
+            return Err(TableFault::table(
+                None,
+                format!(
+                    "the header's max_degree (line {line}) is {degree}, but the coefficients end \
+                     at degree {max_degree}{}",
+                    if max_degree < degree {
+                        " (a truncated file?)"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        }
+    }
+    for n in 2..=max_degree {
+        for m in 0..=n {
+            if seen.get(idx(n, m)).is_none_or(|&line| line == 0) {
+                return Err(TableFault::table(
+                    None,
+                    format!("coefficient ({n}, {m}) is missing (max degree {max_degree})"),
+                ));
+            }
+        }
+    }
+    let used = idx(max_degree, max_degree) + 1;
+    c.truncate(used);
+    s.truncate(used);
+    c.shrink_to_fit();
+    s.shrink_to_fit();
+    Ok(ParsedTable {
+        mu,
+        radius,
+        max_degree,
+        c,
+        s,
+    })
 }
 
 /// Parses a decimal number, accepting Fortran `D` exponents.

@@ -10,6 +10,7 @@
 //! - [`GravityControl`]: how one source acts on one body; the apparent acceleration in a
 //!   moving integration frame and gravity-gradient torque.
 
+pub(crate) mod data_file;
 pub mod earth_orientation;
 mod environment;
 mod gravity_controls;

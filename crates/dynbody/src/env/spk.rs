@@ -63,6 +63,7 @@
 use std::fmt;
 use std::path::Path;
 
+use super::data_file::number as shown;
 use crate::error::{Error, Result};
 use crate::math::Vector3;
 
@@ -95,6 +96,10 @@ const METRES_PER_KILOMETRE: f64 = 1000.0;
 /// N·INTLEN]` before the file is rejected: 1 ms, far above the rounding of epochs of a few
 /// 1e9 s (ulp ≈ 5e-7 s) and far below any real record length.
 const COVERAGE_SLACK_SECONDS: f64 = 1e-3;
+/// The highest Chebyshev degree accepted in a type 2 or 3 segment. The JPL DE files use at
+/// most degree 13 (14 coefficients per component, de421 and de440); 50 leaves room for any
+/// other producer while keeping one evaluation's cost small.
+pub const MAX_CHEBYSHEV_DEGREE: usize = 50;
 
 /// NAIF id of the J2000 frame (ICRF-aligned in the JPL DE files): the only frame evaluated.
 pub const J2000_FRAME: i32 = 1;
@@ -400,7 +405,8 @@ impl DafBytes<'_> {
             Ok(value as usize)
         } else {
             Err(self.corrupt(format!(
-                "{what} is {value}, which is not an integer in {minimum}..={maximum}"
+                "{what} is {}, which is not an integer in {minimum}..={maximum}",
+                shown(value)
             )))
         }
     }
@@ -431,30 +437,431 @@ fn printable(bytes: &[u8]) -> String {
 // Loading
 // ---------------------------------------------------------------------------------------------
 
+/// Where a summary is in the file, for messages and for reading it.
+#[derive(Debug, Clone, Copy)]
+struct SummaryPlace {
+    /// 1-based number of the segment in file order.
+    number: usize,
+    /// The summary record holding it.
+    record: usize,
+    /// 1-based position of the summary in its record.
+    position: usize,
+    /// Byte offset of the summary.
+    offset: usize,
+}
+
+/// The directory of a type 2 or 3 segment, checked against the segment's length.
+#[derive(Debug, Clone, Copy)]
+struct Directory {
+    records: usize,
+    record_size: usize,
+    coefficients: usize,
+    init: f64,
+    interval: f64,
+    with_velocity: bool,
+}
+
+/// A segment's summary, read and checked before any data is copied.
+#[derive(Debug, Clone, Copy)]
+struct Descriptor {
+    place: SummaryPlace,
+    info: SegmentInfo,
+    /// Word addresses of the segment's data, `1 ≤ begin ≤ finish ≤` the file's words.
+    begin: usize,
+    finish: usize,
+    /// `Some` for types 2 and 3.
+    directory: Option<Directory>,
+}
+
+/// `"segment 3 (summary 3 of summary record 2: 301 relative to 3, type 2)"`, for messages.
+fn segment_label(place: &SummaryPlace, info: &SegmentInfo) -> String {
+    format!(
+        "segment {} (summary {} of summary record {}: {} relative to {}, type {})",
+        place.number, place.position, place.record, info.target, info.center, info.data_type
+    )
+}
+
+impl Descriptor {
+    fn label(&self) -> String {
+        segment_label(&self.place, &self.info)
+    }
+}
+
+/// A block of data words named by one or more summaries (summaries naming the same words
+/// share one copy).
+#[derive(Debug, Clone, Copy)]
+struct DataBlock {
+    begin: usize,
+    finish: usize,
+    /// The segment (index into the descriptors) whose directory the block is copied with:
+    /// the first of type 2 or 3 naming it, else the first naming it.
+    segment: usize,
+    /// Index of the block's first record in `SpkFile::words` (blocks that are copied).
+    offset: usize,
+}
+
+/// One summary record of the chain: its number and how many summaries it holds.
+#[derive(Debug, Clone, Copy)]
+struct SummaryRecord {
+    record: usize,
+    summaries: usize,
+}
+
+impl DafBytes<'_> {
+    /// The summary records, following the `NEXT` links from `first` (FWARD), and which
+    /// records are structure (the file record, the summary records and their name records).
+    ///
+    /// Each record is read at most once (a link back to a record already read is a loop),
+    /// so there are at most as many summary records as records in the file and at most 25
+    /// summaries in each: the number of segments is bounded by the file's size (25 per
+    /// 1024 bytes).
+    fn summary_records(&self, first: i32, record_count: usize) -> Result<(Vec<SummaryRecord>, Vec<bool>)> {
+        // structure[r]: record r (1-based; index 0 unused) is the file record, a summary
+        // record or a name record; for summary records it is also the "already read" mark.
+        let mut structure = vec![false; record_count + 2];
+        let mut summary = vec![false; record_count + 1];
+        structure[1] = true;
+        let mut chain = Vec::new();
+        let mut record = usize::try_from(first).unwrap_or(0);
+        let mut link = format!("file record: FWARD = {first}");
+        if record < 2 {
+            return Err(self.corrupt(format!(
+                "{link}: the first summary record must come after the file record (record 1)"
+            )));
+        }
+        while record != 0 {
+            if record < 2 || record > record_count {
+                return Err(self.corrupt(format!(
+                    "truncated or bad link: {link} names summary record {record}, but the file has \
+                     records 1 to {record_count} (1024 bytes each) and record 1 is the file record"
+                )));
+            }
+            if summary[record] {
+                return Err(self.corrupt(format!(
+                    "{link} points back to summary record {record}, which was already read: the \
+                     summary records' NEXT links form a loop"
+                )));
+            }
+            summary[record] = true;
+            structure[record] = true;
+            structure[record + 1] = true; // its name record
+            let base = (record - 1) * RECORD_BYTES;
+            let what = format!("summary record {record}");
+            let next = self.f64_at(base, &what)?;
+            let count = self.f64_at(base + 2 * WORD_BYTES, &what)?;
+            let next = self.integral(next, 0.0, record_count as f64, &format!("{what} NEXT"))?;
+            let summaries = self.integral(
+                count,
+                0.0,
+                MAX_SUMMARIES_PER_RECORD as f64,
+                &format!("{what} NSUM"),
+            )?;
+            chain.push(SummaryRecord { record, summaries });
+            link = format!("summary record {record}: NEXT = {next}");
+            record = next;
+        }
+        Ok((chain, structure))
+    }
+
+    /// Reads and checks the summary at `place` (and, for types 2 and 3, the directory of its
+    /// data) without copying the data.
+    fn descriptor(&self, place: SummaryPlace) -> Result<Descriptor> {
+        let at = |index: usize| place.offset + index;
+        let what = format!(
+            "segment {} summary (summary record {})",
+            place.number, place.record
+        );
+        let start = self.f64_at(at(0), &what)?;
+        let end = self.f64_at(at(WORD_BYTES), &what)?;
+        let mut integers = [0_i32; 6];
+        for (index, value) in integers.iter_mut().enumerate() {
+            *value = self.i32_at(at(2 * WORD_BYTES + 4 * index), &what)?;
+        }
+        let [target, center, frame, data_type, begin, finish] = integers;
+        let info = SegmentInfo {
+            target,
+            center,
+            frame,
+            data_type,
+            start,
+            end,
+        };
+        let label = || segment_label(&place, &info);
+        if !start.is_finite() || !end.is_finite() || start > end {
+            return Err(self.corrupt(format!(
+                "{}: the span [{}, {}] is not a finite interval (start <= end)",
+                label(),
+                shown(start),
+                shown(end)
+            )));
+        }
+        let total_words = self.bytes.len() / WORD_BYTES;
+        let (begin, finish) = match (usize::try_from(begin), usize::try_from(finish)) {
+            (Ok(b), Ok(f)) if b >= 1 && f >= b => (b, f),
+            _ => {
+                return Err(self.corrupt(format!(
+                    "{}: the addresses {begin}..{finish} are not a valid word range (1 <= \
+                     initial <= final)",
+                    label()
+                )))
+            }
+        };
+        if finish > total_words {
+            return Err(self.corrupt(format!(
+                "truncated or bad address: {} ends at word {finish}, beyond the end of the \
+                 file ({total_words} words)",
+                label()
+            )));
+        }
+        let directory = match data_type {
+            2 | 3 => Some(self.directory(&label(), begin, finish, start, end, data_type == 3)?),
+            _ => None,
+        };
+        Ok(Descriptor {
+            place,
+            info,
+            begin,
+            finish,
+            directory,
+        })
+    }
+
+    /// Checks the directory of a type 2/3 segment at words `begin..=finish`: `INIT`
+    /// finite, `INTLEN` finite and positive, `RSIZE` and `N` integers with `RSIZE × N + 4`
+    /// the segment's length, a Chebyshev degree of at most [`MAX_CHEBYSHEV_DEGREE`], and
+    /// the summary's span inside the records' span.
+    fn directory(
+        &self,
+        label: &str,
+        begin: usize,
+        finish: usize,
+        start: f64,
+        end: f64,
+        with_velocity: bool,
+    ) -> Result<Directory> {
+        // begin <= finish, both within the file (a file size fits usize with room).
+        let length = finish - begin + 1;
+        if length < CHEBYSHEV_DIRECTORY_WORDS + 1 {
+            return Err(self.corrupt(format!(
+                "{label}: {length} words cannot hold a record and the 4-word directory"
+            )));
+        }
+        let directory = format!("{label} directory");
+        let init = self.word(finish - 3, &directory)?;
+        let interval = self.word(finish - 2, &directory)?;
+        let record_size = self.word(finish - 1, &directory)?;
+        let records = self.word(finish, &directory)?;
+        if !init.is_finite() || !interval.is_finite() || interval <= 0.0 {
+            return Err(self.corrupt(format!(
+                "{label}: INIT = {} and INTLEN = {} must be finite with INTLEN > 0",
+                shown(init),
+                shown(interval)
+            )));
+        }
+        let components = if with_velocity { 6 } else { 3 };
+        let record_size = self.integral(
+            record_size,
+            2.0 + components as f64,
+            length as f64,
+            &format!("{label} RSIZE"),
+        )?;
+        let records = self.integral(records, 1.0, length as f64, &format!("{label} N"))?;
+        if (record_size - 2) % components != 0 {
+            return Err(self.corrupt(format!(
+                "{label}: RSIZE = {record_size} minus MID and RADIUS is not a multiple of the \
+                 {components} components"
+            )));
+        }
+        let coefficients = (record_size - 2) / components;
+        if coefficients > MAX_CHEBYSHEV_DEGREE + 1 {
+            return Err(self.corrupt(format!(
+                "{label}: RSIZE = {record_size} gives {coefficients} Chebyshev coefficients per \
+                 component (degree {}), above the accepted degree {MAX_CHEBYSHEV_DEGREE}",
+                coefficients - 1
+            )));
+        }
+        // RSIZE and N are each at most the segment length (a file size), so the product is
+        // checked rather than assumed to fit.
+        let described = records
+            .checked_mul(record_size)
+            .and_then(|words| words.checked_add(CHEBYSHEV_DIRECTORY_WORDS));
+        if described != Some(length) {
+            return Err(self.corrupt(format!(
+                "{label}: RSIZE × N + 4 = {record_size} × {records} + 4 = {} words, but the \
+                 segment has {length} words",
+                described.map_or_else(|| "too many".to_string(), |words| words.to_string())
+            )));
+        }
+        let records_end = init + records as f64 * interval;
+        if !records_end.is_finite() {
+            return Err(self.corrupt(format!(
+                "{label}: the records' span INIT + N × INTLEN = {} + {records} × {} is not finite",
+                shown(init),
+                shown(interval)
+            )));
+        }
+        if start < init - COVERAGE_SLACK_SECONDS || end > records_end + COVERAGE_SLACK_SECONDS {
+            return Err(self.corrupt(format!(
+                "{label}: the span [{}, {}] reaches outside the records' span [{}, {}]",
+                shown(start),
+                shown(end),
+                shown(init),
+                shown(records_end)
+            )));
+        }
+        Ok(Directory {
+            records,
+            record_size,
+            coefficients,
+            init,
+            interval,
+            with_velocity,
+        })
+    }
+
+    /// The distinct data blocks of the segments, sorted by address. Summaries naming
+    /// exactly the same words share a block (for types 2 and 3 they then read the same
+    /// directory); blocks that overlap otherwise, and blocks reaching into the file record,
+    /// a summary record or a name record, are refused. The blocks are therefore disjoint,
+    /// and copying them copies each word of the file at most once.
+    fn data_blocks(&self, descriptors: &[Descriptor], structure: &[bool]) -> Result<Vec<DataBlock>> {
+        let mut sorted: Vec<usize> = (0..descriptors.len()).collect();
+        let range = |index: usize| descriptors.get(index).map_or((0, 0), |d| (d.begin, d.finish));
+        sorted.sort_unstable_by_key(|&index| (range(index), index));
+        let mut blocks: Vec<DataBlock> = Vec::new();
+        for index in sorted {
+            let Some(descriptor) = descriptors.get(index) else {
+                continue;
+            };
+            let (begin, finish) = (descriptor.begin, descriptor.finish);
+            match blocks.last_mut() {
+                Some(last) if (last.begin, last.finish) == (begin, finish) => {
+                    // The block is copied (once) if any of its segments is of type 2 or 3.
+                    let copied = descriptors
+                        .get(last.segment)
+                        .is_some_and(|d| d.directory.is_some());
+                    if !copied && descriptor.directory.is_some() {
+                        last.segment = index;
+                    }
+                    continue;
+                }
+                Some(last) if begin <= last.finish => {
+                    let other = descriptors
+                        .get(last.segment)
+                        .map(Descriptor::label)
+                        .unwrap_or_default();
+                    return Err(self.corrupt(format!(
+                        "{}: its data (words {begin}..{finish}) overlap the data of {other} \
+                         (words {}..{}); segments may share the same words but not overlap",
+                        descriptor.label(),
+                        last.begin,
+                        last.finish
+                    )));
+                }
+                _ => {}
+            }
+            let first_record = (begin - 1) / WORDS_PER_RECORD + 1;
+            let last_record = (finish - 1) / WORDS_PER_RECORD + 1;
+            if let Some(record) =
+                (first_record..=last_record).find(|&r| structure.get(r).copied().unwrap_or(false))
+            {
+                let kind = if record == 1 {
+                    "the file record"
+                } else {
+                    "a summary or name record"
+                };
+                return Err(self.corrupt(format!(
+                    "{}: its data (words {begin}..{finish}) reach into record {record}, {kind}",
+                    descriptor.label()
+                )));
+            }
+            blocks.push(DataBlock {
+                begin,
+                finish,
+                segment: index,
+                offset: 0,
+            });
+        }
+        Ok(blocks)
+    }
+
+    /// Appends the records of a type 2/3 block (words `block.begin ..= block.finish − 4`)
+    /// to `words`, checking that every word is finite and every `RADIUS` positive; `words`
+    /// has the capacity already.
+    fn copy_records(
+        &self,
+        descriptor: &Descriptor,
+        directory: &Directory,
+        block: &DataBlock,
+        words: &mut Vec<f64>,
+    ) -> Result<()> {
+        let data_bytes = (block.begin - 1)
+            .checked_mul(WORD_BYTES)
+            .zip((block.finish - CHEBYSHEV_DIRECTORY_WORDS).checked_mul(WORD_BYTES))
+            .and_then(|(first, last)| self.bytes.get(first..last))
+            .ok_or_else(|| {
+                self.corrupt(format!(
+                    "truncated: {} lies beyond the end of the file",
+                    descriptor.label()
+                ))
+            })?;
+        let record_size = directory.record_size;
+        for (index, chunk) in data_bytes.chunks_exact(WORD_BYTES).enumerate() {
+            let mut raw = [0_u8; WORD_BYTES];
+            raw.copy_from_slice(chunk);
+            let value = decode_f64(raw, self.order);
+            if !value.is_finite() {
+                return Err(self.corrupt(format!(
+                    "{}: word {} (record {}, word {} of the record) is {value}, not a finite number",
+                    descriptor.label(),
+                    block.begin + index,
+                    index / record_size + 1,
+                    index % record_size + 1
+                )));
+            }
+            // Word 2 of each record is RADIUS, which divides τ.
+            if index % record_size == 1 && value <= 0.0 {
+                return Err(self.corrupt(format!(
+                    "{}: record {} has RADIUS = {}, which is not positive",
+                    descriptor.label(),
+                    index / record_size + 1,
+                    shown(value)
+                )));
+            }
+            words.push(value);
+        }
+        Ok(())
+    }
+}
+
 impl SpkFile {
     /// Reads and validates the SPK file at `path`.
     ///
-    /// Errors ([`Error::DataFile`] naming the path): the file is missing or unreadable, or it
-    /// breaks a structural rule — wrong identification word, a byte order other than
-    /// `LTL-IEEE`/`BIG-IEEE`, a damaged FTP validation string, `ND`/`NI` other than 2/6,
-    /// truncation, summary or segment addresses outside the file, a type 2/3 directory
-    /// (`INIT`, `INTLEN`, `RSIZE`, `N`) inconsistent with the segment's length, a record
-    /// radius that is not positive, or a NaN/infinite number.
+    /// Errors ([`Error::DataFile`] naming the path): the file is missing (the message says
+    /// which Python package ships the usual DE files) or unreadable, or it breaks one of the
+    /// structural rules of [`SpkFile::from_bytes`].
     pub fn load(path: &Path) -> Result<Self> {
-        let name = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|error| Error::DataFile {
-            path: name.clone(),
-            reason: if error.kind() == std::io::ErrorKind::NotFound {
-                format!("not found ({error})")
-            } else {
-                format!("cannot be read ({error})")
-            },
-        })?;
-        Self::from_bytes(&bytes, &name)
+        let bytes = super::data_file::read(path)?;
+        Self::from_bytes(&bytes, &path.display().to_string())
     }
 
     /// Parses and validates the SPK file held in `bytes`; `name` (usually the path) names the
-    /// file in messages. Errors as for [`SpkFile::load`].
+    /// file in messages.
+    ///
+    /// Errors ([`Error::DataFile`] naming `name`, the record or segment, and the rule): a
+    /// wrong identification word, a byte order other than `LTL-IEEE`/`BIG-IEEE`, a damaged
+    /// FTP validation string, `ND`/`NI` other than 2/6, truncation, a summary-record link
+    /// outside the file or back to a record already read (a loop), a summary span that is
+    /// not a finite interval, segment addresses outside the file, a type 2/3 directory
+    /// (`INIT`, `INTLEN`, `RSIZE`, `N`) inconsistent with the segment's length, a Chebyshev
+    /// degree above [`MAX_CHEBYSHEV_DEGREE`], a record radius that is not positive, a
+    /// NaN/infinite number, segments whose data overlap each other (summaries naming
+    /// exactly the same words share one copy) or reach into the file's structure records.
+    ///
+    /// Memory: each data word is copied at most once (at most the file's size in all), and
+    /// the per-segment tables hold at most 25 entries per 1024-byte summary record, all
+    /// reserved exactly, so a load allocates at most a small multiple of `bytes.len()`
+    /// ([`SpkFile::heap_bytes`] reports what the result holds).
     pub fn from_bytes(bytes: &[u8], name: &str) -> Result<Self> {
         let corrupt = |reason: String| Error::DataFile {
             path: name.to_string(),
@@ -470,7 +877,7 @@ impl SpkFile {
         let id_word = field(0, 8);
         if id_word != b"DAF/SPK " && id_word != b"NAIF/DAF" {
             return Err(corrupt(format!(
-                "identification word '{}' is not 'DAF/SPK ' (or 'NAIF/DAF'): not an SPK file",
+                "file record: identification word '{}' is not 'DAF/SPK ' (or 'NAIF/DAF'): not an SPK file",
                 printable(id_word)
             )));
         }
@@ -480,7 +887,7 @@ impl SpkFile {
             b"BIG-IEEE" => ByteOrder::Big,
             other => {
                 return Err(corrupt(format!(
-                    "binary format '{}' is neither 'LTL-IEEE' nor 'BIG-IEEE'",
+                    "file record: binary format '{}' is neither 'LTL-IEEE' nor 'BIG-IEEE'",
                     printable(other)
                 )))
             }
@@ -488,8 +895,8 @@ impl SpkFile {
         let ftp = field(FTP_VALIDATION_OFFSET, FTP_VALIDATION.len());
         if ftp.starts_with(b"FTPSTR:") && ftp != FTP_VALIDATION {
             return Err(corrupt(
-                "the FTP validation string is damaged: the file was probably transferred in \
-                 text (ASCII) mode"
+                "file record: the FTP validation string is damaged: the file was probably \
+                 transferred in text (ASCII) mode"
                     .to_string(),
             ));
         }
@@ -498,210 +905,109 @@ impl SpkFile {
         let summary_integers = daf.i32_at(12, "NI")?;
         if summary_doubles != SPK_SUMMARY_DOUBLES || summary_integers != SPK_SUMMARY_INTEGERS {
             return Err(corrupt(format!(
-                "summary format ND = {summary_doubles}, NI = {summary_integers} is not the SPK \
-                 format ND = {SPK_SUMMARY_DOUBLES}, NI = {SPK_SUMMARY_INTEGERS}"
+                "file record: summary format ND = {summary_doubles}, NI = {summary_integers} is \
+                 not the SPK format ND = {SPK_SUMMARY_DOUBLES}, NI = {SPK_SUMMARY_INTEGERS}"
             )));
         }
         let first_summary = daf.i32_at(76, "FWARD")?;
-
         let record_count = bytes.len().div_ceil(RECORD_BYTES);
+
+        let (chain, structure) = daf.summary_records(first_summary, record_count)?;
+        // At most 25 per record of the file.
+        let summaries: usize = chain.iter().map(|record| record.summaries).sum();
+        let mut descriptors = Vec::with_capacity(summaries);
+        for record in &chain {
+            let base = (record.record - 1) * RECORD_BYTES;
+            for position in 0..record.summaries {
+                descriptors.push(daf.descriptor(SummaryPlace {
+                    number: descriptors.len() + 1,
+                    record: record.record,
+                    position: position + 1,
+                    offset: base + (SUMMARY_RECORD_CONTROL_WORDS + position * SUMMARY_WORDS) * WORD_BYTES,
+                })?);
+            }
+        }
+        drop(chain);
+        let mut blocks = daf.data_blocks(&descriptors, &structure)?;
+        drop(structure);
+
+        // The blocks are disjoint, so their words together are at most the file's words.
+        let copied = |block: &DataBlock| {
+            descriptors
+                .get(block.segment)
+                .and_then(|descriptor| descriptor.directory.map(|directory| (descriptor, directory)))
+        };
+        let data_words: usize = blocks
+            .iter()
+            .filter(|block| copied(block).is_some())
+            .map(|block| block.finish - block.begin + 1 - CHEBYSHEV_DIRECTORY_WORDS)
+            .sum();
+        let mut words = Vec::with_capacity(data_words);
+        for block in &mut blocks {
+            block.offset = words.len();
+            if let Some((descriptor, directory)) = copied(block) {
+                daf.copy_records(descriptor, &directory, block, &mut words)?;
+            }
+        }
+
+        let mut segments = Vec::with_capacity(descriptors.len());
+        let mut layouts = Vec::with_capacity(descriptors.len());
+        for descriptor in &descriptors {
+            let layout = match &descriptor.directory {
+                Some(directory) => {
+                    let block = blocks
+                        .binary_search_by(|block| {
+                            (block.begin, block.finish).cmp(&(descriptor.begin, descriptor.finish))
+                        })
+                        .ok()
+                        .and_then(|index| blocks.get(index))
+                        .ok_or_else(|| {
+                            corrupt(format!("{}: its data block was not read", descriptor.label()))
+                        })?;
+                    Some(ChebyshevLayout {
+                        offset: block.offset,
+                        records: directory.records,
+                        record_size: directory.record_size,
+                        coefficients: directory.coefficients,
+                        init: directory.init,
+                        interval: directory.interval,
+                        with_velocity: directory.with_velocity,
+                    })
+                }
+                None => None,
+            };
+            segments.push(descriptor.info);
+            layouts.push(layout);
+        }
+        drop(descriptors);
+        drop(blocks);
         let mut file = SpkFile {
             name: name.to_string(),
-            segments: Vec::new(),
-            layouts: Vec::new(),
+            segments,
+            layouts,
             order: Vec::new(),
             pairs: Vec::new(),
-            words: Vec::new(),
+            words,
         };
-        let mut record = usize::try_from(first_summary).unwrap_or(0);
-        if record < 2 {
-            return Err(corrupt(format!(
-                "FWARD = {first_summary}: the first summary record must come after the file record"
-            )));
-        }
-        let mut visited = 0;
-        while record != 0 {
-            visited += 1;
-            if visited > record_count {
-                return Err(corrupt("the summary records' NEXT links form a loop".to_string()));
-            }
-            if record < 2 || record > record_count {
-                return Err(corrupt(format!(
-                    "truncated or bad link: summary record {record} is not within the file's \
-                     {record_count} records"
-                )));
-            }
-            let base = (record - 1) * RECORD_BYTES;
-            let what = format!("summary record {record}");
-            let next = daf.f64_at(base, &what)?;
-            let count = daf.f64_at(base + 2 * WORD_BYTES, &what)?;
-            let next = daf.integral(next, 0.0, record_count as f64, &format!("{what} NEXT"))?;
-            let count = daf.integral(
-                count,
-                0.0,
-                MAX_SUMMARIES_PER_RECORD as f64,
-                &format!("{what} NSUM"),
-            )?;
-            for summary in 0..count {
-                let offset = base + (SUMMARY_RECORD_CONTROL_WORDS + summary * SUMMARY_WORDS) * WORD_BYTES;
-                file.read_segment(&daf, offset, file.segments.len() + 1)?;
-            }
-            record = next;
-        }
         file.index();
         Ok(file)
     }
 
-    /// Reads the summary at `byte_offset` (segment `number`, 1-based) and its data.
-    fn read_segment(&mut self, daf: &DafBytes<'_>, byte_offset: usize, number: usize) -> Result<()> {
-        let what = format!("segment {number} summary");
-        let start = daf.f64_at(byte_offset, &what)?;
-        let end = daf.f64_at(byte_offset + WORD_BYTES, &what)?;
-        let mut integers = [0_i32; 6];
-        for (index, value) in integers.iter_mut().enumerate() {
-            *value = daf.i32_at(byte_offset + 2 * WORD_BYTES + 4 * index, &what)?;
-        }
-        let [target, center, frame, data_type, begin, finish] = integers;
-        let label = format!("segment {number} ({target} relative to {center}, type {data_type})");
-        if !start.is_finite() || !end.is_finite() || start > end {
-            return Err(daf.corrupt(format!(
-                "{label}: the span [{start}, {end}] is not a finite interval"
-            )));
-        }
-        let total_words = daf.bytes.len() / WORD_BYTES;
-        let (begin, finish) = match (usize::try_from(begin), usize::try_from(finish)) {
-            (Ok(b), Ok(f)) if b >= 1 && f >= b => (b, f),
-            _ => {
-                return Err(daf.corrupt(format!(
-                    "{label}: the addresses {begin}..{finish} are not a valid word range"
-                )))
-            }
-        };
-        if finish > total_words {
-            return Err(daf.corrupt(format!(
-                "truncated or bad address: {label} ends at word {finish}, beyond the end of the \
-                 file ({total_words} words)"
-            )));
-        }
-        let layout = match data_type {
-            2 | 3 => Some(self.read_chebyshev(daf, &label, begin, finish, start, end, data_type == 3)?),
-            _ => None,
-        };
-        self.segments.push(SegmentInfo {
-            target,
-            center,
-            frame,
-            data_type,
-            start,
-            end,
-        });
-        self.layouts.push(layout);
-        Ok(())
+    /// The heap bytes the loaded file holds (coefficients and per-segment tables, by
+    /// capacity): at most a small multiple of the file's size, and far less for real files
+    /// (about the file's size for DE421, which is nearly all coefficients).
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.name.capacity()
+            + self.segments.capacity() * size_of::<SegmentInfo>()
+            + self.layouts.capacity() * size_of::<Option<ChebyshevLayout>>()
+            + self.order.capacity() * size_of::<usize>()
+            + self.pairs.capacity() * size_of::<Link>()
+            + self.words.capacity() * size_of::<f64>()
     }
+}
 
-    /// Validates a type 2/3 segment at words `begin..=finish` and appends its records to
-    /// `self.words`.
-    #[allow(clippy::too_many_arguments)]
-    fn read_chebyshev(
-        &mut self,
-        daf: &DafBytes<'_>,
-        label: &str,
-        begin: usize,
-        finish: usize,
-        start: f64,
-        end: f64,
-        with_velocity: bool,
-    ) -> Result<ChebyshevLayout> {
-        let length = finish - begin + 1;
-        if length < CHEBYSHEV_DIRECTORY_WORDS + 1 {
-            return Err(daf.corrupt(format!(
-                "{label}: {length} words cannot hold a record and the 4-word directory"
-            )));
-        }
-        let directory = format!("{label} directory");
-        let init = daf.word(finish - 3, &directory)?;
-        let interval = daf.word(finish - 2, &directory)?;
-        let record_size = daf.word(finish - 1, &directory)?;
-        let records = daf.word(finish, &directory)?;
-        if !init.is_finite() || !interval.is_finite() || interval <= 0.0 {
-            return Err(daf.corrupt(format!(
-                "{label}: INIT = {init} and INTLEN = {interval} must be finite with INTLEN > 0"
-            )));
-        }
-        let components = if with_velocity { 6 } else { 3 };
-        let record_size = daf.integral(
-            record_size,
-            2.0 + components as f64,
-            length as f64,
-            &format!("{label} RSIZE"),
-        )?;
-        let records = daf.integral(records, 1.0, length as f64, &format!("{label} N"))?;
-        if (record_size - 2) % components != 0 {
-            return Err(daf.corrupt(format!(
-                "{label}: RSIZE = {record_size} minus MID and RADIUS is not a multiple of the \
-                 {components} components"
-            )));
-        }
-        // RSIZE and N are each at most the segment length (a file size), so the product is
-        // checked rather than assumed to fit.
-        let described = records
-            .checked_mul(record_size)
-            .and_then(|words| words.checked_add(CHEBYSHEV_DIRECTORY_WORDS));
-        if described != Some(length) {
-            return Err(daf.corrupt(format!(
-                "{label}: RSIZE × N + 4 = {record_size} × {records} + 4 = {} words, but the \
-                 segment has {length} words",
-                described.map_or_else(|| "too many".to_string(), |words| words.to_string())
-            )));
-        }
-        let records_end = init + records as f64 * interval;
-        if start < init - COVERAGE_SLACK_SECONDS || end > records_end + COVERAGE_SLACK_SECONDS {
-            return Err(daf.corrupt(format!(
-                "{label}: the span [{start}, {end}] reaches outside the records' span \
-                 [{init}, {records_end}]"
-            )));
-        }
-        let data_bytes = daf
-            .bytes
-            .get((begin - 1) * WORD_BYTES..(finish - CHEBYSHEV_DIRECTORY_WORDS) * WORD_BYTES)
-            .ok_or_else(|| daf.corrupt(format!("truncated: {label} lies beyond the end of the file")))?;
-        let offset = self.words.len();
-        self.words.reserve(length - CHEBYSHEV_DIRECTORY_WORDS);
-        for (index, chunk) in data_bytes.chunks_exact(WORD_BYTES).enumerate() {
-            let mut raw = [0_u8; WORD_BYTES];
-            raw.copy_from_slice(chunk);
-            let value = decode_f64(raw, daf.order);
-            if !value.is_finite() {
-                self.words.truncate(offset);
-                return Err(daf.corrupt(format!(
-                    "{label}: word {} (record {}, word {} of the record) is {value}, not a \
-                     finite number",
-                    begin + index,
-                    index / record_size + 1,
-                    index % record_size + 1
-                )));
-            }
-            // Word 2 of each record is RADIUS, which divides τ.
-            if index % record_size == 1 && value <= 0.0 {
-                self.words.truncate(offset);
-                return Err(daf.corrupt(format!(
-                    "{label}: record {} has RADIUS = {value}, which is not positive",
-                    index / record_size + 1
-                )));
-            }
-            self.words.push(value);
-        }
-        Ok(ChebyshevLayout {
-            offset,
-            records,
-            record_size,
-            coefficients: (record_size - 2) / components,
-            init,
-            interval,
-            with_velocity,
-        })
-    }
-
+impl SpkFile {
     /// Builds `order` and `pairs` from `segments`.
     fn index(&mut self) {
         let segments = &self.segments;
