@@ -511,7 +511,21 @@ pub(crate) fn field_arg(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Spherica
             obj.get_type().name().map(|n| n.to_string()).unwrap_or_default()
         ))
     })?;
-    SphericalHarmonicField::load(&data_file(&path)).py()
+    let resolved = data_file(&path);
+    let path_text = path.to_string_lossy();
+    SphericalHarmonicField::load(&resolved)
+        .map_err(|error| match error {
+            // Not a file either: perhaps a mistyped shipped table.
+            Error::DataFile { path, reason } if !resolved.exists() => Error::DataFile {
+                path,
+                reason: format!(
+                    "{reason}; it is not a shipped table either: {}",
+                    SphericalHarmonicField::shipped_tables_hint(&path_text)
+                ),
+            },
+            other => other,
+        })
+        .py()
 }
 
 /// A spherical-harmonic gravity field with fully normalized coefficients C̄nm, S̄nm (4π

@@ -262,6 +262,24 @@ impl SphericalHarmonicField {
     pub const BUILTIN: [&'static str; 3] =
         ["earth_egm2008_36x36", "earth_jgm3_36x36", "moon_grgm1200a_36x36"];
 
+    /// For a gravity field named in a scenario or call that is neither a shipped table nor a
+    /// file: the shipped tables, and the closest one when `name` is a near miss (at most 3
+    /// edits away, e.g. `earth_egm2008_36x3`).
+    pub fn shipped_tables_hint(name: &str) -> String {
+        let closest = Self::BUILTIN
+            .iter()
+            .map(|table| (edit_distance(name, table), *table))
+            .min();
+        let suggestion = match closest {
+            Some((distance, table)) if distance <= 3 => format!("; did you mean '{table}'?"),
+            _ => String::new(),
+        };
+        format!(
+            "the gravity tables shipped in the library are {}{suggestion}",
+            Self::BUILTIN.join(", ")
+        )
+    }
+
     /// A table shipped inside the library by name (see [`Self::BUILTIN`]), or `None`.
     pub fn builtin(name: &str) -> Option<Result<Self>> {
         let text = match name {
@@ -819,6 +837,23 @@ fn parse_table(text: &str) -> std::result::Result<ParsedTable, TableFault> {
         c,
         s,
     })
+}
+
+/// The Levenshtein distance between `a` and `b` (insertions, deletions and substitutions of
+/// characters), by the two-row dynamic programme.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut previous: Vec<usize> = (0..=b.len()).collect();
+    let mut current = vec![0; b.len() + 1];
+    for (i, ca) in a.chars().enumerate() {
+        current[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let substitution = previous[j] + usize::from(ca != cb);
+            current[j + 1] = substitution.min(previous[j + 1] + 1).min(current[j] + 1);
+        }
+        std::mem::swap(&mut previous, &mut current);
+    }
+    previous[b.len()]
 }
 
 /// Parses a decimal number, accepting Fortran `D` exponents.

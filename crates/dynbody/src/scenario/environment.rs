@@ -36,8 +36,29 @@ pub fn data_path() -> Vec<PathBuf> {
         .unwrap_or_default()
 }
 
-/// Finds a data file named in a scenario (see the module doc); `what` names the entry.
+/// Finds a data file named in a scenario (see the module doc); `what` names the entry. A
+/// missing file's message lists where it was looked for and, for the usual DE and EOP files,
+/// which Python package ships it.
 pub fn resolve_data_file(name: &str, source: &str, what: &str) -> Result<PathBuf> {
+    resolve_with_hint(
+        name,
+        source,
+        what,
+        &crate::env::data_file::install_hint(Path::new(name)),
+    )
+}
+
+/// Finds a gravity table file named in a scenario (not a shipped table's name); a missing
+/// file's message also lists the shipped tables (and the closest, for a near miss).
+fn resolve_gravity_file(name: &str, source: &str, what: &str) -> Result<PathBuf> {
+    let hint = format!(
+        "; it is not a shipped table either: {}",
+        SphericalHarmonicField::shipped_tables_hint(name)
+    );
+    resolve_with_hint(name, source, what, &hint)
+}
+
+fn resolve_with_hint(name: &str, source: &str, what: &str, hint: &str) -> Result<PathBuf> {
     let given = Path::new(name);
     let base = Path::new(source).parent().unwrap_or(Path::new(""));
     let mut candidates = vec![if given.is_absolute() {
@@ -53,7 +74,7 @@ pub fn resolve_data_file(name: &str, source: &str, what: &str) -> Result<PathBuf
             source,
             what,
             format!(
-                "data file '{name}' not found (looked in: {}; add its directory to DYNBODY_DATA_PATH)",
+                "data file '{name}' not found (looked in: {}; add its directory to DYNBODY_DATA_PATH){hint}",
                 candidates
                     .iter()
                     .map(|p| p.display().to_string())
@@ -83,7 +104,7 @@ pub(super) fn build_environment(world: &mut World, spec: &EnvironmentFileSpec, s
         if let Some(name) = &p.gravity_field {
             let field = match SphericalHarmonicField::builtin(name) {
                 Some(f) => f,
-                None => SphericalHarmonicField::load(&resolve_data_file(name, source, &at)?),
+                None => SphericalHarmonicField::load(&resolve_gravity_file(name, source, &at)?),
             };
             planet.field = Some(field.map_err(|e| located(&at, e))?);
         }
