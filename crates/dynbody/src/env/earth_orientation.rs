@@ -492,8 +492,9 @@ impl EopTable {
         let (first, last) = self.span_mjd();
         let outside = || Error::Ephemeris {
             what: format!(
-                "Earth orientation parameters from '{}' at MJD {mjd_utc} UTC ({})",
+                "Earth orientation parameters from '{}' at MJD {} UTC ({})",
                 self.name,
+                shown(mjd_utc),
                 Epoch::from_mjd_utc(mjd_utc)
             ),
             reason: format!(
