@@ -59,13 +59,11 @@
 //!
 //! [`EopTable`] reads IERS `finals2000A.all` / `.data` / `.daily` (Bulletin A columns, format of
 //! `ReadMe.finals2000A`) and interpolates linearly in MJD (UTC). UT1 − UTC jumps by 1 s at leap
-//! seconds, so UT1 − TAI (continuous) is interpolated and TAI − UTC (hifitime's leap-second
+//! seconds, so UT1 − TAI (continuous) is interpolated and TAI − UTC (ERFA's leap-second
 //! table) added back at the query instant.
 
 use std::path::Path;
 
-use hifitime::leap_seconds::LatestLeapSeconds;
-use hifitime::Epoch;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
@@ -83,7 +81,7 @@ const TT_MINUS_TAI: f64 = 32.184;
 const SECONDS_PER_DAY: f64 = 86_400.0;
 /// Largest change of UT1 − TAI accepted between consecutive rows, seconds, plus
 /// [`MAX_UT1_DRIFT_PER_DAY`] per day between them. Natural changes are a few ms a day; a leap
-/// second missing from (or added to) hifitime's table shows up as a 1 s step.
+/// second missing from (or added to) ERFA's table shows up as a 1 s step.
 const MAX_UT1_STEP: f64 = 0.5;
 /// Allowed natural drift of UT1 − TAI per day between rows, seconds (|LOD excess| < 5 ms).
 const MAX_UT1_DRIFT_PER_DAY: f64 = 0.01;
@@ -103,7 +101,7 @@ struct EopRow {
     y_pole: f64,
     /// UT1 − UTC, s.
     ut1_minus_utc: f64,
-    /// TAI − UTC at 0h UTC of the day, s (hifitime's leap-second table).
+    /// TAI − UTC at 0h UTC of the day, s (ERFA's table, `sofars::ts::dat`).
     tai_minus_utc: f64,
     /// Excess length of day, s (blank in the file: `None`).
     length_of_day_excess: Option<f64>,
@@ -154,31 +152,23 @@ impl EopValues {
     };
 }
 
-/// MJD of 1900-01-01, the origin of hifitime's leap-second timestamps.
-const MJD_OF_1900: f64 = 15_020.0;
-
-/// TAI − UTC (s) at a UTC instant given as MJD, from hifitime's leap-second table (before 1972
-/// its approximation of the rubber-second era; 0 before 1960, when UTC did not exist).
-///
-/// hifitime's table stores each change at the UTC midnight it takes effect, counted in
-/// seconds since 1900 without leap seconds; it is read here directly (`Epoch::leap_seconds`
-/// compares that count with the TAI instant, which switches 36 s early).
+/// TAI − UTC (s) at a UTC instant given as MJD: ERFA's table (`sofars::ts::dat`, through
+/// [`crate::time::scales`]); 0 before 1960, when UTC did not exist.
 fn tai_minus_utc_at_mjd_utc(mjd_utc: f64) -> f64 {
-    let utc_seconds = (mjd_utc - MJD_OF_1900) * SECONDS_PER_DAY;
-    LatestLeapSeconds::default()
-        .rev()
-        .find(|leap| utc_seconds >= leap.timestamp_tai_s)
-        .map_or(0.0, |leap| leap.delta_at)
+    crate::time::scales::tai_minus_utc_at_mjd_utc(mjd_utc)
 }
 
-/// TAI − UTC (s) at a TT instant given as MJD (see [`tai_minus_utc_at_mjd_utc`]): the value
-/// whose UTC (TAI − value) has reached its starting midnight.
+/// TAI − UTC (s) at a TT instant given as MJD: the value in force at that instant's UTC.
 fn tai_minus_utc_at_mjd_tt(mjd_tt: f64) -> f64 {
-    let tai_seconds = (mjd_tt - MJD_OF_1900) * SECONDS_PER_DAY - TT_MINUS_TAI;
-    LatestLeapSeconds::default()
-        .rev()
-        .find(|leap| tai_seconds - leap.delta_at >= leap.timestamp_tai_s)
-        .map_or(0.0, |leap| leap.delta_at)
+    crate::time::scales::tai_minus_utc_at_mjd_tt(mjd_tt)
+}
+
+/// An MJD (UTC) as a calendar date for messages (`"2024-05-10T00:00:00 UTC"`), or the number
+/// when it is outside the supported span.
+fn mjd_utc_text(mjd_utc: f64) -> String {
+    crate::time::parse_epoch(&format!("MJD {mjd_utc} UTC"))
+        .and_then(|epoch| crate::time::format_epoch(&epoch, crate::time::Scale::Utc, None))
+        .unwrap_or_else(|_| format!("MJD {mjd_utc}"))
 }
 
 /// The text of 1-based, inclusive columns `first..=last` of an ASCII line, trimmed; empty when
@@ -237,7 +227,7 @@ impl EopTable {
     /// Errors ([`Error::DataFile`], `path` = `name`): a line that is not ASCII or has a
     /// malformed or non-finite number (line and columns named), |UT1 − UTC| ≥ 1 s, MJDs not
     /// strictly increasing, a step of UT1 − TAI between rows that is not explained by
-    /// hifitime's leap seconds (> 0.5 s), fewer than two rows.
+    /// ERFA's leap seconds (> 0.5 s), fewer than two rows.
     pub fn parse(text: &str, name: &str) -> Result<Self> {
         let corrupt = |reason: String| Error::DataFile {
             path: name.to_string(),
@@ -299,7 +289,7 @@ impl EopTable {
                 if step.abs() > allowed {
                     return Err(corrupt(format!(
                         "line {line_number}: UT1-UTC goes from {} s (MJD {}) to {ut1_minus_utc} s \
-                         (MJD {mjd_utc}) while TAI-UTC (hifitime leap seconds) goes from {} s to \
+                         (MJD {mjd_utc}) while TAI-UTC (ERFA leap seconds) goes from {} s to \
                          {tai_minus_utc} s: a leap second is missing from the table or the file",
                         previous.ut1_minus_utc, previous.mjd_utc, previous.tai_minus_utc
                     )));
@@ -363,6 +353,12 @@ impl EopTable {
         Ok(values)
     }
 
+    /// UT1 − TAI (s) at a UTC instant given as MJD, interpolated linearly (continuous across
+    /// leap seconds). Errors as [`EopTable::at_mjd_utc`].
+    pub fn ut1_minus_tai_at_mjd_utc(&self, mjd_utc: f64) -> Result<f64> {
+        Ok(self.interpolate(mjd_utc)?.1)
+    }
+
     /// [`EopTable::at_mjd_utc`] plus the interpolated UT1 − TAI (s).
     fn interpolate(&self, mjd_utc: f64) -> Result<(EopValues, f64)> {
         if !mjd_utc.is_finite() {
@@ -375,12 +371,12 @@ impl EopTable {
             what: format!(
                 "Earth orientation parameters from '{}' at MJD {mjd_utc} UTC ({})",
                 self.name,
-                Epoch::from_mjd_utc(mjd_utc)
+                mjd_utc_text(mjd_utc)
             ),
             reason: format!(
                 "the date is outside the table's span MJD {first} to {last} UTC ({} to {})",
-                Epoch::from_mjd_utc(first),
-                Epoch::from_mjd_utc(last)
+                mjd_utc_text(first),
+                mjd_utc_text(last)
             ),
         };
         // NaN span (a deserialized, empty table) also fails here.
@@ -503,7 +499,7 @@ impl EarthOrientation {
     /// the day fraction).
     ///
     /// UTC (for the table and for UT1 = UTC without one) is TT − 32.184 s − (TAI − UTC), with
-    /// TAI − UTC from hifitime's leap-second table. With a table, UT1 − TT = (UT1 − TAI,
+    /// TAI − UTC from ERFA's table (`sofars::ts::dat`). With a table, UT1 − TT = (UT1 − TAI,
     /// interpolated) − 32.184 s.
     ///
     /// Errors: [`Error::NonFinite`] for a NaN or infinite date; [`Error::Ephemeris`] when the
@@ -1127,10 +1123,10 @@ mod tests {
         assert_eq!(simple_rate, Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE));
     }
 
-    /// hifitime's TAI − UTC on both sides of the 2016-12-31 leap second (36 s, then 37 s from
+    /// ERFA's TAI − UTC on both sides of the 2016-12-31 leap second (36 s, then 37 s from
     /// 2017-01-01 0h UTC).
     #[test]
-    fn leap_seconds_from_hifitime() {
+    fn leap_seconds_from_erfa_table() {
         assert_eq!(tai_minus_utc_at_mjd_utc(57_753.0), 36.0);
         assert_eq!(tai_minus_utc_at_mjd_utc(57_753.999_99), 36.0);
         assert_eq!(tai_minus_utc_at_mjd_utc(57_754.0), 37.0);

@@ -47,7 +47,10 @@ impl SimClock {
         self.start + self.elapsed
     }
 
-    /// Advances by `step`, which must be positive.
+    /// Advances by `step`, which must be positive and must not take the clock past the end of
+    /// the supported span of epochs (the end of 2200; see [`crate::time::scales`]).
+    ///
+    /// Errors: [`Error::Time`] naming the step; the clock is then unchanged.
     pub fn advance(&mut self, step: Duration) -> Result<()> {
         if step <= Duration::ZERO {
             return Err(Error::Time {
@@ -55,29 +58,64 @@ impl SimClock {
                 reason: "a step must be positive".into(),
             });
         }
+        let now = super::scales::tai_ns(&self.now());
+        let after = now.saturating_add(step.total_nanoseconds());
+        if !super::scales::in_span(after) && super::scales::in_span(now) {
+            return Err(Error::Time {
+                what: format!("clock step of {} s", format_seconds(step.to_seconds())),
+                reason: format!(
+                    "it would take the clock past the end of the supported span of epochs ({})",
+                    super::scales::LAST_YEAR
+                ),
+            });
+        }
         self.elapsed += step;
         Ok(())
     }
 }
 
+/// The longest step or duration accepted, s: 2·10¹⁰ s (634 years) covers the supported span
+/// of epochs (1600–2200, 1.9·10¹⁰ s); a longer one cannot keep the clock inside it.
+pub const MAX_DURATION_SECONDS: f64 = 2e10;
+
+/// `seconds` as short text: plain decimal between 10⁻³ and 10⁹ (`0.1`, `86400`), scientific
+/// otherwise (`1e300`, `2.5e-10`), so a message never spells out hundreds of digits.
+pub(crate) fn format_seconds(seconds: f64) -> String {
+    let magnitude = seconds.abs();
+    if magnitude == 0.0 || (1e-3..1e9).contains(&magnitude) {
+        format!("{seconds}")
+    } else {
+        format!("{seconds:e}")
+    }
+}
+
 /// Converts a step or duration in seconds to an exact [`Duration`], rounded to the nearest
-/// nanosecond (hifitime's resolution). Rejects NaN, infinity, and values that round to zero
-/// or below; magnitudes beyond ±10¹⁰ s (~317 years) are rejected as certainly unintended.
+/// nanosecond (hifitime's resolution).
+///
+/// Errors: [`Error::NonFinite`] for NaN or infinity; [`Error::Time`] naming `what` and the
+/// value (in short form) for values that round to zero or below (not at least 1 ns) and for
+/// magnitudes beyond [`MAX_DURATION_SECONDS`].
 pub fn duration_from_seconds(seconds: f64, what: &str) -> Result<Duration> {
     if !seconds.is_finite() {
         return Err(Error::NonFinite { what: what.into() });
     }
-    if seconds.abs() > 1e10 {
+    if seconds.abs() > MAX_DURATION_SECONDS {
         return Err(Error::Time {
             what: what.into(),
-            reason: format!("{seconds} s is beyond ±1e10 s"),
+            reason: format!(
+                "{} s is longer than the longest accepted duration (±{MAX_DURATION_SECONDS:.0e} s, \
+                 which spans the supported epochs {}-{})",
+                format_seconds(seconds),
+                super::scales::FIRST_YEAR,
+                super::scales::LAST_YEAR
+            ),
         });
     }
     let nanoseconds = (seconds * 1e9).round() as i128;
     if nanoseconds <= 0 {
         return Err(Error::Time {
             what: what.into(),
-            reason: format!("{seconds} s is not at least one nanosecond"),
+            reason: format!("{} s is not at least one nanosecond", format_seconds(seconds)),
         });
     }
     Ok(Duration::from_total_nanoseconds(nanoseconds))
@@ -144,5 +182,34 @@ mod tests {
         let mut clock = SimClock::new(Epoch::from_tai_seconds(0.0));
         assert!(clock.advance(Duration::ZERO).is_err());
         assert_eq!(clock.elapsed(), Duration::ZERO, "a rejected step changes nothing");
+    }
+
+    /// Item 10 of issue 13: `World.step(1e300)` printed a 300-digit number.
+    #[test]
+    fn unrepresentable_durations_have_short_messages() {
+        for (seconds, shown) in [(1e300, "1e300 s"), (-1e300, "-1e300 s"), (2.5e10, "2.5e10 s")] {
+            let message = duration_from_seconds(seconds, "step").unwrap_err().to_string();
+            assert!(message.contains(shown), "{message}");
+            assert!(
+                message.contains("longest accepted duration (±2e10 s"),
+                "{message}"
+            );
+            assert!(message.len() < 160, "{message}");
+        }
+        let message = duration_from_seconds(1e-300, "step").unwrap_err().to_string();
+        assert!(
+            message.contains("1e-300 s is not at least one nanosecond"),
+            "{message}"
+        );
+        assert_eq!(format_seconds(0.1), "0.1");
+        assert_eq!(format_seconds(86_400.0), "86400");
+        assert!(duration_from_seconds(MAX_DURATION_SECONDS, "step").is_ok());
+        // The clock stops at the end of the supported span (2200).
+        let mut clock = SimClock::new(crate::time::parse_epoch("2200-12-31T12:00:00 TT").unwrap());
+        let day = Duration::from_total_nanoseconds(86_400_000_000_000);
+        let error = clock.advance(day).unwrap_err().to_string();
+        assert!(error.contains("past the end of the supported span"), "{error}");
+        assert_eq!(clock.elapsed(), Duration::ZERO);
+        clock.advance(day / 4).unwrap();
     }
 }
