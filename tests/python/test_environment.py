@@ -11,6 +11,7 @@ agree to 3e-5 m (test_ephemeris.py), which moves a term by 2·3e-5 m/d relative 
 |a| for the Moon at 3.8e8 m — and with sums that round to ~1e-16 of |a|.
 """
 
+import math
 import os
 
 import dynbody
@@ -152,6 +153,21 @@ def kernel(de421):
     k.close()
 
 
+def world_tdb_seconds(text):
+    """TDB seconds past J2000 at epoch ``text`` as the World's step computes them
+    (env/environment.rs): TT + 1.658 ms·sin(g + 0.0167 sin g), g = 357.528° + 1.9909100181e-7
+    rad/s · t, by two fixed-point steps. Not ``Epoch.tdb_seconds()`` (ERFA's series), which
+    differs from it by up to 60 µs (the conventions page): 2 m of the Earth's motion."""
+    jd1, jd2 = dynbody.Epoch(text).jd("TT")
+    tt = ((jd1 - 2451545.0) + jd2) * SECONDS_PER_DAY
+
+    def periodic(t):
+        g = math.radians(357.528) + 1.990910018065731e-7 * t
+        return 1.658e-3 * math.sin(g + 1.67e-2 * math.sin(g))
+
+    return tt + periodic(tt + periodic(tt))
+
+
 def jpl_position(kernel, center, target, seconds):
     days, rest = divmod(seconds, SECONDS_PER_DAY)
     return kernel[center, target].compute(2451545.0 + days, rest / SECONDS_PER_DAY) * 1e3
@@ -175,7 +191,7 @@ def test_de421_frames(solar_world, kernel):
     assert w.frame_parent("Sun.inertial") == w.frame_parent("EMBary.inertial") == "SSB.inertial"
     assert w.planet_frames("EMBary") == ("EMBary.inertial", None)
     assert w.planet_frames("Sun") == ("Sun.inertial", None)
-    seconds = dynbody.Epoch(EPOCH).tdb_seconds()
+    seconds = world_tdb_seconds(EPOCH)
     emb = jpl_position(kernel, 0, 3, seconds)
     earth = jpl_position(kernel, 3, 399, seconds)
     np.testing.assert_allclose(w.state("EMBary.inertial").position, emb, rtol=0, atol=1e-3)
@@ -186,7 +202,7 @@ def test_de421_frames(solar_world, kernel):
 
 def test_apparent_gravity_in_earth_and_barycentre_frames(solar_world, kernel):
     w = solar_world
-    seconds = dynbody.Epoch(EPOCH).tdb_seconds()
+    seconds = world_tdb_seconds(EPOCH)
     emb = jpl_position(kernel, 0, 3, seconds)
     positions = {
         "Sun": jpl_position(kernel, 0, 10, seconds),

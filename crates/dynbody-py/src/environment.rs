@@ -81,14 +81,21 @@ fn body_arg(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<i32> {
     )))
 }
 
-/// An epoch for ephemeris queries: an `Epoch` (exact), epoch text, or TDB seconds past J2000.
+/// An epoch for ephemeris queries: an `Epoch` or epoch text (its TDB reading, ERFA's series,
+/// rounded to the nanosecond: the TDB it was written in comes back exactly), or TDB seconds
+/// past J2000.
 fn tdb_arg(obj: &Bound<'_, PyAny>) -> PyResult<TdbSeconds> {
+    let of_epoch = |epoch: &dynbody::time::Epoch| -> PyResult<TdbSeconds> {
+        let reading = dynbody::time::reading(epoch, dynbody::time::Scale::Tdb, None).py()?;
+        let (whole, fraction) = reading.seconds_since_j2000_split();
+        Ok(TdbSeconds::from_parts(whole, fraction))
+    };
     if let Ok(e) = obj.cast::<PyEpoch>() {
-        return Ok(TdbSeconds::from_epoch(&e.get().inner));
+        return of_epoch(&e.get().inner);
     }
     if let Ok(s) = obj.cast::<PyString>() {
         let epoch = dynbody::time::parse_epoch(s.to_str()?).py()?;
-        return Ok(TdbSeconds::from_epoch(&epoch));
+        return of_epoch(&epoch);
     }
     // A real number (Python's or numpy's float or int), but not a bool.
     if !obj.is_instance_of::<PyBool>() {
@@ -120,8 +127,11 @@ fn check_finite(what: &str, values: &[f64]) -> PyResult<()> {
 ///
 /// Bodies are NAIF ids or names (:func:`naif_id`): 0 solar-system barycentre, 1–9 the
 /// planetary-system barycentres (3 Earth–Moon), 10 Sun, 199 Mercury, 299 Venus, 301 Moon,
-/// 399 Earth, 499 Mars, … Epochs are :class:`Epoch` objects (exact), epoch text, or TDB
-/// seconds past J2000 (2000-01-01T12:00:00 TDB) as a float. States are along ICRF axes
+/// 399 Earth, 499 Mars, … Epochs are :class:`Epoch` objects, epoch text, or TDB seconds past
+/// J2000 (2000-01-01T12:00:00 TDB) as a float. An :class:`Epoch` or text is read in TDB as
+/// ``Epoch.tdb_seconds()`` does (ERFA's series, to the nanosecond), so TDB text comes back
+/// exactly. (The World's step evaluates the ephemeris at its own, faster TDB model, within
+/// 60 µs of this one: see the conventions page, *Time*.) States are along ICRF axes
 /// (the J2000 frame of the DE files), in m and m/s.
 #[pyclass(name = "Ephemeris", module = "dynbody", frozen)]
 pub struct PyEphemeris {
@@ -183,8 +193,8 @@ impl PyEphemeris {
     /// names), ICRF axes, at ``epoch`` (:class:`Epoch`, epoch text, or TDB seconds past J2000),
     /// as two float64 arrays of shape (3,). The pair is evaluated through its nearest common
     /// node in the file's segment tree (the Moon relative to the Earth is (Moon − EMB) −
-    /// (Earth − EMB), not a difference of barycentric vectors). An :class:`Epoch` is converted
-    /// exactly (integer nanoseconds of TDB); a float is taken as given.
+    /// (Earth − EMB), not a difference of barycentric vectors). An :class:`Epoch` is read in
+    /// TDB to the nanosecond (ERFA's series); a float is taken as given.
     ///
     /// Raises EphemerisError (an unknown body or name — the message lists the file's bodies —,
     /// bodies no segments connect, an epoch outside the data), NonFiniteError, TimeError

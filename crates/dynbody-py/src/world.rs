@@ -1137,7 +1137,7 @@ impl PyWorld {
     /// velocity, attitude, rate) propagated to its integrated frame.
     ///
     /// Raises IncompleteStateError (a root body without a full state), NonFiniteError /
-    /// TimeError (``seconds`` NaN, infinite, below 1 ns or above 1e10 s), NonFiniteError
+    /// TimeError (``seconds`` NaN, infinite, below 1 ns or above 2e10 s), NonFiniteError
     /// (the integrated state became non-finite). On error nothing changes: states and
     /// clock stay as they were.
     fn step(&mut self, seconds: f64) -> PyResult<()> {
@@ -1246,16 +1246,12 @@ impl PyWorld {
     /// TT). See ``now`` for the current epoch.
     #[getter]
     fn epoch(&self) -> PyEpoch {
-        PyEpoch {
-            inner: self.world.clock().start(),
-        }
+        PyEpoch::from_engine(self.world.clock().start())
     }
 
     /// The current epoch: start epoch + ``time`` (exact).
     fn now(&self) -> PyEpoch {
-        PyEpoch {
-            inner: self.world.clock().now(),
-        }
+        PyEpoch::from_engine(self.world.clock().now())
     }
 
     /// Restarts the clock at ``epoch`` (an :class:`Epoch` or epoch text such as

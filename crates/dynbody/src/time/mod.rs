@@ -18,9 +18,10 @@
 //!
 //! The environment's step does not use these conversions for the ephemeris argument: it takes
 //! TDB = TT + 1.658 ms·sin(g + 0.0167 sin g) (the SPICE/hifitime closed form, fast; see
-//! `env::environment::EnvironmentTime`), which is within 30 µs of ERFA's TDB (see the
-//! conventions page for the measured figure). [`Epoch`]s are queried in ET/TDB seconds past
-//! J2000 by the ephemerides with that same model, so the world and a direct query agree.
+//! `env::environment::EnvironmentTime`), which differs from ERFA's TDB by up to 59 µs over
+//! 1960–2100 (rms 20 µs; the conventions page, *Time*). Direct ephemeris queries with an
+//! [`Epoch`] (Python's `Ephemeris.state`) use the epoch's ERFA TDB, so TDB text is evaluated
+//! exactly where it says.
 //!
 //! Simulation time is a [`SimClock`]: a start epoch plus an elapsed [`Duration`] accumulated by
 //! exact integer addition, so that ten steps of 0.1 s are exactly 1 s and a run of 10⁸ steps
@@ -90,11 +91,11 @@ pub fn parse_epoch_with_eop(text: &str, eop: Option<&EopTable>) -> Result<Epoch>
 /// Parses a time-scale name (see [`Scale::from_name`]: UTC, TAI, TT, TDB, TCB, TCG, UT1, ET,
 /// GPST/GPS, GST, BDT, QZSST/QZSS; case-insensitive).
 ///
-/// Errors: [`Error::UnknownName`] listing the names.
+/// Errors: [`Error::UnknownName`] naming the name.
 pub fn parse_time_scale(name: &str) -> Result<Scale> {
     Scale::from_name(name).ok_or_else(|| Error::UnknownName {
         kind: "time scale",
-        name: format!("{name} (expected one of {})", Scale::names()),
+        name: name.to_string(),
     })
 }
 

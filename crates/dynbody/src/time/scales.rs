@@ -28,11 +28,13 @@
 //!   UTC does not exist before 1960-01-01; after the last table entry ΔAT stays at its last
 //!   value (37 s; leap seconds cannot be predicted).
 //! - **UT1** = TAI + (UT1 − TAI), interpolated linearly from an [`EopTable`] at the instant's
-//!   UTC (so only inside the table's span; no table: an error).
+//!   UTC quasi-MJD (the elapsed fraction of the UTC day, so linear in time between the daily
+//!   rows and continuous through a leap second); only inside the table's span; no table: an
+//!   error.
 //! - **ET** (NAIF SPICE's ephemeris time, its `deltet` model): ET = TT + K sin E,
 //!   E = M + e_B sin M, M = M₀ + M₁·ET (seconds past J2000) with the leap-seconds kernel's
 //!   K = 1.657·10⁻³ s, e_B = 1.671·10⁻², M₀ = 6.239996, M₁ = 1.99096871·10⁻⁷ rad/s. Within
-//!   ~30 µs of TDB; kept for comparison with SPICE, not ERFA-consistent by construction.
+//!   38 µs of ERFA's TDB over 1960–2100; kept for comparison with SPICE (not ERFA's TDB).
 //! - **GPST**, **QZSST**, **GST** = TAI − 19 s; **BDT** = TAI − 33 s (their nominal offsets).
 //!
 //! Julian dates are two-part, `(jd1, jd2)`: `jd1` the JD of the 0h that starts the day of the
@@ -314,6 +316,18 @@ impl ScaleTime {
         seconds as f64 + rest * 1e-9
     }
 
+    /// Seconds past J2000 of the scale rounded to the nanosecond, as `(whole, fraction)`:
+    /// `whole` integer-valued, `fraction` in [0, 1) s (both exact: integers below 2⁵³ and a
+    /// nanosecond count over 10⁹). For ephemeris arguments that must not lose precision.
+    pub fn seconds_since_j2000_split(&self) -> (f64, f64) {
+        let (whole, fraction) = self.ns_since_j2000();
+        let ns = round_ns(whole, fraction);
+        (
+            ns.div_euclid(NS_PER_SECOND) as f64,
+            ns.rem_euclid(NS_PER_SECOND) as f64 * 1e-9,
+        )
+    }
+
     /// The two-part Julian date `(jd1, jd2)`: `jd1` = JD of the day's 0h (exact), `jd2` = the
     /// elapsed fraction of the day (for UTC, of that day's length: ERFA's quasi-JD).
     pub fn julian_date(&self) -> Result<(f64, f64)> {
@@ -461,6 +475,13 @@ pub(crate) fn tai_minus_utc_at_mjd_tt(mjd_tt: f64) -> f64 {
 }
 
 /// UTC reading of the TAI instant `tai` (ns past J2000 TAI).
+///
+/// ERFA's mapping of a pre-1972 day with both a drift and a step at its end does not quite
+/// meet the next day: the end of the day (time of day = its length) maps to the next day's
+/// start plus step × rate/86400 s (≤ 3.2 ns: 0.107758 s × 3·10⁻⁸ on 1971-12-31). An instant
+/// in such an overlap is read on the next day (so that the next day's labels round-trip);
+/// ERFA's `taiutc`, an iteration, lands on either day there. In such a gap (a negative step,
+/// ≤ 0.75 ns) the instant is read as the next day's 0h.
 fn utc_from_tai(tai: i128) -> Result<ScaleTime> {
     // TAI counted from MJD 0, 0h (as days of 86 400 s).
     let tai_mjd0 = tai + i128::from(MJD_OF_J2000_DAY) * NS_PER_DAY + J2000_NS_OF_DAY;
@@ -478,10 +499,8 @@ fn utc_from_tai(tai: i128) -> Result<ScaleTime> {
         let numerator = (tai_mjd0 - start) * NS_PER_DAY;
         let denominator = NS_PER_DAY + day.rate;
         let ns = numerator.div_euclid(denominator);
-        let fraction = numerator.rem_euclid(denominator) as f64 / denominator as f64;
         if ns >= day.length {
-            // Only in the ≤ 1 ns overlap that ERFA's formula leaves after a pre-1972 step
-            // combined with a drift: the next day has started.
+            // The gap after a negative step: the next day has started.
             return Ok(ScaleTime {
                 scale: Scale::Utc,
                 mjd: mjd + 1,
@@ -493,7 +512,7 @@ fn utc_from_tai(tai: i128) -> Result<ScaleTime> {
             scale: Scale::Utc,
             mjd,
             nanoseconds: ns,
-            fraction,
+            fraction: numerator.rem_euclid(denominator) as f64 / denominator as f64,
         });
     }
     Err(utc_undefined(tai_day))
@@ -667,10 +686,14 @@ fn ut1_needs_eop(what: String) -> Error {
     }
 }
 
-/// The UTC MJD (days of 86 400 s, as the EOP tables count) of a TAI instant.
+/// The UTC MJD of a TAI instant, ERFA's quasi-MJD: the day plus the elapsed fraction of that
+/// UTC day's length (86 401 s on a leap-second day). Between two daily rows of an EOP table it
+/// is proportional to the time elapsed since the first, so interpolating in it is linear in
+/// time and continuous through a leap second.
 fn mjd_utc_of(tai: i128) -> Result<f64> {
     let utc = utc_from_tai(tai)?;
-    Ok(utc.mjd as f64 + (utc.nanoseconds as f64 + utc.fraction) / NS_PER_DAY as f64)
+    let length = day_length_ns(Scale::Utc, utc.mjd)?;
+    Ok(utc.mjd as f64 + (utc.nanoseconds as f64 + utc.fraction) / length as f64)
 }
 
 /// UT1 − TAI (ns, as f64) at a TAI instant, from the table.
@@ -946,6 +969,27 @@ mod tests {
             // The instant is rounded to the nanosecond: 0.5 ns, plus ERFA's 1e-11 s.
             assert!(error.abs() < 1e-9, "{text}: {error:e} s");
         }
+    }
+
+    /// 1971-12-31 ended with a +0.107758 s step under a drift of 0.002592 s/day: ERFA's formula
+    /// maps its end to 3.2 ns after 1972-01-01T00:00:00 UTC (TAI 00:00:10); that 0h and the
+    /// instants just after it read on 1972-01-01, so its labels round-trip.
+    #[test]
+    fn utc_overlap_after_a_pre_1972_step_reads_on_the_next_day() {
+        let new_day = tai_of("1972-01-01T00:00:00 UTC");
+        assert_eq!(new_day, tai_of("1972-01-01T00:00:10 TAI"));
+        for after in [0, 1, 3] {
+            let utc = utc_from_tai(new_day + after).unwrap();
+            assert_eq!((utc.mjd, utc.nanoseconds), (mjd_from_civil(1972, 1, 1), after));
+        }
+        let day = UtcDay::of(mjd_from_civil(1971, 12, 31)).unwrap();
+        assert_eq!(day.length, NS_PER_DAY + 107_758_000);
+        // The end of 1971-12-31 by ERFA's formula: 3.2 ns into the overlap.
+        let (offset, fraction) = day.tai_minus_utc(day.length, 0.0);
+        let end = i128::from(mjd_from_civil(1971, 12, 31)) * NS_PER_DAY + day.length + offset;
+        let start = i128::from(mjd_from_civil(1972, 1, 1)) * NS_PER_DAY + 10 * NS_PER_SECOND;
+        let overlap = (end - start) as f64 + fraction;
+        assert!((overlap - 0.107_758 * 3e-8 * 1e9).abs() < 1e-3, "{overlap} ns");
     }
 
     #[test]
