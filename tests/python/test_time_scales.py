@@ -16,7 +16,7 @@ import dynbody
 import erfa
 import numpy as np
 import pytest
-from dynbody import Epoch, EopTable, TimeError, UnknownNameError
+from dynbody import EopTable, Epoch, TimeError, UnknownNameError
 
 NS = 1e-9
 TOLERANCE = 1.0 * NS  # s; see the module docstring

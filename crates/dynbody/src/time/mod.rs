@@ -253,6 +253,17 @@ mod tests {
         );
     }
 
+    proptest::proptest! {
+        /// Any text gives an epoch or a typed error, never a panic (the parser slices bytes).
+        #[test]
+        fn parsing_any_text_gives_an_epoch_or_a_time_error(
+            text in "[0-9A-Za-z :.,+\\-éT]{0,32}|[0-9]{4}-[0-9]{2,3}[T ][0-9:.]{0,14}[ Zz+\\-]{0,2}[0-9:A-Za-z]{0,5}"
+        ) {
+            let result = parse_epoch(&text);
+            proptest::prop_assert!(matches!(result, Ok(_) | Err(Error::Time { .. })), "{text}: {result:?}");
+        }
+    }
+
     #[test]
     fn what_cannot_be_represented_is_rejected() {
         assert!(rejected("1959-12-31T23:59:59 UTC").contains("UTC began on 1960-01-01"));
@@ -270,6 +281,7 @@ mod tests {
         assert!(rejected("JD 2451545.0x TT").contains("not a decimal number"));
         assert!(rejected("yesterday at noon").contains("expected e.g."));
         assert!(rejected("").contains("empty"));
+        assert!(rejected("2024-01-01T00:00+aé1").contains("not ASCII"));
         assert!(matches!(
             parse_time_scale("GMT"),
             Err(Error::UnknownName {

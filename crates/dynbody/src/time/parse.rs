@@ -100,6 +100,12 @@ pub(crate) fn parse(text: &str, eop: Option<&EopTable>) -> Result<(Epoch, Scale)
         other => other,
     };
     let trimmed = text.trim();
+    if !trimmed.is_ascii() {
+        // (Also what keeps the byte slicing below on character boundaries.)
+        return Err(fail(format!(
+            "the text has characters that are not ASCII; {FORMS}"
+        )));
+    }
     let tokens: Vec<&str> = trimmed.split_whitespace().collect();
     let Some(first) = tokens.first() else {
         return Err(fail(format!("the text is empty; {FORMS}")));
