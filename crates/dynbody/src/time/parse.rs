@@ -184,7 +184,7 @@ fn numeric_reading(keyword: &str, value: Decimal, scale: Scale) -> Result<ScaleT
             // SEC x S = JD (2451545.0 + x / 86400) S: nanoseconds past 0h of J2000's day.
             let ns_per_unit = FRACTION_DENOMINATOR / NS_PER_SECOND; // 10¹¹ per ns
             let since_day_start =
-                value.integer * NS_PER_SECOND + value.numerator / ns_per_unit + i128::from(NS_PER_DAY / 2);
+                value.integer * NS_PER_SECOND + value.numerator / ns_per_unit + (NS_PER_DAY / 2);
             let day = since_day_start.div_euclid(NS_PER_DAY);
             let ns_of_day = since_day_start.rem_euclid(NS_PER_DAY);
             // The fraction of the day over 10²⁰ (exact for whole ns; the sub-ns digits of
