@@ -2307,6 +2307,90 @@ mod tests {
     }
 
     #[test]
+    fn item7_summaries_naming_the_same_words_share_one_copy() {
+        // A type 9 summary (listed, not evaluated) and a type 2 summary name the same words:
+        // they are copied once, with the type 2 directory, whichever comes first.
+        let evaluated = segment(1000, 0, 2, 0.0, INIT, 3);
+        let listed = Written {
+            target: 2000,
+            data_type: 9,
+            ..evaluated.clone()
+        };
+        for written in [
+            vec![listed.clone(), evaluated.clone()],
+            vec![evaluated.clone(), listed.clone()],
+        ] {
+            let mut bytes = build(ByteOrder::Little, &written);
+            // Point the second summary at the first one's words.
+            for integer in [4, 5] {
+                let first = first_summary_integer(integer);
+                let value = i32::from_le_bytes(bytes[first..first + 4].try_into().unwrap());
+                patch_i32(
+                    &mut bytes,
+                    ByteOrder::Little,
+                    first + SUMMARY_WORDS * WORD_BYTES,
+                    value,
+                );
+            }
+            let file = SpkFile::from_bytes(&bytes, "shared.bsp").unwrap();
+            assert_eq!(file.segments().len(), 2);
+            assert_eq!(
+                file.words.len(),
+                evaluated.words.len() - CHEBYSHEV_DIRECTORY_WORDS
+            );
+            let chain = file.chain_to_ssb(1000).unwrap();
+            let state = file.chain_state(&chain, epoch(INIT, 1, 100.0)).unwrap();
+            assert_state(state, expected(0.0, 1, 100.0), 1.0, "shared words");
+        }
+    }
+
+    #[test]
+    fn item7_directory_limits() {
+        // Degree 51 (52 coefficients per component) is above MAX_CHEBYSHEV_DEGREE.
+        let coefficients = MAX_CHEBYSHEV_DEGREE + 2;
+        let record_size = 2 + 3 * coefficients;
+        let mut words = vec![INIT + RADIUS, RADIUS];
+        words.extend(std::iter::repeat_n(1.0, 3 * coefficients));
+        words.extend([INIT, DAY, record_size as f64, 1.0]);
+        let high = Written {
+            target: 1000,
+            center: 0,
+            frame: J2000_FRAME,
+            data_type: 2,
+            start: INIT,
+            end: INIT + DAY,
+            words,
+        };
+        let (_, reason) = data_file_error(SpkFile::from_bytes(&build(ByteOrder::Big, &[high]), "high.bsp"));
+        assert!(
+            reason.contains(
+                "52 Chebyshev coefficients per component (degree 51), above the accepted degree 50"
+            ),
+            "{reason}"
+        );
+        // INIT + N × INTLEN overflows.
+        let mut huge = segment(1000, 0, 2, 0.0, INIT, 3);
+        let directory = huge.words.len() - 4;
+        huge.words[directory + 1] = f64::MAX;
+        let (_, reason) = data_file_error(SpkFile::from_bytes(
+            &build(ByteOrder::Little, &[huge]),
+            "huge.bsp",
+        ));
+        assert!(
+            reason.contains("INIT + N × INTLEN = 100000000 + 3 × 1.7976931348623157e308 is not finite"),
+            "{reason}"
+        );
+        // FWARD beyond the file.
+        let mut bytes = good_file(ByteOrder::Little);
+        patch_i32(&mut bytes, ByteOrder::Little, 76, 99);
+        let (_, reason) = data_file_error(SpkFile::from_bytes(&bytes, "fward.bsp"));
+        assert!(
+            reason.contains("truncated or bad link: file record: FWARD = 99 names summary record 99, but the file has records 1 to 4"),
+            "{reason}"
+        );
+    }
+
+    #[test]
     fn non_finite_numbers_are_refused() {
         for (value, word) in [(f64::NAN, 5), (f64::INFINITY, 20), (f64::NEG_INFINITY, 1)] {
             let mut bytes = good_file(ByteOrder::Big);
