@@ -301,8 +301,10 @@ def test_unknown_frame_names_the_entry():
     text = MINIMAL.replace('integration_frame = "space"', 'integration_frame = "spcae"')
     with pytest.raises(ScenarioError) as info:
         dynbody.Simulation.from_toml(text, "file.toml")
-    assert str(info.value) == "file.toml: bodies[0] 'ball': unknown frame 'spcae'"
-    assert (info.value.file, info.value.line, info.value.column) == ("file.toml", None, None)
+    # Located at the entry's [[bodies]] line.
+    line = text.splitlines().index("[[bodies]]") + 1
+    assert str(info.value) == f"file.toml:{line}:1: bodies[0] 'ball': unknown frame 'spcae'"
+    assert (info.value.file, info.value.line, info.value.column) == ("file.toml", line, 1)
 
 
 @pytest.mark.parametrize(
@@ -325,7 +327,9 @@ def test_unknown_frame_names_the_entry():
     ],
 )
 def test_build_errors_name_the_entry(extra, entry):
-    with pytest.raises(ScenarioError, match="^s.toml: ") as info:
+    # Located: an entry of an array of tables at its header, a recording variable at its
+    # string, a setting at its value.
+    with pytest.raises(ScenarioError, match=r"^s\.toml:\d+:\d+: ") as info:
         dynbody.Simulation.from_toml(MINIMAL + extra, "s.toml")
     assert entry in str(info.value)
 
@@ -344,7 +348,7 @@ def test_unreadable_files(tmp_path):
     assert info.value.file == str(missing) and info.value.line is None
     binary = tmp_path / "binary.toml"
     binary.write_bytes(b"\xff\xfe[simulation]")
-    with pytest.raises(ScenarioError, match="binary.toml: cannot read the file"):
+    with pytest.raises(ScenarioError, match="binary.toml:1:1: byte 0xFF at byte offset 0 is not valid UTF-8"):
         dynbody.load_scenario(binary)
     with pytest.raises(TypeError):
         dynbody.load_scenario(42)

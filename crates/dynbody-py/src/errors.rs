@@ -329,17 +329,6 @@ pub fn to_py(err: dynbody::Error) -> PyErr {
     })
 }
 
-/// A `ScenarioError` raised by the bindings themselves (a scenario file that cannot be read),
-/// with no location in the text.
-pub fn scenario(file: &str, message: impl Into<String>) -> PyErr {
-    to_py(dynbody::Error::Scenario {
-        file: file.into(),
-        line: 0,
-        column: 0,
-        message: message.into(),
-    })
-}
-
 /// An `UnknownNameError` with a message of the bindings' own (e.g. listing the valid names).
 pub fn unknown_name(message: String) -> PyErr {
     Python::attach(|py| match exceptions(py) {

@@ -24,7 +24,7 @@ use pyo3::types::{PyDict, PyList};
 
 use dynbody::sim::{FrameSwitchTrigger, Simulation, SwitchSense};
 
-use crate::errors::{invalid_value, scenario, to_py, IntoPyResult};
+use crate::errors::{invalid_value, to_py, IntoPyResult};
 use crate::world::PyWorld;
 
 /// Recorded samples of a run (a snapshot: later steps do not change it).
@@ -281,7 +281,8 @@ impl PySimulation {
 impl PySimulation {
     /// Builds a simulation from scenario text; ``source`` names it in error messages.
     /// Raises ScenarioError (malformed text: ``source:line:column: ...``; an entry naming
-    /// something that does not exist or breaking an engine rule: ``source: <entry>: ...``).
+    /// something that does not exist or breaking an engine rule:
+    /// ``source:line:column: <entry>: ...``, at the entry's line, e.g. its ``[[events]]``).
     #[staticmethod]
     #[pyo3(signature = (text, source="<string>"))]
     fn from_toml(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
@@ -531,13 +532,14 @@ impl PySimulation {
 }
 
 /// Reads the scenario file ``path`` (a TOML scenario, ``dynbody docs scenarios``) and builds its
-/// :class:`Simulation`. Raises ScenarioError naming the file: it cannot be read, it is
-/// malformed (``path:line:column: ...``), or an entry names something that does not exist
-/// or breaks an engine rule (``path: bodies[1] 'payload': ...``).
+/// :class:`Simulation`. Raises ScenarioError naming the file: it cannot be read, it is not
+/// UTF-8 text (``path:line:column: byte 0xE9 at byte offset N ...``, the first invalid
+/// byte), it is malformed (``path:line:column: ...``), or an entry names something that
+/// does not exist or breaks an engine rule (``path:line:column: bodies[1] 'payload': ...``,
+/// the entry's line).
 #[pyfunction]
 pub fn load_scenario(py: Python<'_>, path: PathBuf) -> PyResult<PySimulation> {
     let source = path.display().to_string();
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| scenario(&source, format!("cannot read the file: {e}")))?;
+    let text = dynbody::scenario::read_file(&path, &source).py()?;
     PySimulation::build(py, &text, &source)
 }

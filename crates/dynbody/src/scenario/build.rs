@@ -2,6 +2,7 @@
 //! [`Error::Scenario`] naming the table entry (e.g. `bodies[2] 'tug'`) and wrapping the
 //! engine's own error; the World is new, so nothing is left half-built.
 
+use super::locate::Locator;
 use super::schema::*;
 use crate::body::{BodyOptions, IntegratedFrame, StateItems};
 use crate::dynamics::GravityField;
@@ -25,12 +26,17 @@ fn m3(rows: [[f64; 3]; 3]) -> Matrix3 {
 
 /// Wraps an engine error with the scenario location `at`.
 pub(super) fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
-    r.map_err(|e| Error::Scenario {
+    r.map_err(|e| in_entry(source, at, e))
+}
+
+/// An engine error as a scenario error of the entry `at` (not yet located in the text).
+fn in_entry(source: &str, at: &str, e: Error) -> Error {
+    Error::Scenario {
         file: source.into(),
         line: 0,
         column: 0,
         message: format!("{at}: {e}"),
-    })
+    }
 }
 
 pub(super) fn invalid(source: &str, at: &str, rule: &str) -> Error {
@@ -127,29 +133,34 @@ fn state_action(
     Ok((body, frame, items, state))
 }
 
-pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
+pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) -> Result<Simulation> {
     let mut world = World::new();
     let sim = &file.simulation;
+    // A setting's error is located at its value.
+    let setting = |at: &'static str, e: Error| locator.locate(e, at);
     if let Some(epoch) = &sim.epoch {
-        let epoch = located(source, "simulation.epoch", parse_epoch(epoch))?;
-        located(source, "simulation.epoch", world.set_epoch(epoch))?;
+        let set = |world: &mut World| {
+            let epoch = located(source, "simulation.epoch", parse_epoch(epoch))?;
+            located(source, "simulation.epoch", world.set_epoch(epoch))
+        };
+        set(&mut world).map_err(|e| setting("simulation.epoch", e))?;
     }
     let step = located(
         source,
         "simulation.step",
         duration_from_seconds(sim.step, "simulation.step"),
-    )?;
+    )
+    .map_err(|e| setting("simulation.step", e))?;
     let duration = located(
         source,
         "simulation.duration",
         duration_from_seconds(sim.duration, "simulation.duration"),
-    )?;
+    )
+    .map_err(|e| setting("simulation.duration", e))?;
     if let Some(name) = &sim.integrator {
-        world.set_integrator(located(
-            source,
-            "simulation.integrator",
-            name.parse::<IntegratorKind>(),
-        )?);
+        let kind = located(source, "simulation.integrator", name.parse::<IntegratorKind>())
+            .map_err(|e| setting("simulation.integrator", e))?;
+        world.set_integrator(kind);
     }
     if let Some(g) = &sim.gravity {
         let field = match g {
@@ -157,7 +168,8 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
             GravitySpec::Uniform { acceleration } => GravityField::Uniform(v3(*acceleration)),
             GravitySpec::PointMass { mu } => GravityField::PointMass { mu: *mu },
         };
-        located(source, "simulation.gravity", world.set_gravity(field))?;
+        located(source, "simulation.gravity", world.set_gravity(field))
+            .map_err(|e| setting("simulation.gravity", e))?;
     }
 
     if let Some(environment) = &file.environment {
@@ -165,194 +177,74 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
     }
 
     for (i, f) in file.frames.iter().enumerate() {
-        let at = format!("frames[{i}] '{}'", f.name);
-        let parent = match &f.parent {
-            Some(p) => Some(located(source, &at, world.frame_id(p))?),
-            None => None,
-        };
-        let id = located(source, &at, world.add_frame(&f.name, parent, f.inertial))?;
-        if parent.is_some() {
-            let mut s = FrameState::identity();
-            let what = || at.clone();
-            if let Some(p) = f.position {
-                located(source, &at, s.set_position(v3(p), what))?;
-            }
-            if let Some(v) = f.velocity {
-                located(source, &at, s.set_velocity(v3(v), what))?;
-            }
-            if let Some(a) = &f.attitude {
-                s.set_attitude(attitude(source, &at, a)?);
-            }
-            if let Some(w) = f.ang_vel {
-                located(source, &at, s.set_ang_vel(v3(w), what))?;
-            }
-            located(source, &at, world.set_frame_state(id, s))?;
-        } else if f.position.is_some() || f.velocity.is_some() || f.attitude.is_some() || f.ang_vel.is_some()
-        {
-            return Err(invalid(
-                source,
-                &at,
-                "a root frame has no state relative to a parent; remove position/velocity/attitude/ang_vel",
-            ));
-        }
+        add_frame(&mut world, source, i, f).map_err(|e| locator.locate(e, &format!("frames[{i}]")))?;
     }
 
     for (i, b) in file.bodies.iter().enumerate() {
-        let at = format!("bodies[{i}] '{}'", b.name);
-        let what = || at.clone();
-        let inertia = match (b.inertia, b.principal_moments) {
-            (Some(m), None) => located(source, &at, InertiaTensor::new(m3(m), what))?,
-            (None, Some(p)) => located(
-                source,
-                &at,
-                InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what),
-            )?,
-            _ => {
-                return Err(invalid(
-                    source,
-                    &at,
-                    "give exactly one of inertia or principal_moments",
-                ))
-            }
-        };
-        let t_sb = match &b.body_axes {
-            Some(a) => attitude(source, &at, a)?.matrix(),
-            None => Matrix3::identity(),
-        };
-        let core = located(
-            source,
-            &at,
-            MassProperties::new(b.mass, v3(b.center_of_mass), t_sb, inertia, what),
-        )?;
-        let integrated = match b.integrated.as_deref() {
-            None | Some("composite_body") => IntegratedFrame::CompositeBody,
-            Some("structure") => IntegratedFrame::Structure,
-            Some(other) => {
-                return Err(invalid(
-                    source,
-                    &at,
-                    &format!("integrated must be \"composite_body\" or \"structure\", not \"{other}\""),
-                ))
-            }
-        };
-        let options = BodyOptions {
-            integrated,
-            translational_dynamics: b.translational_dynamics.unwrap_or(true),
-            rotational_dynamics: b.rotational_dynamics.unwrap_or(true),
-            compute_point_derivatives: b.compute_point_derivatives.unwrap_or(false),
-        };
-        let frame = located(source, &at, world.frame_id(&b.integration_frame))?;
-        let id = located(source, &at, world.add_body(&b.name, core, frame, options))?;
-        let torque = b.gravity_gradient_torque.unwrap_or(false);
-        if !b.gravity.is_empty() || torque {
-            let controls = b
-                .gravity
-                .iter()
-                .map(super::environment::gravity_control)
-                .collect();
-            located(source, &at, world.set_gravity_controls(id, controls, torque))?;
-        }
+        let id =
+            add_body(&mut world, source, i, b).map_err(|e| locator.locate(e, &format!("bodies[{i}]")))?;
         for (k, p) in b.points.iter().enumerate() {
-            let at = format!("{at} points[{k}] '{}'", p.name);
-            let q = match &p.orientation {
-                Some(a) => attitude(source, &at, a)?,
-                None => LeftQuaternion::identity(),
-            };
-            let point = located(
-                source,
-                &at,
-                MassPoint::from_quaternion(&p.name, v3(p.position), &q),
-            )?;
-            located(source, &at, world.add_mass_point(id, point))?;
-            if p.vehicle_point.unwrap_or(true) {
-                located(source, &at, world.register_vehicle_point(id, &p.name))?;
-            }
+            let at = format!("bodies[{i}] '{}' points[{k}] '{}'", b.name, p.name);
+            add_point(&mut world, source, &at, id, p)
+                .map_err(|e| locator.locate(e, &format!("bodies[{i}].points[{k}]")))?;
         }
     }
 
     for (i, a) in file.attachments.iter().enumerate() {
         let at = format!("attachments[{i}] '{}' to '{}'", a.child, a.parent);
-        let child = located(source, &at, world.body_id(&a.child))?;
-        let parent = located(source, &at, world.body_id(&a.parent))?;
-        let geometry = owned_geometry(source, &at, a)?;
-        located(
-            source,
-            &at,
-            world.attach_at_initialization(child, parent, geometry.as_geometry()),
-        )?;
+        let attach = |world: &mut World| -> Result<()> {
+            let child = located(source, &at, world.body_id(&a.child))?;
+            let parent = located(source, &at, world.body_id(&a.parent))?;
+            let geometry = owned_geometry(source, &at, a)?;
+            located(
+                source,
+                &at,
+                world.attach_at_initialization(child, parent, geometry.as_geometry()),
+            )
+        };
+        attach(&mut world).map_err(|e| locator.locate(e, &format!("attachments[{i}]")))?;
     }
 
     let mut touched = Vec::new();
     for (i, s) in file.states.iter().enumerate() {
         let at = format!("states[{i}] '{}' {}", s.body, s.frame);
-        let (body, frame, items, state) = state_action(&world, source, &at, s)?;
-        located(source, &at, world.set_state(body, items, &state, frame))?;
-        touched.push(body);
+        let set = |world: &mut World| -> Result<BodyId> {
+            let (body, frame, items, state) = state_action(world, source, &at, s)?;
+            located(source, &at, world.set_state(body, items, &state, frame))?;
+            Ok(body)
+        };
+        touched.push(set(&mut world).map_err(|e| locator.locate(e, &format!("states[{i}]")))?);
     }
     for body in touched {
         located(source, "states", world.propagate_state(body))?;
     }
 
     // Body actions: staged, order-independent.
-    let actions = super::initializers::initializer_actions(&file.initializers, source, &attitude)?;
+    let actions = super::initializers::initializer_actions(&file.initializers, source, &attitude, locator)?;
     if !actions.is_empty() {
-        located(source, "initializers", world.apply_actions(&actions))?;
+        if let Err(e) = world.apply_actions(&actions) {
+            // An error of one action is located at its entry.
+            let entry = match &e {
+                Error::InAction { action, .. } => actions.iter().position(|a| &a.name == action),
+                _ => None,
+            };
+            let e = in_entry(source, "initializers", e);
+            return Err(match entry {
+                Some(k) => locator.locate(e, &format!("initializers[{k}]")),
+                None => e,
+            });
+        }
     }
 
     for (i, l) in file.loads.iter().enumerate() {
-        let at = format!("loads[{i}] '{}.{}'", l.body, l.name);
-        let body = located(source, &at, world.body_id(&l.body))?;
-        let category = located(source, &at, LoadCategory::from_name(&l.category))?;
-        let load = match (l.force, l.torque, l.point) {
-            (Some(f), None, None) => Load::Force(v3(f)),
-            (None, Some(t), None) => Load::Torque(v3(t)),
-            (Some(f), t, Some(p)) => Load::Wrench {
-                force: v3(f),
-                torque: v3(t.unwrap_or_default()),
-                point: v3(p),
-            },
-            _ => {
-                return Err(invalid(
-                    source,
-                    &at,
-                    "give force, or torque, or force and point (a wrench, with an optional torque)",
-                ))
-            }
-        };
-        let id = located(source, &at, world.add_load(body, &l.name, category, load))?;
-        if l.active == Some(false) {
-            located(source, &at, world.set_load_active(id, false))?;
-        }
+        add_load(&mut world, source, i, l).map_err(|e| locator.locate(e, &format!("loads[{i}]")))?;
     }
 
     let mut events = Vec::new();
     for (i, e) in file.events.iter().enumerate() {
-        let Some(event_time) = e.time else {
-            return Err(invalid(
-                source,
-                &format!("events[{i}]"),
-                "needs a time (s from the start)",
-            ));
-        };
-        let at = format!("events[{i}] at t = {event_time} s");
-        let time = if event_time == 0.0 {
-            crate::time::Duration::ZERO
-        } else {
-            located(source, &at, duration_from_seconds(event_time, "event time"))?
-        };
-        if time > duration {
-            return Err(invalid(
-                source,
-                &at,
-                &format!(
-                    "is after the end of the run ({} s): it would never happen",
-                    sim.duration
-                ),
-            ));
-        }
-        for action in event_actions(&world, source, &at, e)? {
-            events.push((time, action));
-        }
+        events.extend(
+            event(&world, source, i, e, duration).map_err(|e| locator.locate(e, &format!("events[{i}]")))?,
+        );
     }
 
     let (interval, probes) = match &file.recording {
@@ -362,17 +254,23 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
                 source,
                 "recording.interval",
                 duration_from_seconds(r.interval, "recording.interval"),
-            )?;
+            )
+            .map_err(|e| setting("recording.interval", e))?;
             if interval.total_nanoseconds() % step.total_nanoseconds() != 0 {
-                return Err(invalid(
-                    source,
+                return Err(setting(
                     "recording.interval",
-                    "must be a whole multiple of simulation.step",
+                    invalid(
+                        source,
+                        "recording.interval",
+                        "must be a whole multiple of simulation.step",
+                    ),
                 ));
             }
             let mut probes = Vec::new();
-            for v in &r.variables {
-                probes.push((v.clone(), probe(&world, source, v)?));
+            for (k, v) in r.variables.iter().enumerate() {
+                let p = probe(&world, source, v)
+                    .map_err(|e| locator.locate(e, &format!("recording.variables[{k}]")))?;
+                probes.push((v.clone(), p));
             }
             (Some(interval), probes)
         }
@@ -380,48 +278,231 @@ pub(super) fn build(file: &ScenarioFile, source: &str) -> Result<Simulation> {
     let frame_switches = super::environment::frame_switches(&world, &file.frame_switches, source)?;
     let mut triggers = Vec::new();
     for (i, t) in file.triggers.iter().enumerate() {
-        let name = t.name.clone().unwrap_or_else(|| format!("triggers[{i}]"));
-        let at = format!("triggers[{i}] '{name}'");
-        if t.then.time.is_some() {
-            return Err(invalid(
-                source,
-                &at,
-                "a trigger's action has no time: it happens when the condition holds",
-            ));
-        }
-        let frame = located(source, &at, world.frame_id(&t.when.frame))?;
-        let reference = located(source, &at, world.frame_id(&t.when.reference))?;
-        let (distance, sense) = match (t.when.below, t.when.above) {
-            (Some(d), None) => (d, crate::sim::SwitchSense::Approach),
-            (None, Some(d)) => (d, crate::sim::SwitchSense::Departure),
-            _ => return Err(invalid(source, &at, "when needs exactly one of below, above")),
-        };
-        if !(distance.is_finite() && distance >= 0.0) {
-            return Err(invalid(
-                source,
-                &at,
-                &format!("the distance must be finite and ≥ 0 m (got {distance})"),
-            ));
-        }
-        for action in event_actions(&world, source, &at, &t.then)? {
-            triggers.push(crate::sim::Trigger {
-                name: name.clone(),
-                condition: crate::sim::Condition::Distance {
-                    frame,
-                    reference,
-                    distance,
-                    sense,
-                },
-                action,
-                fired_at: None,
-            });
-        }
+        triggers
+            .extend(trigger(&world, source, i, t).map_err(|e| locator.locate(e, &format!("triggers[{i}]")))?);
     }
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
     simulation.triggers = triggers;
     simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
     Ok(simulation)
+}
+
+/// `frames[i]`.
+fn add_frame(world: &mut World, source: &str, i: usize, f: &FrameSpec) -> Result<()> {
+    let at = format!("frames[{i}] '{}'", f.name);
+    let parent = match &f.parent {
+        Some(p) => Some(located(source, &at, world.frame_id(p))?),
+        None => None,
+    };
+    let id = located(source, &at, world.add_frame(&f.name, parent, f.inertial))?;
+    if parent.is_some() {
+        let mut s = FrameState::identity();
+        let what = || at.clone();
+        if let Some(p) = f.position {
+            located(source, &at, s.set_position(v3(p), what))?;
+        }
+        if let Some(v) = f.velocity {
+            located(source, &at, s.set_velocity(v3(v), what))?;
+        }
+        if let Some(a) = &f.attitude {
+            s.set_attitude(attitude(source, &at, a)?);
+        }
+        if let Some(w) = f.ang_vel {
+            located(source, &at, s.set_ang_vel(v3(w), what))?;
+        }
+        located(source, &at, world.set_frame_state(id, s))?;
+    } else if f.position.is_some() || f.velocity.is_some() || f.attitude.is_some() || f.ang_vel.is_some() {
+        return Err(invalid(
+            source,
+            &at,
+            "a root frame has no state relative to a parent; remove position/velocity/attitude/ang_vel",
+        ));
+    }
+    Ok(())
+}
+
+/// `bodies[i]` without its points.
+fn add_body(world: &mut World, source: &str, i: usize, b: &BodySpec) -> Result<BodyId> {
+    let at = format!("bodies[{i}] '{}'", b.name);
+    let what = || at.clone();
+    let inertia = match (b.inertia, b.principal_moments) {
+        (Some(m), None) => located(source, &at, InertiaTensor::new(m3(m), what))?,
+        (None, Some(p)) => located(
+            source,
+            &at,
+            InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what),
+        )?,
+        _ => {
+            return Err(invalid(
+                source,
+                &at,
+                "give exactly one of inertia or principal_moments",
+            ))
+        }
+    };
+    let t_sb = match &b.body_axes {
+        Some(a) => attitude(source, &at, a)?.matrix(),
+        None => Matrix3::identity(),
+    };
+    let core = located(
+        source,
+        &at,
+        MassProperties::new(b.mass, v3(b.center_of_mass), t_sb, inertia, what),
+    )?;
+    let integrated = match b.integrated.as_deref() {
+        None | Some("composite_body") => IntegratedFrame::CompositeBody,
+        Some("structure") => IntegratedFrame::Structure,
+        Some(other) => {
+            return Err(invalid(
+                source,
+                &at,
+                &format!("integrated must be \"composite_body\" or \"structure\", not \"{other}\""),
+            ))
+        }
+    };
+    let options = BodyOptions {
+        integrated,
+        translational_dynamics: b.translational_dynamics.unwrap_or(true),
+        rotational_dynamics: b.rotational_dynamics.unwrap_or(true),
+        compute_point_derivatives: b.compute_point_derivatives.unwrap_or(false),
+    };
+    let frame = located(source, &at, world.frame_id(&b.integration_frame))?;
+    let id = located(source, &at, world.add_body(&b.name, core, frame, options))?;
+    let torque = b.gravity_gradient_torque.unwrap_or(false);
+    if !b.gravity.is_empty() || torque {
+        let controls = b
+            .gravity
+            .iter()
+            .map(super::environment::gravity_control)
+            .collect();
+        located(source, &at, world.set_gravity_controls(id, controls, torque))?;
+    }
+    Ok(id)
+}
+
+/// A point of the body `id` (`at`: `bodies[i] '...' points[k] '...'`).
+fn add_point(world: &mut World, source: &str, at: &str, id: BodyId, p: &PointSpec) -> Result<()> {
+    let q = match &p.orientation {
+        Some(a) => attitude(source, at, a)?,
+        None => LeftQuaternion::identity(),
+    };
+    let point = located(
+        source,
+        at,
+        MassPoint::from_quaternion(&p.name, v3(p.position), &q),
+    )?;
+    located(source, at, world.add_mass_point(id, point))?;
+    if p.vehicle_point.unwrap_or(true) {
+        located(source, at, world.register_vehicle_point(id, &p.name))?;
+    }
+    Ok(())
+}
+
+/// `loads[i]`.
+fn add_load(world: &mut World, source: &str, i: usize, l: &LoadSpec) -> Result<()> {
+    let at = format!("loads[{i}] '{}.{}'", l.body, l.name);
+    let body = located(source, &at, world.body_id(&l.body))?;
+    let category = located(source, &at, LoadCategory::from_name(&l.category))?;
+    let load = match (l.force, l.torque, l.point) {
+        (Some(f), None, None) => Load::Force(v3(f)),
+        (None, Some(t), None) => Load::Torque(v3(t)),
+        (Some(f), t, Some(p)) => Load::Wrench {
+            force: v3(f),
+            torque: v3(t.unwrap_or_default()),
+            point: v3(p),
+        },
+        _ => {
+            return Err(invalid(
+                source,
+                &at,
+                "give force, or torque, or force and point (a wrench, with an optional torque)",
+            ))
+        }
+    };
+    let id = located(source, &at, world.add_load(body, &l.name, category, load))?;
+    if l.active == Some(false) {
+        located(source, &at, world.set_load_active(id, false))?;
+    }
+    Ok(())
+}
+
+/// `events[i]`: its time and actions, checked against the World as built.
+fn event(
+    world: &World,
+    source: &str,
+    i: usize,
+    e: &EventSpec,
+    duration: crate::time::Duration,
+) -> Result<Vec<(crate::time::Duration, Action)>> {
+    let Some(event_time) = e.time else {
+        return Err(invalid(
+            source,
+            &format!("events[{i}]"),
+            "needs a time (s from the start)",
+        ));
+    };
+    let at = format!("events[{i}] at t = {event_time} s");
+    let time = if event_time == 0.0 {
+        crate::time::Duration::ZERO
+    } else {
+        located(source, &at, duration_from_seconds(event_time, "event time"))?
+    };
+    if time > duration {
+        return Err(invalid(
+            source,
+            &at,
+            &format!(
+                "is after the end of the run ({} s): it would never happen",
+                duration.to_seconds()
+            ),
+        ));
+    }
+    Ok(event_actions(world, source, &at, e)?
+        .into_iter()
+        .map(|action| (time, action))
+        .collect())
+}
+
+/// `triggers[i]`: one trigger per action of its `then`, checked against the World as built.
+fn trigger(world: &World, source: &str, i: usize, t: &TriggerSpec) -> Result<Vec<crate::sim::Trigger>> {
+    let name = t.name.clone().unwrap_or_else(|| format!("triggers[{i}]"));
+    let at = format!("triggers[{i}] '{}'", name);
+    if t.then.time.is_some() {
+        return Err(invalid(
+            source,
+            &at,
+            "a trigger's action has no time: it happens when the condition holds",
+        ));
+    }
+    let frame = located(source, &at, world.frame_id(&t.when.frame))?;
+    let reference = located(source, &at, world.frame_id(&t.when.reference))?;
+    let (distance, sense) = match (t.when.below, t.when.above) {
+        (Some(d), None) => (d, crate::sim::SwitchSense::Approach),
+        (None, Some(d)) => (d, crate::sim::SwitchSense::Departure),
+        _ => return Err(invalid(source, &at, "when needs exactly one of below, above")),
+    };
+    if !(distance.is_finite() && distance >= 0.0) {
+        return Err(invalid(
+            source,
+            &at,
+            &format!("the distance must be finite and ≥ 0 m (got {distance})"),
+        ));
+    }
+    Ok(event_actions(world, source, &at, &t.then)?
+        .into_iter()
+        .map(|action| crate::sim::Trigger {
+            name: name.clone(),
+            condition: crate::sim::Condition::Distance {
+                frame,
+                reference,
+                distance,
+                sense,
+            },
+            action,
+            fired_at: None,
+        })
+        .collect())
 }
 
 /// The actions of one event or trigger entry (a `set_load` with `active` gives two).

@@ -1,6 +1,7 @@
 //! Building `[[initializers]]` (body actions) and the `initialize` / `set_mass` events.
 
 use super::build::{invalid, located};
+use super::locate::Locator;
 use super::schema::*;
 use crate::actions::{ActionKind, BodyAction, Reference, StateInit, StateValues};
 use crate::derived::{Geodetic, PlanetShape};
@@ -14,12 +15,14 @@ pub(super) fn initializer_actions(
     specs: &[InitializerSpec],
     source: &str,
     attitude: &dyn Fn(&str, &str, &AttitudeSpec) -> Result<LeftQuaternion>,
+    locator: &Locator<'_>,
 ) -> Result<Vec<BodyAction>> {
     let mut actions = Vec::with_capacity(specs.len());
     for (i, spec) in specs.iter().enumerate() {
         let name = spec.name.clone().unwrap_or_else(|| format!("initializers[{i}]"));
-        let at = format!("initializers[{i}] '{name}'");
-        let init = state_init(spec, source, &at, attitude)?;
+        let at = format!("initializers[{i}] '{}'", name);
+        let init = state_init(spec, source, &at, attitude)
+            .map_err(|e| locator.locate(e, &format!("initializers[{i}]")))?;
         actions.push(BodyAction {
             name,
             kind: ActionKind::State(init),

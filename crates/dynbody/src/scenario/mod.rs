@@ -8,14 +8,17 @@
 mod build;
 mod environment;
 mod initializers;
+mod locate;
 mod schema;
 
 pub use environment::{data_path, resolve_data_file};
+pub use locate::{decode, read_file};
 
 pub use schema::*;
 
 use crate::error::{Error, Result};
 use crate::sim::Simulation;
+use locate::{line_column, Locator};
 
 /// Parses scenario text; `source` names it in errors (a file name).
 pub fn parse(text: &str, source: &str) -> Result<ScenarioFile> {
@@ -33,15 +36,11 @@ pub fn parse(text: &str, source: &str) -> Result<ScenarioFile> {
     })
 }
 
-/// Parses and builds a scenario.
+/// Parses and builds a scenario. Errors found while building are located at the line of
+/// the entry they concern (e.g. the `[[events]]` header of `events[3]`), and the
+/// simulation's events and triggers remember their entry and line for the errors they may
+/// raise when they fire ([`Error::InEvent`]).
 pub fn load(text: &str, source: &str) -> Result<Simulation> {
-    build::build(&parse(text, source)?, source)
-}
-
-/// 1-based line and column of a byte offset.
-fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, column)
+    let file = parse(text, source)?;
+    build::build(&file, source, &Locator::new(text))
 }

@@ -1,0 +1,200 @@
+//! Issue 13: scenario entries checked when the scenario is built (items 8, 10, 11), errors
+//! located at the entry's line, and the errors of events and triggers that can only be
+//! found when they fire naming the entry, its line and the simulation time.
+
+use dynbody::error::Error;
+use dynbody::math::{Matrix3, Vector3};
+use dynbody::scenario;
+
+/// Two bodies at rest in empty space, 10 s in 1 s steps, `a` with point `port`, `b` with
+/// point `dock`; a non-inertial frame `marker`.
+const BASE: &str = r#"[simulation]
+duration = 10.0
+step = 1.0
+
+[[frames]]
+name = "space"
+inertial = true
+
+[[frames]]
+name = "marker"
+parent = "space"
+position = [5.0, 0.0, 0.0]
+
+[[bodies]]
+name = "a"
+integration_frame = "space"
+mass = 10.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [1.0, 1.0, 1.0]
+  [[bodies.points]]
+  name = "port"
+  position = [1.0, 0.0, 0.0]
+
+[[bodies]]
+name = "b"
+integration_frame = "space"
+mass = 5.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [1.0, 1.0, 1.0]
+  [[bodies.points]]
+  name = "dock"
+  position = [-1.0, 0.0, 0.0]
+
+[[states]]
+body = "a"
+frame = "composite_body"
+position = [0.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+
+[[states]]
+body = "b"
+frame = "composite_body"
+position = [3.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+"#;
+
+/// `BASE` with `[[events]]` entries at the given times, each with one action (inline table
+/// text such as `attach = { ... }`).
+fn with_events(events: &[(f64, &str)]) -> String {
+    let mut text = BASE.to_string();
+    for (time, action) in events {
+        text.push_str(&format!("\n[[events]]\ntime = {time:?}\n{action}\n"));
+    }
+    text
+}
+
+/// The 1-based line of the `n`-th (0-based) line of `text` that is exactly `header`.
+fn line_of(text: &str, header: &str, n: usize) -> usize {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| l.trim() == header)
+        .nth(n)
+        .map(|(k, _)| k + 1)
+        .unwrap_or_else(|| panic!("no {n}-th '{header}'"))
+}
+
+/// The located scenario error of `text` (file `bad.toml`).
+fn build_error(text: &str) -> (usize, usize, String) {
+    match scenario::load(text, "bad.toml") {
+        Err(Error::Scenario {
+            file,
+            line,
+            column,
+            message,
+        }) => {
+            assert_eq!(file, "bad.toml");
+            (line, column, message)
+        }
+        Err(other) => panic!("expected a scenario error, got {other:?}"),
+        Ok(_) => panic!("expected a scenario error, the scenario built"),
+    }
+}
+
+/// Asserts that the one event of `action` is refused at build time, located at its
+/// `[[events]]` line, with every one of `expected` in the message.
+fn assert_event_refused(action: &str, expected: &[&str]) {
+    let text = with_events(&[(1.0, action)]);
+    let (line, column, message) = build_error(&text);
+    assert_eq!(
+        (line, column),
+        (line_of(&text, "[[events]]", 0), 1),
+        "{action}: {message}"
+    );
+    assert!(message.starts_with("events[0] at t = 1 s: "), "{message}");
+    for e in expected {
+        assert!(message.contains(e), "expected '{e}' in: {message}");
+    }
+}
+
+#[test]
+fn item8_errors_of_other_entries_are_located_at_the_entry() {
+    // A body with an unknown integration frame: the [[bodies]] line.
+    let text = BASE.replacen(
+        "integration_frame = \"space\"\nmass = 5.0",
+        "integration_frame = \"nowhere\"\nmass = 5.0",
+        1,
+    );
+    let (line, column, message) = build_error(&text);
+    assert_eq!((line, column), (line_of(&text, "[[bodies]]", 1), 1), "{message}");
+    assert!(
+        message.contains("bodies[1] 'b'") && message.contains("unknown frame 'nowhere'"),
+        "{message}"
+    );
+    // A point: its [[bodies.points]] line (column 3: it is indented).
+    let text = BASE.replacen(
+        "position = [-1.0, 0.0, 0.0]",
+        "position = [-1.0, 0.0, 0.0]\n  orientation = { quaternion = [2.0, 0.0, 0.0, 0.0] }",
+        1,
+    );
+    let (line, column, message) = build_error(&text);
+    assert_eq!(
+        (line, column),
+        (line_of(&text, "[[bodies.points]]", 1), 3),
+        "{message}"
+    );
+    assert!(
+        message.contains("bodies[1] 'b' points[0] 'dock'") && message.contains("not a unit quaternion"),
+        "{message}"
+    );
+    // A state and a frame.
+    let text = BASE.replacen(
+        "body = \"b\"\nframe = \"composite_body\"",
+        "body = \"b\"\nframe = \"nose\"",
+        1,
+    );
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[states]]", 1), "{message}");
+    let text = BASE.replacen("parent = \"space\"", "parent = \"spaec\"", 1);
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[frames]]", 1), "{message}");
+    // A load.
+    let text = format!(
+        "{BASE}\n[[loads]]\nbody = \"c\"\nname = \"jet\"\ncategory = \"effector\"\nforce = [1.0, 0.0, 0.0]\n"
+    );
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[loads]]", 0), "{message}");
+    // An initializer whose reference never gets a state: its [[initializers]] line.
+    let text = format!(
+        "{BASE}\n[[frames]]\nname = \"lonely\"\n\n[[initializers]]\nname = \"x\"\nbody = \"b\"\nreference = \"lonely\"\nposition = [0.0, 0.0, 0.0]\nvelocity = [0.0, 0.0, 0.0]\n"
+    );
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[initializers]]", 0), "{message}");
+    assert!(message.contains("body action 'x'"), "{message}");
+    // A recording variable: its string in the list; a setting: its value.
+    let text = format!("{BASE}\n[recording]\ninterval = 1.0\nvariables = [\n  \"a.structure.position\",\n  \"a.nose.position\",\n]\n");
+    let (line, column, message) = build_error(&text);
+    let expected = text.lines().position(|l| l.contains("a.nose")).unwrap() + 1;
+    assert_eq!((line, column), (expected, 3), "{message}");
+    let text = BASE.replace("step = 1.0", "step = -1.0");
+    let (line, column, message) = build_error(&text);
+    assert_eq!((line, column), (3, 8), "{message}");
+}
+
+#[test]
+fn item10_a_scenario_file_that_is_not_utf8_names_the_place_of_the_first_invalid_byte() {
+    let dir = std::env::temp_dir().join(format!("dynbody-item10-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("latin1.toml");
+    let mut bytes = b"[simulation]\nduration = 1.0\nstep = 0.1\n# fin de la pi".to_vec();
+    bytes.extend_from_slice(&[0xE8, b'c', b'e', b'\n']);
+    std::fs::write(&path, &bytes).unwrap();
+    let source = path.display().to_string();
+    let err = scenario::read_file(&path, &source).unwrap_err();
+    assert!(
+        matches!(&err, Error::Scenario { file, line: 4, column: 15, message }
+            if *file == source && message.contains("byte 0xE8 at byte offset 53")),
+        "{err:?}"
+    );
+    let err = scenario::read_file(&dir.join("missing.toml"), "missing.toml").unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("missing.toml:0:0: cannot read the file"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,0 +1,126 @@
+"""Issue 13: errors found when a scenario is built or when its events fire (item 8), the
+integrator names, numbers too large for a float, scenario files that are not UTF-8 and
+removing a body a simulation still refers to (item 10), and accepted nonsense (item 11):
+each raises the right DynbodyError subclass with a message naming the object, the rule and,
+for a scenario, the place; nothing changes on error."""
+
+import math
+
+import dynbody
+import numpy as np
+import pytest
+from dynbody import (
+    InvalidValueError,
+    NonFiniteError,
+    ScenarioError,
+    TopologyError,
+    UnknownNameError,
+)
+
+# Two bodies at rest in empty space: `a` (point `port`) at the origin, `b` (point `dock`)
+# 3 m along x; 10 s in 1 s steps.
+BASE = """\
+[simulation]
+duration = 10.0
+step = 1.0
+
+[[frames]]
+name = "space"
+inertial = true
+
+[[bodies]]
+name = "a"
+integration_frame = "space"
+mass = 10.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [1.0, 1.0, 1.0]
+  [[bodies.points]]
+  name = "port"
+  position = [1.0, 0.0, 0.0]
+
+[[bodies]]
+name = "b"
+integration_frame = "space"
+mass = 5.0
+center_of_mass = [0.0, 0.0, 0.0]
+principal_moments = [1.0, 1.0, 1.0]
+  [[bodies.points]]
+  name = "dock"
+  position = [-1.0, 0.0, 0.0]
+
+[[states]]
+body = "a"
+frame = "composite_body"
+position = [0.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+
+[[states]]
+body = "b"
+frame = "composite_body"
+position = [3.0, 0.0, 0.0]
+velocity = [0.0, 0.0, 0.0]
+attitude = { quaternion = [1.0, 0.0, 0.0, 0.0] }
+ang_vel = [0.0, 0.0, 0.0]
+"""
+
+MASS = {"mass": 1.0, "center_of_mass": [0.0, 0.0, 0.0], "principal_moments": [1.0, 1.0, 1.0]}
+HUGE = 10**400
+
+
+def with_events(*events):
+    """BASE with one [[events]] entry per (time, action text)."""
+    return BASE + "".join(f"\n[[events]]\ntime = {t!r}\n{action}\n" for t, action in events)
+
+
+def line_of(text, header, n=0):
+    """The 1-based line of the n-th line of `text` that is `header`."""
+    return [k + 1 for k, line in enumerate(text.splitlines()) if line.strip() == header][n]
+
+
+def world_snapshot(world):
+    return (
+        world.bodies(),
+        world.frame_names(),
+        world.time,
+        {b: world.state(f"{b}.composite_body").position.tolist() for b in world.bodies()},
+    )
+
+
+# --- item 8: events and triggers checked when the scenario is built ------------------------
+
+
+# --- item 10: integrator names --------------------------------------------------------------
+
+
+# --- item 10: numbers too large for a float -------------------------------------------------
+
+
+# --- item 10: scenario files that are not UTF-8 ---------------------------------------------
+
+
+def test_item10_a_scenario_that_is_not_utf8_names_the_line_column_and_byte_offset(tmp_path):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes("[simulation]\nduration = 1.0\nstep = 0.1\n# fin de la pièce\n".encode("latin-1"))
+    with pytest.raises(ScenarioError) as info:
+        dynbody.load_scenario(path)
+    err = info.value
+    assert (err.file, err.line, err.column) == (str(path), 4, 15)
+    assert (
+        str(err) == f"{path}:4:15: byte 0xE8 at byte offset 53 is not valid UTF-8: a scenario file must be UTF-8 text"
+    )
+    # A multi-byte character cut off at the end of the file.
+    path.write_bytes(b"[simulation]\n# \xe2\x82")
+    with pytest.raises(ScenarioError, match=r":2:3: byte 0xE2 at byte offset 15 starts a UTF-8 sequence"):
+        dynbody.load_scenario(path)
+
+
+# --- item 10: removing a body the simulation still refers to --------------------------------
+
+RECORDED = BASE + '\n[recording]\ninterval = 1.0\nvariables = ["b.dock.position"]\n'
+
+
+# --- item 11: accepted nonsense -------------------------------------------------------------
+
+
