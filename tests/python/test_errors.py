@@ -216,7 +216,9 @@ def test_duplicate_name(tree):
 
 @pytest.mark.parametrize("name", ["", " body2", "body2 ", "\tx"])
 def test_invalid_name(tree, name):
-    raises_unchanged(tree, InvalidValueError, f"'{name}'", lambda: tree.add_frame(name, "root"))
+    # Control characters (the tab) are shown escaped.
+    shown = "'" + name.replace("\t", "\\t") + "'"
+    raises_unchanged(tree, InvalidValueError, shown, lambda: tree.add_frame(name, "root"))
 
 
 def test_reparent_making_a_cycle(tree):

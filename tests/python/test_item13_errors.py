@@ -97,6 +97,14 @@ def world_snapshot(world):
 # --- item 10: numbers too large for a float -------------------------------------------------
 
 
+@pytest.fixture
+def world():
+    w = dynbody.World()
+    w.add_frame("space", inertial=True)
+    w.add_body("a", integration_frame="space", **MASS)
+    return w
+
+
 # --- item 10: scenario files that are not UTF-8 ---------------------------------------------
 
 
@@ -124,3 +132,32 @@ RECORDED = BASE + '\n[recording]\ninterval = 1.0\nvariables = ["b.dock.position"
 # --- item 11: accepted nonsense -------------------------------------------------------------
 
 
+@pytest.mark.parametrize("name", ["a\0b", "a\nb", "tab\there", "del\x7f", "c1\x85"])
+def test_item11_names_with_control_characters_are_rejected(world, name):
+    shown = name.encode("unicode_escape").decode()
+    shown = {"a\\x00b": "a\\u{0}b", "del\\x7f": "del\\u{7f}", "c1\\x85": "c1\\u{85}"}.get(shown, shown)
+    before = world_snapshot(world)
+    for kind, call in [
+        ("frame", lambda: world.add_frame(name)),
+        ("body", lambda: world.add_body(name, integration_frame="space", **MASS)),
+        ("mass point", lambda: world.add_mass_point("a", name, position=[0.0, 0.0, 0.0])),
+        ("load", lambda: world.add_force("a", name, [1.0, 0.0, 0.0])),
+        ("mass body", lambda: world.add_mass_body(name, **MASS)),
+    ]:
+        with pytest.raises(InvalidValueError) as info:
+            call()
+        assert str(info.value).startswith(f"invalid {kind} name '{shown}': "), str(info.value)
+        assert "no control characters" in str(info.value)
+        assert world_snapshot(world) == before
+    tree = dynbody.FrameTree()
+    with pytest.raises(InvalidValueError, match="invalid frame name"):
+        tree.add_frame(name)
+    assert tree.names() == []
+
+
+def test_item11_a_scenario_name_with_a_control_character_is_rejected_at_its_entry():
+    text = BASE.replace('name = "space"', 'name = "sp\\u0000ace"').replace('"space"', '"sp\\u0000ace"')
+    with pytest.raises(ScenarioError) as info:
+        dynbody.Simulation.from_toml(text, "s.toml")
+    assert info.value.line == line_of(text, "[[frames]]")
+    assert "frames[0]" in str(info.value) and "invalid frame name 'sp\\u{0}ace'" in str(info.value)

@@ -346,9 +346,11 @@ def test_duplicate_names(tree):
 
 @pytest.mark.parametrize("name", ["", " x", "x ", "\tx"])
 def test_invalid_names(tree, name):
-    raises_unchanged(tree, InvalidValueError, ["mass body", f"'{name}'"], lambda: tree.add_body(name, **GOOD))
+    # Control characters (the tab) are shown escaped.
+    shown = "'" + name.replace("\t", "\\t") + "'"
+    raises_unchanged(tree, InvalidValueError, ["mass body", shown], lambda: tree.add_body(name, **GOOD))
     raises_unchanged(
-        tree, InvalidValueError, ["mass point", f"'{name}'"], lambda: tree.add_point("hub", name, position=[0, 0, 0])
+        tree, InvalidValueError, ["mass point", shown], lambda: tree.add_point("hub", name, position=[0, 0, 0])
     )
 
 

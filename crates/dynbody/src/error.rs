@@ -121,9 +121,12 @@ pub enum Error {
         name: String,
     },
 
-    /// Names must be non-empty and free of surrounding white space.
+    /// Names must be non-empty, free of surrounding white space and of control characters
+    /// (see [`Error::check_name`]). Control characters in the name are shown escaped
+    /// (`\u{0}`, `\n`, `\t`), so that they are visible in the message.
     #[error(
-        "invalid {kind} name '{name}': names must be non-empty and have no leading or trailing white space"
+        "invalid {kind} name '{}': names must be non-empty, have no leading or trailing white space and contain no control characters",
+        escape_controls(name)
     )]
     InvalidName {
         /// `"frame"`, ...
@@ -335,7 +338,34 @@ pub enum Error {
     },
 }
 
+/// `name` with its control characters escaped (`\u{0}`, `\n`, ...), the rest as is.
+pub(crate) fn escape_controls(name: &str) -> String {
+    name.chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if c.is_control() {
+                c.escape_default().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
+}
+
 impl Error {
+    /// The rule for the names of frames, bodies, mass bodies, mass points, loads, events
+    /// and actions: non-empty, no leading or trailing white space, no control characters
+    /// (NUL, newline, tab, DEL, the C1 controls, ...). `Err(InvalidName)` of `kind` otherwise.
+    pub fn check_name(kind: &'static str, name: &str) -> Result<()> {
+        if name.is_empty() || name.trim() != name || name.chars().any(char::is_control) {
+            return Err(Error::InvalidName {
+                kind,
+                name: name.into(),
+            });
+        }
+        Ok(())
+    }
+
     /// `Err(NonFinite)` naming `what` unless every number is finite.
     pub fn check_finite(what: impl FnOnce() -> String, values: &[f64]) -> Result<()> {
         if values.iter().all(|v| v.is_finite()) {

@@ -198,3 +198,67 @@ fn item10_a_scenario_file_that_is_not_utf8_names_the_place_of_the_first_invalid_
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn item11_names_with_control_characters_are_rejected() {
+    let mut world = dynbody::sim::World::new();
+    for bad in ["a\0b", "a\nb", "tab\there", "del\u{7f}", "c1\u{85}"] {
+        let err = world.add_frame(bad, None, true).unwrap_err();
+        assert!(matches!(err, Error::InvalidName { kind: "frame", .. }), "{err:?}");
+        assert!(err.to_string().contains("no control characters"), "{err}");
+    }
+    let err = world.add_frame("a\0b", None, true).unwrap_err();
+    assert!(
+        err.to_string().starts_with("invalid frame name 'a\\u{0}b'"),
+        "{err}"
+    );
+    assert!(world.frames().is_empty());
+    // Bodies, points, loads; non-ASCII names without control characters are fine.
+    let space = world.add_frame("espace é", None, true).unwrap();
+    let core = dynbody::mass::MassProperties::new(
+        1.0,
+        Vector3::zeros(),
+        Matrix3::identity(),
+        dynbody::math::InertiaTensor::new(Matrix3::identity(), || "b".into()).unwrap(),
+        || "b".into(),
+    )
+    .unwrap();
+    let err = world
+        .add_body("b\r", core, space, Default::default())
+        .unwrap_err();
+    assert!(matches!(err, Error::InvalidName { kind: "body", .. }), "{err:?}");
+    let b = world.add_body("b", core, space, Default::default()).unwrap();
+    let err = dynbody::mass::MassPoint::new("p\0", Vector3::zeros(), Matrix3::identity()).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            Error::InvalidName {
+                kind: "mass point",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    let err = world
+        .add_load(
+            b,
+            "jet\0",
+            dynbody::loads::LoadCategory::Effector,
+            dynbody::loads::Load::Force(Vector3::zeros()),
+        )
+        .unwrap_err();
+    assert!(matches!(err, Error::InvalidName { kind: "load", .. }), "{err:?}");
+    let mut mass = dynbody::mass::MassTree::new();
+    assert!(matches!(
+        mass.add_body("m\u{1b}", core),
+        Err(Error::InvalidName {
+            kind: "mass body",
+            ..
+        })
+    ));
+    // In a scenario: a frame name with NUL (a TOML escape) is refused at its entry.
+    let text = BASE.replacen("name = \"marker\"", "name = \"mark\\u0000er\"", 1);
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[frames]]", 1), "{message}");
+    assert!(message.contains("invalid frame name 'mark\\u{0}er'"), "{message}");
+}

@@ -22,6 +22,7 @@ impl World {
     /// On any error nothing changes.
     pub fn apply_actions(&mut self, actions: &[BodyAction]) -> Result<ActionReport> {
         for (k, a) in actions.iter().enumerate() {
+            Error::check_name("body action", &a.name)?;
             if actions[..k].iter().any(|b| b.name == a.name) {
                 return Err(Error::DuplicateName {
                     kind: "body action",

@@ -19,12 +19,7 @@ impl World {
         integration_frame: FrameId,
         options: BodyOptions,
     ) -> Result<BodyId> {
-        if name.is_empty() || name.trim() != name {
-            return Err(Error::InvalidName {
-                kind: BODY,
-                name: name.into(),
-            });
-        }
+        Error::check_name(BODY, name)?;
         if self.body_names.contains_key(name) {
             return Err(Error::DuplicateName {
                 kind: BODY,

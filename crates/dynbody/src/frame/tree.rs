@@ -97,9 +97,9 @@ impl FrameTree {
 
     /// Adds a frame at the identity state relative to `parent` (`None`: a new root).
     ///
-    /// Rules: the name is unique, non-empty and has no surrounding white space; an inertial
-    /// frame's parent must be inertial (spec §3.1.1.3: inertial frames connect to the root
-    /// through inertial frames).
+    /// Rules: the name is unique, non-empty, has no surrounding white space and no control
+    /// characters ([`Error::check_name`]); an inertial frame's parent must be inertial (spec
+    /// §3.1.1.3: inertial frames connect to the root through inertial frames).
     pub fn add_frame(&mut self, name: &str, parent: Option<FrameId>, inertial: bool) -> Result<FrameId> {
         check_name(name)?;
         if self.by_name.contains_key(name) {
@@ -418,13 +418,7 @@ impl FrameTree {
 }
 
 fn check_name(name: &str) -> Result<()> {
-    if name.is_empty() || name.trim() != name {
-        return Err(Error::InvalidName {
-            kind: KIND,
-            name: name.into(),
-        });
-    }
-    Ok(())
+    Error::check_name(KIND, name)
 }
 
 /// Walks from a frame towards its root, composing the links passed: `chain` is the start

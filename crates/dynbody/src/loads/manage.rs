@@ -27,12 +27,7 @@ impl World {
         load: Load,
     ) -> Result<LoadId> {
         let b = self.body(body)?;
-        if name.is_empty() || name.trim() != name {
-            return Err(Error::InvalidName {
-                kind: "load",
-                name: name.into(),
-            });
-        }
+        Error::check_name("load", name)?;
         if b.loads.index(name).is_some() {
             return Err(Error::DuplicateName {
                 kind: "load",

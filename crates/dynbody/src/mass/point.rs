@@ -55,13 +55,7 @@ impl MassPoint {
 }
 
 fn check_point_name(name: &str) -> Result<()> {
-    if name.is_empty() || name.trim() != name {
-        return Err(Error::InvalidName {
-            kind: "mass point",
-            name: name.into(),
-        });
-    }
-    Ok(())
+    Error::check_name("mass point", name)
 }
 
 /// `T_parent_point_child_point` of mated points: the child's point frame is the parent's

@@ -122,12 +122,7 @@ impl MassTree {
     }
 
     fn insert(&mut self, name: &str, core: MassProperties, owner: Option<BodyId>) -> Result<MassId> {
-        if name.is_empty() || name.trim() != name {
-            return Err(Error::InvalidName {
-                kind: KIND,
-                name: name.into(),
-            });
-        }
+        Error::check_name(KIND, name)?;
         if self.by_name.contains_key(name) {
             return Err(Error::DuplicateName {
                 kind: KIND,

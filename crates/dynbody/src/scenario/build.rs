@@ -467,7 +467,8 @@ fn event(
 /// `triggers[i]`: one trigger per action of its `then`, checked against the World as built.
 fn trigger(world: &World, source: &str, i: usize, t: &TriggerSpec) -> Result<Vec<crate::sim::Trigger>> {
     let name = t.name.clone().unwrap_or_else(|| format!("triggers[{i}]"));
-    let at = format!("triggers[{i}] '{}'", name);
+    let at = format!("triggers[{i}] '{}'", crate::error::escape_controls(&name));
+    located(source, &at, Error::check_name("trigger", &name))?;
     if t.then.time.is_some() {
         return Err(invalid(
             source,

@@ -20,7 +20,7 @@ pub(super) fn initializer_actions(
     let mut actions = Vec::with_capacity(specs.len());
     for (i, spec) in specs.iter().enumerate() {
         let name = spec.name.clone().unwrap_or_else(|| format!("initializers[{i}]"));
-        let at = format!("initializers[{i}] '{}'", name);
+        let at = format!("initializers[{i}] '{}'", crate::error::escape_controls(&name));
         let init = state_init(spec, source, &at, attitude)
             .map_err(|e| locator.locate(e, &format!("initializers[{i}]")))?;
         actions.push(BodyAction {
