@@ -132,6 +132,23 @@ RECORDED = BASE + '\n[recording]\ninterval = 1.0\nvariables = ["b.dock.position"
 # --- item 11: accepted nonsense -------------------------------------------------------------
 
 
+@pytest.mark.parametrize("mu, error", [(-1.0, InvalidValueError), (0.0, InvalidValueError), (math.nan, NonFiniteError)])
+def test_item11_a_point_mass_needs_a_positive_finite_mu(world, mu, error):
+    world.set_gravity("uniform", acceleration=[0.0, 0.0, -9.8])
+    with pytest.raises(error, match="mu|gravity field"):
+        world.set_gravity("point_mass", mu=mu)
+    text = BASE.replace("step = 1.0\n", f'step = 1.0\ngravity = {{ kind = "point_mass", mu = {mu!r} }}\n')
+    with pytest.raises(ScenarioError, match=r"^s\.toml:4:11: simulation\.gravity: "):
+        dynbody.Simulation.from_toml(text, "s.toml")
+    world.set_gravity("point_mass", mu=3.986e14)
+
+
+def test_item11_a_planet_needs_a_positive_mu(world):
+    with pytest.raises(InvalidValueError, match="planet 'X' mu"):
+        world.set_environment([{"name": "X", "mu": -1.0}])
+    assert world.planet_names() == []
+
+
 @pytest.mark.parametrize("name", ["a\0b", "a\nb", "tab\there", "del\x7f", "c1\x85"])
 def test_item11_names_with_control_characters_are_rejected(world, name):
     shown = name.encode("unicode_escape").decode()

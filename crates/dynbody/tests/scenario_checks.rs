@@ -200,6 +200,33 @@ fn item10_a_scenario_file_that_is_not_utf8_names_the_place_of_the_first_invalid_
 }
 
 #[test]
+fn item11_a_point_mass_gravity_needs_a_positive_mu() {
+    for mu in ["-1.0", "0.0", "nan", "-inf"] {
+        let text = BASE.replace(
+            "step = 1.0\n",
+            &format!("step = 1.0\ngravity = {{ kind = \"point_mass\", mu = {mu} }}\n"),
+        );
+        let (line, column, message) = build_error(&text);
+        // Located at the gravity table's value.
+        assert_eq!((line, column), (4, 11), "{mu}: {message}");
+        assert!(message.starts_with("simulation.gravity: "), "{mu}: {message}");
+        assert!(
+            message.contains("mu") || message.contains("NaN"),
+            "{mu}: {message}"
+        );
+    }
+    let mut world = dynbody::sim::World::new();
+    for mu in [-1.0, 0.0, f64::NAN] {
+        assert!(world
+            .set_gravity(dynbody::dynamics::GravityField::PointMass { mu })
+            .is_err());
+    }
+    world
+        .set_gravity(dynbody::dynamics::GravityField::PointMass { mu: 3.986e14 })
+        .unwrap();
+}
+
+#[test]
 fn item11_names_with_control_characters_are_rejected() {
     let mut world = dynbody::sim::World::new();
     for bad in ["a\0b", "a\nb", "tab\there", "del\u{7f}", "c1\u{85}"] {

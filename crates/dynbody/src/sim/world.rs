@@ -141,7 +141,7 @@ impl World {
         }
     }
 
-    /// Sets the gravity hook.
+    /// Sets the gravity hook (finite values; a point mass's GM must be > 0).
     pub fn set_gravity(&mut self, gravity: GravityField) -> Result<()> {
         let values: &[f64] = match &gravity {
             GravityField::None => &[],
@@ -149,6 +149,14 @@ impl World {
             GravityField::PointMass { mu } => std::slice::from_ref(mu),
         };
         Error::check_finite(|| "gravity field".into(), values)?;
+        if let GravityField::PointMass { mu } = gravity {
+            if mu <= 0.0 {
+                return Err(Error::InvalidValue {
+                    what: "point-mass gravity field mu".into(),
+                    rule: format!("must be > 0 m³/s² (got {mu:?})"),
+                });
+            }
+        }
         self.gravity = gravity;
         Ok(())
     }
