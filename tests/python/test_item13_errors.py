@@ -94,6 +94,27 @@ def world_snapshot(world):
 # --- item 10: integrator names --------------------------------------------------------------
 
 
+def test_item10_integrator_names_ignore_case():
+    w = dynbody.World()
+    for name in ["RK4", "Rkf78", "VELOCITY_VERLET"]:
+        w.set_integrator(name)
+        assert w.integrator == name.lower()
+    sim = dynbody.Simulation.from_toml(BASE.replace("step = 1.0\n", 'step = 1.0\nintegrator = "ABM4"\n'), "s.toml")
+    assert sim.world.integrator == "abm4"
+
+
+def test_item10_an_unknown_integrator_lists_the_valid_names():
+    w = dynbody.World()
+    with pytest.raises(UnknownNameError) as info:
+        w.set_integrator("RK5")
+    assert str(info.value).startswith("unknown integrator 'RK5' (expected one of euler, symplectic_euler, ")
+    assert "rk4" in str(info.value) and "beeman" in str(info.value)
+    assert w.integrator == "rk4"
+    text = BASE.replace("step = 1.0\n", 'step = 1.0\nintegrator = "rk5"\n')
+    with pytest.raises(ScenarioError, match=r"^s\.toml:4:14: simulation\.integrator: unknown integrator 'rk5' \("):
+        dynbody.Simulation.from_toml(text, "s.toml")
+
+
 # --- item 10: numbers too large for a float -------------------------------------------------
 
 

@@ -335,8 +335,10 @@ def test_build_errors_name_the_entry(extra, entry):
 
 
 def test_integrator_and_epoch_errors():
-    with pytest.raises(ScenarioError, match="simulation.integrator: unknown integrator 'RK4'"):
-        dynbody.Simulation.from_toml(MINIMAL.replace("step = 0.1", 'step = 0.1\nintegrator = "RK4"'), "s.toml")
+    with pytest.raises(
+        ScenarioError, match=r"simulation.integrator: unknown integrator 'RK5' \(expected one of euler, "
+    ):
+        dynbody.Simulation.from_toml(MINIMAL.replace("step = 0.1", 'step = 0.1\nintegrator = "RK5"'), "s.toml")
     with pytest.raises(ScenarioError, match="simulation.epoch"):
         dynbody.Simulation.from_toml(MINIMAL.replace("step = 0.1", 'step = 0.1\nepoch = "yesterday"'), "s.toml")
 

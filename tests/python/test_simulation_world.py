@@ -133,8 +133,8 @@ def test_integrator_names():
     for name in INTEGRATORS:
         w.set_integrator(name)
         assert w.integrator == name
-    with pytest.raises(UnknownNameError, match="unknown integrator 'RK4'.*rk2_heun.*beeman"):
-        w.set_integrator("RK4")
+    with pytest.raises(UnknownNameError, match="unknown integrator 'RK5'.*rk2_heun.*beeman"):
+        w.set_integrator("RK5")
     assert w.integrator == "beeman"
     w.reset_integrators()
 

@@ -9,7 +9,9 @@
 //!     ├── InvalidInertiaError     (+ValueError)   inertia tensor not symmetric / positive / triangle
 //!     ├── InvalidValueError       (+ValueError)   value out of range, bad name, wrong array shape
 //!     ├── UnknownNameError        (+LookupError)  no frame / body / mass body / mass point /
-//!     │                                           sequence / time scale of that name
+//!     │                                           sequence / time scale / integrator of that
+//!     │                                           name (the message lists the valid choices
+//!     │                                           of a fixed set)
 //!     ├── DuplicateNameError      (+ValueError)   name already taken
 //!     ├── TopologyError                           cycle, frame or body with children, not
 //!     │                                           connected, inertial-frame rule, stale
@@ -95,7 +97,7 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         E::NotOrthonormal { .. } | E::NotProperRotation { .. } => Kind::InvalidMatrix,
         E::InvalidInertia { .. } => Kind::InvalidInertia,
         E::InvalidValue { .. } | E::InvalidName { .. } => Kind::InvalidValue,
-        E::UnknownName { .. } | E::UnknownPoint { .. } => Kind::UnknownName,
+        E::UnknownName { .. } | E::UnknownPoint { .. } | E::UnknownChoice { .. } => Kind::UnknownName,
         E::DuplicateName { .. } => Kind::DuplicateName,
         E::Cycle { .. }
         | E::HasChildren { .. }
@@ -168,7 +170,9 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
         unknown_name: new_class(
             py,
             "UnknownNameError",
-            "No frame, body, mass body, mass point, Euler sequence or time scale has this name.",
+            "No frame, body, mass body, mass point, Euler sequence, time scale or integrator has \
+             this name (for a fixed set of choices, such as the integrators, the message lists \
+             them).",
             &[b, &lookup_error],
         )?,
         duplicate_name: v(

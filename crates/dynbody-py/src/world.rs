@@ -102,11 +102,6 @@ fn integrated_name(i: IntegratedFrame) -> &'static str {
     }
 }
 
-/// The integrator names, comma-separated (for error messages and docs).
-fn integrator_names() -> String {
-    IntegratorKind::ALL.map(IntegratorKind::name).join(", ")
-}
-
 /// A load category name (`"effector"`, `"environmental"`, `"non_transmitted"`).
 fn category_arg(name: &str) -> PyResult<LoadCategory> {
     LoadCategory::from_name(name).map_err(|_| {
@@ -1270,14 +1265,10 @@ impl PyWorld {
     /// Chooses the integration method of every root body by name: ``"euler"``,
     /// ``"symplectic_euler"``, ``"rk2_heun"``, ``"rk2_midpoint"``, ``"rk4"`` (the default),
     /// ``"rkf45"``, ``"rkf78"``, ``"abm4"``, ``"velocity_verlet"``, ``"beeman"``. Multistep
-    /// histories restart. Raises UnknownNameError (the message lists the names).
+    /// histories restart. Names are case-insensitive (``"RK4"`` is ``"rk4"``). Raises
+    /// UnknownNameError (the message lists the names).
     fn set_integrator(&mut self, name: &str) -> PyResult<()> {
-        let kind: IntegratorKind = name.parse().map_err(|_| {
-            unknown_name(format!(
-                "unknown integrator '{name}' (expected one of {})",
-                integrator_names()
-            ))
-        })?;
+        let kind: IntegratorKind = name.parse().py()?;
         self.world.set_integrator(kind);
         Ok(())
     }

@@ -135,6 +135,17 @@ pub enum Error {
         name: String,
     },
 
+    /// A name that is not one of a fixed set of choices (an integrator, ...).
+    #[error("unknown {kind} '{name}' (expected one of {expected})")]
+    UnknownChoice {
+        /// `"integrator"`, ...
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The valid names, comma-separated.
+        expected: String,
+    },
+
     /// Re-parenting `frame` under `new_parent` would make a cycle (the new parent is the
     /// frame itself or one of its descendants).
     #[error("cannot make '{new_parent}' the parent of {kind} '{child}': '{new_parent}' is '{child}' or one of its descendants (cycle)")]

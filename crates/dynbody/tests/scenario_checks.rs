@@ -176,6 +176,19 @@ fn item8_errors_of_other_entries_are_located_at_the_entry() {
 }
 
 #[test]
+fn item10_scenario_integrator_names_ignore_case_and_unknown_ones_are_listed() {
+    let text = BASE.replace("step = 1.0\n", "step = 1.0\nintegrator = \"RK4\"\n");
+    let sim = scenario::load(&text, "ok.toml").unwrap();
+    assert_eq!(sim.world.integrator(), dynbody::integ::IntegratorKind::Rk4);
+    let text = BASE.replace("step = 1.0\n", "step = 1.0\nintegrator = \"RK5\"\n");
+    let (_, _, message) = build_error(&text);
+    assert!(
+        message.contains("unknown integrator 'RK5' (expected one of euler, symplectic_euler, rk2_heun"),
+        "{message}"
+    );
+}
+
+#[test]
 fn item10_a_scenario_file_that_is_not_utf8_names_the_place_of_the_first_invalid_byte() {
     let dir = std::env::temp_dir().join(format!("dynbody-item10-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();

@@ -122,15 +122,17 @@ impl fmt::Display for IntegratorKind {
 impl FromStr for IntegratorKind {
     type Err = Error;
 
-    /// Parses one of the names of [`IntegratorKind::name`] (exact, case-sensitive);
-    /// anything else is [`Error::UnknownName`] of kind `"integrator"`.
+    /// Parses one of the names of [`IntegratorKind::name`], ignoring ASCII case (`"RK4"` is
+    /// `Rk4`); anything else is [`Error::UnknownChoice`] of kind `"integrator"`, whose
+    /// message lists the valid names.
     fn from_str(s: &str) -> Result<Self> {
         IntegratorKind::ALL
             .into_iter()
-            .find(|kind| kind.name() == s)
-            .ok_or_else(|| Error::UnknownName {
+            .find(|kind| kind.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| Error::UnknownChoice {
                 kind: "integrator",
                 name: s.to_string(),
+                expected: IntegratorKind::ALL.map(IntegratorKind::name).join(", "),
             })
     }
 }
@@ -152,14 +154,34 @@ mod tests {
     }
 
     #[test]
-    fn unknown_name_is_an_error_naming_it() {
-        let err = "RK4".parse::<IntegratorKind>().unwrap_err();
+    fn item10_integrator_names_ignore_case() {
+        for kind in IntegratorKind::ALL {
+            assert_eq!(
+                kind.name().to_uppercase().parse::<IntegratorKind>().unwrap(),
+                kind
+            );
+        }
+        assert_eq!("RK4".parse::<IntegratorKind>().unwrap(), IntegratorKind::Rk4);
         assert_eq!(
-            err,
-            Error::UnknownName {
-                kind: "integrator",
-                name: "RK4".into()
-            }
+            "Velocity_Verlet".parse::<IntegratorKind>().unwrap(),
+            IntegratorKind::VelocityVerlet
+        );
+    }
+
+    #[test]
+    fn item10_unknown_integrator_lists_the_valid_names() {
+        let err = "RK5".parse::<IntegratorKind>().unwrap_err();
+        assert!(
+            matches!(&err, Error::UnknownChoice { kind: "integrator", name, .. } if name == "RK5"),
+            "{err:?}"
+        );
+        let message = err.to_string();
+        for kind in IntegratorKind::ALL {
+            assert!(message.contains(kind.name()), "{message}");
+        }
+        assert!(
+            message.starts_with("unknown integrator 'RK5' (expected one of euler, "),
+            "{message}"
         );
     }
 
