@@ -126,6 +126,73 @@ def world():
     return w
 
 
+@pytest.mark.parametrize(
+    "call, argument",
+    [
+        (lambda w: w.add_body("b", integration_frame="space", **{**MASS, "mass": HUGE}), "argument 'mass'"),
+        (lambda w: w.set_core_properties("a", **{**MASS, "mass": -HUGE}), "argument 'mass'"),
+        (lambda w: w.set_gravity("point_mass", mu=HUGE), "argument 'mu'"),
+        (lambda w: w.step(HUGE), "argument 'seconds'"),
+        (lambda w: w.run(HUGE, 1.0), "argument 'duration'"),
+        (lambda w: w.run(1.0, HUGE), "argument 'step'"),
+        (lambda w: w.set_orientation_update_interval(HUGE), "argument 'seconds'"),
+        (lambda w: w.set_user_states("a", [0.0, HUGE], lambda *args: [0.0, 0.0]), "argument 'initial'[1]"),
+        (lambda w: w.add_mass_point("a", "p", position=[HUGE, 0.0, 0.0]), "mass point 'a.p' position"),
+        (lambda w: w.add_force("a", "jet", [0.0, HUGE, 0.0]), "force 'a.jet'"),
+    ],
+)
+def test_item10_a_number_too_large_for_a_float_is_an_invalid_value_error_naming_the_argument(world, call, argument):
+    before = world_snapshot(world)
+    with pytest.raises(InvalidValueError) as info:
+        call(world)
+    assert not isinstance(info.value, OverflowError)
+    assert argument in str(info.value) and "does not fit a 64-bit float" in str(info.value), str(info.value)
+    assert world_snapshot(world) == before
+
+
+def test_item10_too_large_numbers_in_functions_and_dicts():
+    cases = [
+        (lambda: dynbody.true_from_mean(HUGE, 0.1), "argument 'mean_anomaly'"),
+        (lambda: dynbody.orbital_elements(HUGE, [7e6, 0, 0], [0, 7.5e3, 0]), "argument 'mu'"),
+        (lambda: dynbody.left_quaternion_from_axis_angle([0, 0, 1], HUGE), "argument 'angle'"),
+        (lambda: dynbody.GravityField.point_mass(HUGE, 1.0), "argument 'mu'"),
+        (lambda: dynbody.SimClock(dynbody.World().epoch).advance(HUGE), "argument 'step_seconds'"),
+        (
+            lambda: dynbody.state_from_elements(
+                2,
+                {
+                    "semi_major_axis": HUGE,
+                    "eccentricity": 0.0,
+                    "inclination": 0.0,
+                    "raan": 0.0,
+                    "arg_periapsis": 0.0,
+                    "mean_anomaly": 0.0,
+                },
+                3.986e14,
+            ),
+            "semi_major_axis",
+        ),
+    ]
+    for call, argument in cases:
+        with pytest.raises(InvalidValueError) as info:
+            call()
+        assert argument in str(info.value) and "does not fit a 64-bit float" in str(info.value), str(info.value)
+    # Ordinary ints, numpy scalars and large but representable ints still work.
+    assert dynbody.true_from_mean(np.float32(0.5), 0) == pytest.approx(0.5)
+    assert math.isfinite(dynbody.true_from_mean(10**300, 0.0))
+    with pytest.raises(TypeError):
+        dynbody.true_from_mean("0.5", 0.1)
+
+
+def test_item10_a_simulation_time_too_large_is_an_invalid_value_error():
+    sim = dynbody.Simulation.from_toml(BASE, "s.toml")
+    with pytest.raises(InvalidValueError, match="argument 'seconds'"):
+        sim.run_until(HUGE)
+    with pytest.raises(InvalidValueError, match="argument 'distance'"):
+        sim.add_frame_switch("a", "space", HUGE)
+    assert sim.time == 0.0 and sim.frame_switches == []
+
+
 # --- item 10: scenario files that are not UTF-8 ---------------------------------------------
 
 

@@ -70,10 +70,8 @@ pub(crate) fn shape_arg(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<PlanetSh
         };
     }
     // numpy scalars and other real numbers.
-    if !obj.is_instance_of::<PyBool>() {
-        if let Ok(radius) = obj.extract::<f64>() {
-            return PlanetShape::spherical(radius).py();
-        }
+    if let Some(radius) = crate::convert::real_number(obj, what)? {
+        return PlanetShape::spherical(radius).py();
     }
     Err(PyTypeError::new_err(format!(
         "{what} must be {SHAPE_FORMS}, not {}",
@@ -125,9 +123,9 @@ pub fn geodetic_from_position<'py>(
 #[pyo3(signature = (latitude, longitude, altitude, shape=None), text_signature = "(latitude, longitude, altitude, shape=\"wgs84\")")]
 pub fn position_from_geodetic<'py>(
     py: Python<'py>,
-    latitude: f64,
-    longitude: f64,
-    altitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::latitude)] latitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::longitude)] longitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::altitude)] altitude: f64,
     shape: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
     let shape = shape_arg(&default_shape(py, shape)?, "argument 'shape'")?;
@@ -146,8 +144,8 @@ pub fn position_from_geodetic<'py>(
 #[pyfunction]
 pub fn ned_transform<'py>(
     py: Python<'py>,
-    latitude: f64,
-    longitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::latitude)] latitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::longitude)] longitude: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     Error::check_finite(
         || "NED transform latitude and longitude".into(),
@@ -172,9 +170,9 @@ pub fn ned_transform<'py>(
 #[pyo3(signature = (latitude, longitude, altitude, shape=None), text_signature = "(latitude, longitude, altitude, shape=\"wgs84\")")]
 pub fn ned_frame_state<'py>(
     py: Python<'py>,
-    latitude: f64,
-    longitude: f64,
-    altitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::latitude)] latitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::longitude)] longitude: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::altitude)] altitude: f64,
     shape: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<PyFrameState> {
     let shape = shape_arg(&default_shape(py, shape)?, "argument 'shape'")?;

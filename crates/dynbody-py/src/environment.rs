@@ -91,11 +91,9 @@ fn tdb_arg(obj: &Bound<'_, PyAny>) -> PyResult<TdbSeconds> {
         return Ok(TdbSeconds::from_epoch(&epoch));
     }
     // A real number (Python's or numpy's float or int), but not a bool.
-    if !obj.is_instance_of::<PyBool>() {
-        if let Ok(seconds) = obj.extract::<f64>() {
-            Error::check_finite(|| "argument 'epoch' (TDB seconds past J2000)".into(), &[seconds]).py()?;
-            return Ok(TdbSeconds::new(seconds));
-        }
+    if let Some(seconds) = crate::convert::real_number(obj, "argument 'epoch' (TDB seconds past J2000)")? {
+        Error::check_finite(|| "argument 'epoch' (TDB seconds past J2000)".into(), &[seconds]).py()?;
+        return Ok(TdbSeconds::new(seconds));
     }
     Err(PyTypeError::new_err(format!(
         "argument 'epoch' must be an Epoch, epoch text or TDB seconds past J2000 (float), not {}",
@@ -281,7 +279,11 @@ impl PyEopTable {
     /// ``length_of_day_excess`` (s; 0 where the table has none), ``dx``, ``dy`` (rad, the
     /// celestial-pole offsets w.r.t. IAU 2006/2000A; 0 where the table has none). Raises
     /// EphemerisError (outside the span), NonFiniteError.
-    fn at_mjd_utc<'py>(&self, py: Python<'py>, mjd_utc: f64) -> PyResult<Bound<'py, PyDict>> {
+    fn at_mjd_utc<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::convert::float_arg::mjd_utc)] mjd_utc: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let v = self.inner.at_mjd_utc(mjd_utc).py()?;
         let d = PyDict::new(py);
         d.set_item("x_pole", v.x_pole)?;
@@ -394,7 +396,12 @@ impl PyEarthOrientation {
     /// TT − 32.184 s − (TAI − UTC) with hifitime's leap seconds; UT1 = TT + (UT1 − TT) is
     /// passed to the Earth rotation angle as (``tt_jd1``, ``tt_jd2`` + (UT1 − TT)/86400).
     /// Raises EphemerisError (a date outside the EOP table), NonFiniteError.
-    fn matrix<'py>(&self, py: Python<'py>, tt_jd1: f64, tt_jd2: f64) -> PyResult<MatrixAndVector<'py>> {
+    fn matrix<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::convert::float_arg::tt_jd1)] tt_jd1: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::tt_jd2)] tt_jd2: f64,
+    ) -> PyResult<MatrixAndVector<'py>> {
         let slow = self.inner.slow_terms(tt_jd1, tt_jd2).py()?;
         let (t, omega) = self.inner.transform(&slow, tt_jd1, tt_jd2);
         Ok((matrix_to_py(py, &t), vector_to_py(py, &omega)))
@@ -405,7 +412,12 @@ impl PyEarthOrientation {
     /// ``polar_motion`` (3, 3; ``W``, v_ITRF = W @ v_TIRS), ``ut1_minus_tt`` (s) and
     /// ``rotation_rate`` (rad/s of TT: 7.292115146706979e-5 × (1 − LOD/86400)). Errors as
     /// ``matrix``.
-    fn slow_terms<'py>(&self, py: Python<'py>, tt_jd1: f64, tt_jd2: f64) -> PyResult<Bound<'py, PyDict>> {
+    fn slow_terms<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = crate::convert::float_arg::tt_jd1)] tt_jd1: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::tt_jd2)] tt_jd2: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let slow = self.inner.slow_terms(tt_jd1, tt_jd2).py()?;
         let d = PyDict::new(py);
         d.set_item(
@@ -437,7 +449,10 @@ impl PyEarthOrientation {
 /// date): IERS Conventions 2010 eq. 5.15, ``2π (0.7790572732640 + 1.00273781191135448
 /// (JD_UT1 − 2451545))`` (SOFA ``era00``). Raises NonFiniteError.
 #[pyfunction]
-pub fn earth_rotation_angle(ut1_jd1: f64, ut1_jd2: f64) -> PyResult<f64> {
+pub fn earth_rotation_angle(
+    #[pyo3(from_py_with = crate::convert::float_arg::ut1_jd1)] ut1_jd1: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::ut1_jd2)] ut1_jd2: f64,
+) -> PyResult<f64> {
     check_finite(
         "Earth rotation angle date (UT1 two-part Julian date)",
         &[ut1_jd1, ut1_jd2],
@@ -451,7 +466,12 @@ pub fn earth_rotation_angle(ut1_jd1: f64, ut1_jd2: f64) -> PyResult<f64> {
 /// plus the IAU 2006 polynomial in TT (SOFA ``gmst06``); both dates are two-part Julian
 /// dates. Raises NonFiniteError.
 #[pyfunction]
-pub fn gmst_2006(ut1_jd1: f64, ut1_jd2: f64, tt_jd1: f64, tt_jd2: f64) -> PyResult<f64> {
+pub fn gmst_2006(
+    #[pyo3(from_py_with = crate::convert::float_arg::ut1_jd1)] ut1_jd1: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::ut1_jd2)] ut1_jd2: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::tt_jd1)] tt_jd1: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::tt_jd2)] tt_jd2: f64,
+) -> PyResult<f64> {
     check_finite(
         "GMST dates (UT1 and TT two-part Julian dates)",
         &[ut1_jd1, ut1_jd2, tt_jd1, tt_jd2],
@@ -469,8 +489,8 @@ pub fn gmst_2006(ut1_jd1: f64, ut1_jd2: f64, tt_jd1: f64, tt_jd2: f64) -> PyResu
 #[pyfunction]
 pub fn moon_iau_transform<'py>(
     py: Python<'py>,
-    tdb_jd1: f64,
-    tdb_jd2: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::tdb_jd1)] tdb_jd1: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::tdb_jd2)] tdb_jd2: f64,
 ) -> PyResult<MatrixAndVector<'py>> {
     check_finite(
         "Moon orientation date (TDB two-part Julian date)",
@@ -579,7 +599,10 @@ impl PyGravityField {
     /// A central point mass: gravitational parameter ``mu`` (m³/s²) and reference radius
     /// ``radius`` (m), degree 0. Raises InvalidValueError unless both are finite and > 0.
     #[staticmethod]
-    fn point_mass(mu: f64, radius: f64) -> PyResult<Self> {
+    fn point_mass(
+        #[pyo3(from_py_with = crate::convert::float_arg::mu)] mu: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::radius)] radius: f64,
+    ) -> PyResult<Self> {
         if !(mu.is_finite() && mu > 0.0 && radius.is_finite() && radius > 0.0) {
             return Err(invalid_value(
                 "point-mass gravity field".into(),
@@ -731,9 +754,9 @@ fn float_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<f64>
     if value.is_instance_of::<PyString>() || value.is_instance_of::<PyBool>() {
         return Err(type_error(what, key, "a number", value));
     }
-    value
-        .extract::<f64>()
-        .map_err(|_| type_error(what, key, "a number", value))
+    crate::convert::float_or(value, &format!("{what} '{key}'"), || {
+        type_error(what, key, "a number", value)
+    })
 }
 
 /// A degree or order: a non-negative int.

@@ -175,7 +175,7 @@ impl PyMassTree {
     fn add_body(
         &mut self,
         name: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -210,7 +210,7 @@ impl PyMassTree {
     fn set_core_properties(
         &mut self,
         name: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,

@@ -48,7 +48,7 @@ pub fn matrix_from_left_quaternion<'py>(
 pub fn left_quaternion_from_axis_angle<'py>(
     py: Python<'py>,
     axis: &Bound<'py, PyAny>,
-    angle: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::angle)] angle: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let axis = vector3(axis, &arg("axis"))?;
     let q = LeftQuaternion::from_axis_angle(axis, angle, || "axis-angle rotation".into()).py()?;
@@ -148,7 +148,7 @@ pub fn inertia_in_axes<'py>(
 pub fn inertia_shifted_from_center_of_mass<'py>(
     py: Python<'py>,
     m: &Bound<'py, PyAny>,
-    mass: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
     offset: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let i = InertiaTensor::new(matrix3(m, &arg("m"))?, arg("m")).py()?;

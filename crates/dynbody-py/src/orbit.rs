@@ -66,7 +66,7 @@ pub(crate) fn number_value(what: &dyn Fn() -> String, value: &Bound<'_, PyAny>) 
             value.get_type().name()?
         )));
     }
-    value.extract::<f64>().map_err(|_| {
+    crate::convert::float_or(value, &what(), || {
         PyTypeError::new_err(format!(
             "{} must be a number, not {}",
             what(),
@@ -197,7 +197,7 @@ fn conic_name(conic: Conic) -> &'static str {
 #[pyfunction]
 pub fn orbital_elements<'py>(
     py: Python<'py>,
-    mu: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::mu)] mu: f64,
     position: &Bound<'py, PyAny>,
     velocity: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -268,8 +268,8 @@ pub fn state_from_elements<'py>(
     py: Python<'py>,
     set: &Bound<'py, PyAny>,
     elements: &Bound<'py, PyAny>,
-    mu: f64,
-    planet_radius: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::mu)] mu: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::planet_radius)] planet_radius: f64,
 ) -> PyResult<VectorPair<'py>> {
     let kind = set_kind_arg(set, "argument 'set'")?;
     let set = element_set_from_dict(kind, elements, "argument 'elements'", &[])?;
@@ -292,10 +292,10 @@ pub fn state_from_elements<'py>(
 pub fn elements_from_state<'py>(
     py: Python<'py>,
     set: &Bound<'py, PyAny>,
-    mu: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::mu)] mu: f64,
     position: &Bound<'py, PyAny>,
     velocity: &Bound<'py, PyAny>,
-    planet_radius: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::planet_radius)] planet_radius: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let kind = set_kind_arg(set, "argument 'set'")?;
     let r = vector3(position, &arg("position"))?;
@@ -318,7 +318,10 @@ pub fn element_set_fields(set: &Bound<'_, PyAny>) -> PyResult<Vec<&'static str>>
 /// M = e sinh H − H (e > 1, ν between the asymptotes), solved by Newton's method to round-off.
 /// Raises InvalidValueError (e < 0, no convergence), NonFiniteError.
 #[pyfunction]
-pub fn true_from_mean(mean_anomaly: f64, eccentricity: f64) -> PyResult<f64> {
+pub fn true_from_mean(
+    #[pyo3(from_py_with = crate::convert::float_arg::mean_anomaly)] mean_anomaly: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::eccentricity)] eccentricity: f64,
+) -> PyResult<f64> {
     dynbody::orbit::kepler::true_from_mean(mean_anomaly, eccentricity).py()
 }
 
@@ -327,6 +330,9 @@ pub fn true_from_mean(mean_anomaly: f64, eccentricity: f64) -> PyResult<f64> {
 /// signed (negative before periapsis) for e ≥ 1. Raises InvalidValueError (e < 0, ν on or
 /// beyond the asymptotes of a hyperbola, ν = π on a parabola), NonFiniteError.
 #[pyfunction]
-pub fn mean_from_true(true_anomaly: f64, eccentricity: f64) -> PyResult<f64> {
+pub fn mean_from_true(
+    #[pyo3(from_py_with = crate::convert::float_arg::true_anomaly)] true_anomaly: f64,
+    #[pyo3(from_py_with = crate::convert::float_arg::eccentricity)] eccentricity: f64,
+) -> PyResult<f64> {
     dynbody::orbit::kepler::mean_from_true(true_anomaly, eccentricity).py()
 }

@@ -310,7 +310,11 @@ impl PySimulation {
 
     /// Runs up to ``seconds`` from the start (clamped to the end), as ``run()`` does; call
     /// it again with a later time to continue (e.g. in chunks, for a progress bar).
-    fn run_until(&mut self, py: Python<'_>, seconds: f64) -> PyResult<()> {
+    fn run_until(
+        &mut self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::float_arg::seconds)] seconds: f64,
+    ) -> PyResult<()> {
         let until = if seconds <= 0.0 && seconds.is_finite() {
             dynbody::time::Duration::ZERO
         } else {
@@ -390,7 +394,7 @@ impl PySimulation {
         py: Python<'_>,
         body: &str,
         frame: &str,
-        distance: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::distance)] distance: f64,
         reference: Option<&str>,
         when: &str,
     ) -> PyResult<()> {

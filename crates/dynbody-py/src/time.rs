@@ -112,7 +112,10 @@ impl PySimClock {
     /// Advances the clock by ``step_seconds`` (s), rounded to the nearest nanosecond. Raises
     /// NonFiniteError for NaN/inf and TimeError for a step that is not at least 1 ns or
     /// exceeds 1e10 s; the clock is then unchanged.
-    fn advance(&mut self, step_seconds: f64) -> PyResult<()> {
+    fn advance(
+        &mut self,
+        #[pyo3(from_py_with = crate::convert::float_arg::step_seconds)] step_seconds: f64,
+    ) -> PyResult<()> {
         let step = duration_from_seconds(step_seconds, "argument 'step_seconds'").py()?;
         self.clock.advance(step).py()
     }

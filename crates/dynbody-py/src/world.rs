@@ -344,7 +344,7 @@ impl PyWorld {
         &mut self,
         name: &str,
         integration_frame: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -408,7 +408,7 @@ impl PyWorld {
     fn add_mass_body(
         &mut self,
         name: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -540,7 +540,7 @@ impl PyWorld {
     fn set_core_properties(
         &mut self,
         body: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -1135,7 +1135,10 @@ impl PyWorld {
     /// TimeError (``seconds`` NaN, infinite, below 1 ns or above 1e10 s), NonFiniteError
     /// (the integrated state became non-finite). On error nothing changes: states and
     /// clock stay as they were.
-    fn step(&mut self, seconds: f64) -> PyResult<()> {
+    fn step(
+        &mut self,
+        #[pyo3(from_py_with = crate::convert::float_arg::seconds)] seconds: f64,
+    ) -> PyResult<()> {
         let step = duration_from_seconds(seconds, "argument 'seconds'").py()?;
         self.world.step(step).map_err(|e| self.step_error(e))
     }
@@ -1147,7 +1150,12 @@ impl PyWorld {
     /// lists: m, m/s, left quaternion, rad/s in body axes) and the values, and returns their
     /// time derivatives (a sequence of the same length). An exception it raises is re-raised
     /// by the step, which then changes nothing. Replaces any user states the body had.
-    fn set_user_states(&mut self, body: &str, initial: Vec<f64>, derivative: Py<PyAny>) -> PyResult<()> {
+    fn set_user_states(
+        &mut self,
+        body: &str,
+        #[pyo3(from_py_with = crate::convert::float_arg::initial)] initial: Vec<f64>,
+        derivative: Py<PyAny>,
+    ) -> PyResult<()> {
         let id = self.body_id(body)?;
         let stash = self.user_state_error.clone();
         let f: dynbody::sim::UserStateDerivative = Arc::new(move |t, state, y, dy| {
@@ -1166,7 +1174,7 @@ impl PyWorld {
                             y.to_vec(),
                         ),
                     )?;
-                    let values: Vec<f64> = out.extract(py)?;
+                    let values = crate::convert::floats(out.bind(py), "the user-state derivative's result")?;
                     if values.len() != n {
                         return Err(invalid_value(
                             "the user-state derivative's result".to_string(),
@@ -1204,7 +1212,12 @@ impl PyWorld {
     /// from one of them meanwhile raises RuntimeError "Already mutably borrowed") and Ctrl-C is
     /// honoured every 10 000 steps. Errors as ``step``; on an error (or KeyboardInterrupt)
     /// the world keeps the state of the last completed step.
-    fn run(&mut self, py: Python<'_>, duration: f64, step: f64) -> PyResult<u64> {
+    fn run(
+        &mut self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::float_arg::duration)] duration: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::step)] step: f64,
+    ) -> PyResult<u64> {
         let step = duration_from_seconds(step, "argument 'step'").py()?;
         if duration == 0.0 {
             return Ok(0);
@@ -1297,7 +1310,7 @@ impl PyWorld {
         &mut self,
         kind: &str,
         acceleration: Option<&Bound<'_, PyAny>>,
-        mu: Option<f64>,
+        #[pyo3(from_py_with = crate::convert::float_arg::opt_mu)] mu: Option<f64>,
     ) -> PyResult<()> {
         let what = || format!("gravity field '{kind}'");
         let field = match (kind, acceleration, mu) {
@@ -1407,7 +1420,10 @@ impl PyWorld {
 
     /// Sets ``orientation_update_interval`` (s, ≥ 0; 0 recomputes them at every step).
     /// Raises InvalidValueError (negative, no environment), NonFiniteError.
-    fn set_orientation_update_interval(&mut self, seconds: f64) -> PyResult<()> {
+    fn set_orientation_update_interval(
+        &mut self,
+        #[pyo3(from_py_with = crate::convert::float_arg::seconds)] seconds: f64,
+    ) -> PyResult<()> {
         self.world.set_orientation_update_interval(seconds).py()
     }
 
