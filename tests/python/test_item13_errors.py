@@ -91,6 +91,54 @@ def world_snapshot(world):
 # --- item 8: events and triggers checked when the scenario is built ------------------------
 
 
+@pytest.mark.parametrize(
+    "action, message",
+    [
+        (
+            'attach = { child = "b", parent = "b", child_point = "dock", parent_point = "dock" }',
+            "body 'b' cannot be attached to itself",
+        ),
+        (
+            'attach = { child = "b", parent = "a", child_point = "nose", parent_point = "port" }',
+            "mass body 'b' has no mass point 'nose'",
+        ),
+        ('detach = { child = "b", parent = "b" }', "body 'b' cannot be detached from itself"),
+        ('switch_frame = { body = "b", frame = "a.structure" }', "frame 'a.structure' is not inertial"),
+        ('attach_to_frame = { body = "b", frame = "b.dock" }', "cannot be held to frame 'b.dock'"),
+        ('set_state = { body = "b", frame = "space", position = [0.0, 0.0, 0.0] }', "'space' is not a body frame"),
+        (
+            'initialize = { body = "b", reference = "b.dock", position = [1.0, 0.0, 0.0], velocity = [0.0, 0.0, 0.0] }',
+            "the reference 'b.dock' is a frame of body 'b' itself",
+        ),
+        ('detach_from_frame = { body = "c" }', "unknown body 'c'"),
+    ],
+)
+def test_item8_bad_events_are_rejected_at_build_time_at_their_line(action, message):
+    text = with_events((1.0, action))
+    with pytest.raises(ScenarioError) as info:
+        dynbody.Simulation.from_toml(text, "s.toml")
+    line = line_of(text, "[[events]]")
+    assert (info.value.file, info.value.line, info.value.column) == ("s.toml", line, 1)
+    assert str(info.value).startswith(f"s.toml:{line}:1: events[0] at t = 1 s: "), str(info.value)
+    assert message in str(info.value)
+
+
+def test_item8_bad_triggers_are_rejected_at_build_time_at_their_line():
+    trigger = (
+        '\n[[triggers]]\nname = "dock"\nwhen = {{ frame = "b.dock", reference = "{reference}", below = 0.5 }}\n'
+        'then = {{ attach = {{ child = "b", parent = "a", child_point = "dock", parent_point = "{point}" }} }}\n'
+    )
+    for reference, point, message in [
+        ("a.port", "tail", "mass body 'a' has no mass point 'tail'"),
+        ("b.dock", "port", "distance of frame 'b.dock' to itself"),
+    ]:
+        text = BASE + trigger.format(reference=reference, point=point)
+        with pytest.raises(ScenarioError) as info:
+            dynbody.Simulation.from_toml(text, "s.toml")
+        assert info.value.line == line_of(text, "[[triggers]]")
+        assert "triggers[0] 'dock': " in str(info.value) and message in str(info.value)
+
+
 # --- item 10: integrator names --------------------------------------------------------------
 
 

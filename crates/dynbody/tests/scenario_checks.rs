@@ -112,6 +112,175 @@ fn assert_event_refused(action: &str, expected: &[&str]) {
 }
 
 #[test]
+fn item8_the_base_scenario_and_valid_events_build_and_run() {
+    let text = with_events(&[
+        (
+            1.0,
+            r#"attach = { child = "b", parent = "a", child_point = "dock", parent_point = "port" }"#,
+        ),
+        (2.0, r#"detach = { child = "b", parent = "a" }"#),
+        (3.0, r#"attach_to_frame = { body = "b", frame = "marker" }"#),
+        (4.0, r#"detach_from_frame = { body = "b" }"#),
+        (
+            5.0,
+            r#"set_state = { body = "a", frame = "a.port", velocity = [0.0, 1.0, 0.0] }"#,
+        ),
+        (
+            6.0,
+            r#"initialize = { body = "b", reference = "a.port", position = [1.0, 0.0, 0.0], velocity = [0.0, 0.0, 0.0] }"#,
+        ),
+    ]);
+    let mut sim = scenario::load(&text, "ok.toml").unwrap();
+    sim.run().unwrap();
+    assert_eq!(sim.world.clock().elapsed_seconds(), 10.0);
+}
+
+#[test]
+fn item8_attach_to_itself_is_rejected_at_build_time() {
+    assert_event_refused(
+        r#"attach = { child = "b", parent = "b", child_point = "dock", parent_point = "dock" }"#,
+        &["body 'b' cannot be attached to itself"],
+    );
+}
+
+#[test]
+fn item8_attach_at_unknown_points_is_rejected_at_build_time() {
+    assert_event_refused(
+        r#"attach = { child = "b", parent = "a", child_point = "nose", parent_point = "port" }"#,
+        &["'b'", "no mass point 'nose'"],
+    );
+    assert_event_refused(
+        r#"attach = { child = "b", parent = "a", child_point = "dock", parent_point = "tail" }"#,
+        &["'a'", "no mass point 'tail'"],
+    );
+    // The same in a trigger's action.
+    let text = format!(
+        "{BASE}\n[[triggers]]\nname = \"dock\"\nwhen = {{ frame = \"b.dock\", reference = \"a.port\", below = 0.5 }}\nthen = {{ attach = {{ child = \"b\", parent = \"a\", child_point = \"nose\", parent_point = \"port\" }} }}\n"
+    );
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[triggers]]", 0), "{message}");
+    assert!(
+        message.starts_with("triggers[0] 'dock': ") && message.contains("no mass point 'nose'"),
+        "{message}"
+    );
+}
+
+#[test]
+fn item8_detach_from_itself_is_rejected_at_build_time() {
+    assert_event_refused(
+        r#"detach = { child = "b", parent = "b" }"#,
+        &["body 'b' cannot be detached from itself"],
+    );
+}
+
+#[test]
+fn item8_switch_frame_to_a_frame_that_is_not_inertial_is_rejected_at_build_time() {
+    assert_event_refused(
+        r#"switch_frame = { body = "b", frame = "a.structure" }"#,
+        &[
+            "frame 'a.structure' is not inertial",
+            "integration frame of body 'b'",
+        ],
+    );
+    assert_event_refused(
+        r#"switch_frame = { body = "b", frame = "marker" }"#,
+        &["frame 'marker' is not inertial"],
+    );
+    assert_event_refused(
+        r#"switch_frame = { body = "b", frame = "nowhere" }"#,
+        &["unknown frame 'nowhere'"],
+    );
+}
+
+#[test]
+fn item8_attach_to_a_frame_of_the_body_itself_is_rejected_at_build_time() {
+    assert_event_refused(
+        r#"attach_to_frame = { body = "b", frame = "b.dock" }"#,
+        &["body 'b' cannot be held to frame 'b.dock'", "own frame 'b.dock'"],
+    );
+    // The held frame must be a body frame.
+    assert_event_refused(
+        r#"attach_to_frame = { body = "b", frame = "marker", body_frame = "space" }"#,
+        &["frame 'space' is not a body frame"],
+    );
+}
+
+#[test]
+fn item8_set_state_of_a_frame_that_is_not_a_body_frame_is_rejected_at_build_time() {
+    assert_event_refused(
+        r#"set_state = { body = "b", frame = "marker", position = [0.0, 0.0, 0.0] }"#,
+        &["frame 'marker' is not a body frame"],
+    );
+    assert_event_refused(
+        r#"set_state = { body = "b", frame = "nose", position = [0.0, 0.0, 0.0] }"#,
+        &["body 'b' has no frame 'nose'"],
+    );
+}
+
+#[test]
+fn item8_initialize_events_are_checked_at_build_time() {
+    let init = |rest: &str| format!("initialize = {{ body = \"b\", {rest} }}");
+    let pv = "position = [1.0, 0.0, 0.0], velocity = [0.0, 0.0, 0.0]";
+    assert_event_refused(
+        &init(&format!("reference = \"nowhere\", {pv}")),
+        &["unknown frame 'nowhere'"],
+    );
+    assert_event_refused(
+        &init(&format!("reference = \"b.dock\", {pv}")),
+        &["the reference 'b.dock' is a frame of body 'b' itself"],
+    );
+    assert_event_refused(
+        &init(&format!("frame = \"nose\", reference = \"space\", {pv}")),
+        &["body 'b' has no frame 'nose'"],
+    );
+    assert_event_refused(
+        &init(&format!("lvlh = {{ vehicle = \"b\", planet = \"Earth\" }}, {pv}")),
+        &["body 'b' cannot be initialized relative to its own LVLH frame"],
+    );
+    assert_event_refused(
+        &init(&format!("lvlh = {{ vehicle = \"a\", planet = \"Earth\" }}, {pv}")),
+        &["need an [environment]"],
+    );
+    assert_event_refused(
+        &init(&format!(
+            "lvlh = {{ vehicle = \"nobody\", planet = \"Earth\" }}, {pv}"
+        )),
+        &["unknown body 'nobody'"],
+    );
+}
+
+#[test]
+fn item8_unknown_names_in_other_actions_are_rejected_at_build_time() {
+    assert_event_refused(
+        r#"set_mass = { body = "c", mass = 1.0, center_of_mass = [0.0, 0.0, 0.0], principal_moments = [1.0, 1.0, 1.0] }"#,
+        &["unknown body 'c'"],
+    );
+    assert_event_refused(
+        r#"set_load = { body = "a", name = "jet", force = [1.0, 0.0, 0.0] }"#,
+        &["unknown load 'a.jet'"],
+    );
+    assert_event_refused(r#"detach_from_frame = { body = "c" }"#, &["unknown body 'c'"]);
+    assert_event_refused(r#"detach = { child = "b", parent = "c" }"#, &["unknown body 'c'"]);
+}
+
+#[test]
+fn item8_a_trigger_comparing_a_frame_with_itself_is_rejected_at_build_time() {
+    let text = format!(
+        "{BASE}\n[[triggers]]\nwhen = {{ frame = \"b.dock\", reference = \"b.dock\", below = 0.5 }}\nthen = {{ detach = {{ child = \"b\" }} }}\n"
+    );
+    let (line, _, message) = build_error(&text);
+    assert_eq!(line, line_of(&text, "[[triggers]]", 0), "{message}");
+    assert!(
+        message.starts_with("triggers[0] 'triggers[0]': ") && message.contains("to itself"),
+        "{message}"
+    );
+    // A name with a control character.
+    let text = text.replace("[[triggers]]\n", "[[triggers]]\nname = \"dock\\u0000\"\n");
+    let (_, _, message) = build_error(&text);
+    assert!(message.contains("invalid trigger name 'dock\\u{0}'"), "{message}");
+}
+
+#[test]
 fn item8_errors_of_other_entries_are_located_at_the_entry() {
     // A body with an unknown integration frame: the [[bodies]] line.
     let text = BASE.replacen(

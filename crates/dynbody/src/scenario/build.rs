@@ -4,6 +4,7 @@
 
 use super::locate::Locator;
 use super::schema::*;
+use crate::actions::{Reference, StateInit, StateValues};
 use crate::body::{BodyOptions, IntegratedFrame, StateItems};
 use crate::dynamics::GravityField;
 use crate::error::{Error, Result};
@@ -82,9 +83,12 @@ fn attitude(source: &str, at: &str, a: &AttitudeSpec) -> Result<LeftQuaternion> 
     Ok(LeftQuaternion::from_matrix_unchecked(&t))
 }
 
+/// A body frame of `body` by its short name (`composite_body`, `structure`, `core_body`, a
+/// vehicle point) or the full name of a body frame (of `body` or, when it fires, of a body
+/// attached to it: that is checked then).
 fn body_frame(world: &World, source: &str, at: &str, body: BodyId, frame: &str) -> Result<FrameId> {
     let name = located(source, at, world.body(body))?.name().to_string();
-    world
+    let id = world
         .frame_id(&format!("{name}.{frame}"))
         .or_else(|_| world.frame_id(frame))
         .map_err(|_| {
@@ -93,7 +97,119 @@ fn body_frame(world: &World, source: &str, at: &str, body: BodyId, frame: &str) 
                 at,
                 &format!("body '{name}' has no frame '{frame}' (nor is there a frame of that full name)"),
             )
+        })?;
+    if world.body_frame_owner(id).is_none() {
+        return Err(invalid(
+            source,
+            at,
+            &format!(
+                "frame '{frame}' is not a body frame (give a frame of body '{name}': composite_body, structure, core_body, a vehicle point, or a body frame's full name)"
+            ),
+        ));
+    }
+    Ok(id)
+}
+
+/// `point` is a mass point of `body`.
+fn check_point(world: &World, source: &str, at: &str, body: BodyId, point: &str) -> Result<()> {
+    let mass = located(source, at, world.body(body))?.mass();
+    let node = located(source, at, world.mass().get(mass))?;
+    located(source, at, node.point(point).map(|_| ()))
+}
+
+/// The parts of a state initialization (an `initialize` event) that can be checked before
+/// it fires: the body, its subject frame, the reference (a frame that is not one of the
+/// body's own; an LVLH frame of another vehicle; a planet of the environment) and, for
+/// orbital elements, that the reference is a planet's frame and the elements give a state.
+/// Whether the reference has its state then is checked when it fires.
+fn check_state_init(world: &World, source: &str, at: &str, init: &StateInit) -> Result<()> {
+    let body = located(source, at, world.body_id(&init.body))?;
+    body_frame(world, source, at, body, &init.subject)?;
+    let environment = || {
+        world.environment().ok_or_else(|| {
+            invalid(
+                source,
+                at,
+                "LVLH and NED references and orbital elements need an [environment] with the planet",
+            )
         })
+    };
+    let planet_frames = |planet: &str| -> Result<(FrameId, Option<FrameId>)> {
+        environment()?.frames_of(planet).ok_or_else(|| {
+            invalid(
+                source,
+                at,
+                &format!(
+                    "unknown planet '{planet}' (the environment has: {})",
+                    world
+                        .environment()
+                        .map(|e| e.planet_names().collect::<Vec<_>>().join(", "))
+                        .unwrap_or_default()
+                ),
+            )
+        })
+    };
+    match &init.reference {
+        Reference::Frame(name) => {
+            let frame = located(source, at, world.frame_id(name))?;
+            if world
+                .body_frame_owner(frame)
+                .is_some_and(|(owner, _)| owner == body)
+            {
+                return Err(invalid(
+                    source,
+                    at,
+                    &format!(
+                        "the reference '{name}' is a frame of body '{}' itself, whose state is what is being set",
+                        init.body
+                    ),
+                ));
+            }
+            if let StateValues::Elements { set, planet_radius } = &init.values {
+                let env = environment()?;
+                let Some((planet, _)) = env.planet_of_frame(frame) else {
+                    return Err(invalid(
+                        source,
+                        at,
+                        &format!("orbital elements are relative to a planet's inertial or planet-fixed frame, and '{name}' is neither"),
+                    ));
+                };
+                let radius = match planet_radius {
+                    Some(r) => *r,
+                    None => located(source, at, env.radius(planet))?,
+                };
+                let mu = located(source, at, env.mu(planet))?;
+                located(source, at, set.to_state(mu, radius))?;
+            }
+        }
+        Reference::Lvlh { vehicle, planet } => {
+            let v = located(source, at, world.body_id(vehicle))?;
+            if v == body {
+                return Err(invalid(
+                    source,
+                    at,
+                    &format!("body '{vehicle}' cannot be initialized relative to its own LVLH frame"),
+                ));
+            }
+            planet_frames(planet)?;
+        }
+        Reference::Ned { planet, site, shape } => {
+            let (_, fixed) = planet_frames(planet)?;
+            if fixed.is_none() {
+                return Err(invalid(
+                    source,
+                    at,
+                    &format!("NED reference on planet '{planet}': the planet has no planet-fixed frame (its rotation is 'none')"),
+                ));
+            }
+            let shape = match shape {
+                Some(s) => *s,
+                None => located(source, at, crate::actions::default_shape(environment()?, planet))?,
+            };
+            located(source, at, crate::derived::ned_frame_state(&shape, site))?;
+        }
+    }
+    Ok(())
 }
 
 fn state_action(
@@ -478,6 +594,16 @@ fn trigger(world: &World, source: &str, i: usize, t: &TriggerSpec) -> Result<Vec
     }
     let frame = located(source, &at, world.frame_id(&t.when.frame))?;
     let reference = located(source, &at, world.frame_id(&t.when.reference))?;
+    if frame == reference {
+        return Err(invalid(
+            source,
+            &at,
+            &format!(
+                "the condition measures the distance of frame '{}' to itself (always 0 m): give two different frames",
+                t.when.frame
+            ),
+        ));
+    }
     let (distance, sense) = match (t.when.below, t.when.above) {
         (Some(d), None) => (d, crate::sim::SwitchSense::Approach),
         (None, Some(d)) => (d, crate::sim::SwitchSense::Departure),
@@ -531,7 +657,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
     }
     if let Some(spec) = &e.initialize {
         let init = super::initializers::state_init(spec, source, &at, &attitude)?;
-        located(source, &at, world.body_id(&init.body))?;
+        check_state_init(world, source, &at, &init)?;
         out.push(Action::Initialize(Box::new(init)));
         return Ok(out);
     }
@@ -560,6 +686,8 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
     if let Some(w) = &e.switch_frame {
         let body = located(source, &at, world.body_id(&w.body))?;
         let frame = located(source, &at, world.frame_id(&w.frame))?;
+        // An integration frame is inertial and not a body frame (fixed properties of a frame).
+        located(source, &at, world.check_integration_frame(&w.body, frame))?;
         out.push(Action::SwitchFrame { body, frame });
         return Ok(out);
     }
@@ -573,6 +701,24 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
             body,
             k.body_frame.as_deref().unwrap_or("structure"),
         )?;
+        // The body's own frames move with it: it cannot be held to one (or to a frame below one).
+        let own = located(source, &at, world.body(body))?;
+        if let Some(f) = own
+            .frames()
+            .iter()
+            .find(|f| world.frames().is_ancestor_or_self(f.frame, reference))
+        {
+            return Err(invalid(
+                source,
+                &at,
+                &format!(
+                    "body '{}' cannot be held to frame '{}': it moves with the body (it is, or hangs under, the body's own frame '{}')",
+                    k.body,
+                    k.frame,
+                    world.frame_name(f.frame)
+                ),
+            ));
+        }
         let offset = if k.here {
             None
         } else {
@@ -610,10 +756,26 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
         }
         let child = located(source, &at, world.body_id(&a.child))?;
         let parent = located(source, &at, world.body_id(&a.parent))?;
+        if child == parent {
+            return Err(invalid(
+                source,
+                &at,
+                &format!("body '{}' cannot be attached to itself", a.child),
+            ));
+        }
+        let geometry = owned_geometry(source, &at, a)?;
+        if let OwnedGeometry::Points {
+            child_point,
+            parent_point,
+        } = &geometry
+        {
+            check_point(world, source, &at, child, child_point)?;
+            check_point(world, source, &at, parent, parent_point)?;
+        }
         out.push(Action::Attach {
             child,
             parent,
-            geometry: owned_geometry(source, &at, a)?,
+            geometry,
         });
         return Ok(out);
     }
@@ -630,6 +792,13 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
             Some(p) => Some(located(source, &at, world.body_id(p))?),
             None => None,
         };
+        if parent == Some(child) {
+            return Err(invalid(
+                source,
+                &at,
+                &format!("body '{}' cannot be detached from itself", d.child),
+            ));
+        }
         out.push(Action::Detach { child, parent });
         return Ok(out);
     }
