@@ -139,6 +139,29 @@ def test_item8_bad_triggers_are_rejected_at_build_time_at_their_line():
         assert "triggers[0] 'dock': " in str(info.value) and message in str(info.value)
 
 
+def test_item8_an_event_that_fails_when_it_fires_names_the_event_its_line_and_the_time():
+    text = with_events((2.0, 'detach = { child = "b" }'))
+    sim = dynbody.Simulation.from_toml(text, "s.toml")
+    with pytest.raises(TopologyError) as info:
+        sim.run()
+    line = line_of(text, "[[events]]")
+    assert str(info.value) == (
+        f"s.toml:{line}: events[0] at t = 2 s: cannot detach body 'b': it is not attached to a parent"
+    )
+    assert sim.time == 2.0 and not sim.finished
+
+
+def test_item8_a_trigger_that_fails_when_it_fires_names_the_trigger_its_line_and_the_time():
+    text = (
+        BASE
+        + '\n[[triggers]]\nwhen = { frame = "b.composite_body", reference = "a.composite_body", below = 10.0 }\n'
+        + 'then = { detach = { child = "b" } }\n'
+    )
+    sim = dynbody.Simulation.from_toml(text, "t.toml")
+    with pytest.raises(TopologyError, match=rf"^t\.toml:{line_of(text, '[[triggers]]')}: triggers\[0\] at t = 1 s: "):
+        sim.run()
+
+
 # --- item 10: integrator names --------------------------------------------------------------
 
 

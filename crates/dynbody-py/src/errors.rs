@@ -41,6 +41,10 @@
 //! and kept in a [`PyOnceLock`]. The message of every exception is the engine error's
 //! `Display` text, which names the offending object — except a `ScenarioError` whose location
 //! is unknown (line 0), whose message is `file: message` instead of `file:0:0: message`.
+//!
+//! An error raised when a scheduled event or a trigger fires (`Error::InEvent`), like one
+//! raised inside a body action (`Error::InAction`), is of the class of the error inside it;
+//! its message adds the context: `file:line: events[3] at t = 12.5 s: <the error>`.
 
 use pyo3::exceptions::{PyException, PyLookupError, PyOSError, PyValueError};
 use pyo3::prelude::*;
@@ -117,6 +121,9 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         E::ActionsNotReady { .. } | E::ActionCycle { .. } => Kind::Action,
         // An error inside a body action is of its own kind (the message names the action).
         E::InAction { error, .. } => kind_of(error),
+        // So is an error of a scheduled event or trigger (the message names the entry, its
+        // line and the simulation time).
+        E::InEvent { source, .. } => kind_of(source),
         E::Scenario { .. } => Kind::Scenario,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
         _ => Kind::Base,

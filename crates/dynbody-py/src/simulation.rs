@@ -225,6 +225,10 @@ impl PyRecording {
 /// body — and those changes are what runs. Scheduled events and recorded variables refer to
 /// the scenario's loads, bodies and frames.
 ///
+/// An error raised when an event or trigger fires is of the class of the underlying error,
+/// its message prefixed with the scenario entry, its line and the simulation time:
+/// ``file.toml:57: events[4] at t = 120 s: cannot detach body 'visitor': ...``.
+///
 /// ``run()`` runs from the current time to ``duration``: events due at a time are applied
 /// right after the step that reaches it (steps end exactly on event times; multistep
 /// integrators restart), and samples are recorded at every multiple of ``interval``. A

@@ -339,6 +339,26 @@ pub enum Error {
         error: Box<Error>,
     },
 
+    /// An error raised when a scheduled event or a trigger of a simulation fired (the inner
+    /// error keeps its kind: a topology rule, an incomplete state, ...). `file` and `line`
+    /// locate the scenario entry (`events[index]` or `triggers[index]`; empty and 0 when the
+    /// simulation was not built from a scenario); `time` is the simulation time, s.
+    #[error("{}{kind}[{index}] at t = {time} s: {source}", location(file, *line))]
+    InEvent {
+        /// The scenario file (empty when unknown).
+        file: String,
+        /// `"events"` or `"triggers"`.
+        kind: &'static str,
+        /// The entry's index in its table.
+        index: usize,
+        /// The entry's 1-based line (0 when unknown).
+        line: usize,
+        /// Simulation time (s from the start) when it fired.
+        time: f64,
+        /// What went wrong.
+        source: Box<Error>,
+    },
+
     /// An epoch string could not be parsed, or a time computation overflowed.
     #[error("time: {what}: {reason}")]
     Time {
@@ -361,6 +381,15 @@ pub(crate) fn escape_controls(name: &str) -> String {
             escaped
         })
         .collect()
+}
+
+/// `file:line: ` (or `file: `, or nothing) before a located message.
+fn location(file: &str, line: usize) -> String {
+    match (file.is_empty(), line) {
+        (true, _) => String::new(),
+        (false, 0) => format!("{file}: "),
+        (false, line) => format!("{file}:{line}: "),
+    }
 }
 
 impl Error {

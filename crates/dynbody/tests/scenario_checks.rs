@@ -281,6 +281,116 @@ fn item8_a_trigger_comparing_a_frame_with_itself_is_rejected_at_build_time() {
 }
 
 #[test]
+fn item8_an_event_that_fails_when_it_fires_names_the_event_its_line_and_the_time() {
+    // `b` is not attached at 2 s: only the run can tell.
+    let text = with_events(&[
+        (
+            1.0,
+            r#"set_state = { body = "b", frame = "composite_body", velocity = [0.0, 0.0, 0.0] }"#,
+        ),
+        (2.0, r#"detach = { child = "b" }"#),
+    ]);
+    let mut sim = scenario::load(&text, "late.toml").unwrap();
+    let err = sim.run().unwrap_err();
+    let line = line_of(&text, "[[events]]", 1);
+    match &err {
+        Error::InEvent {
+            file,
+            kind,
+            index,
+            line: l,
+            time,
+            source,
+        } => {
+            assert_eq!(
+                (file.as_str(), *kind, *index, *l, *time),
+                ("late.toml", "events", 1, line, 2.0)
+            );
+            assert!(matches!(**source, Error::NotAttached { .. }), "{source:?}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(
+        err.to_string(),
+        format!(
+            "late.toml:{line}: events[1] at t = 2 s: cannot detach body 'b': it is not attached to a parent"
+        )
+    );
+    // The run stopped after the step that reached the event.
+    assert_eq!(sim.world.clock().elapsed_seconds(), 2.0);
+}
+
+#[test]
+fn item8_events_keep_their_entry_when_sorted_by_time() {
+    // The failing event is listed first but happens last.
+    let text = with_events(&[
+        (5.0, r#"detach = { child = "b" }"#),
+        (
+            1.0,
+            r#"set_state = { body = "b", frame = "composite_body", velocity = [0.0, 0.0, 0.0] }"#,
+        ),
+    ]);
+    let mut sim = scenario::load(&text, "late.toml").unwrap();
+    let err = sim.run().unwrap_err();
+    let line = line_of(&text, "[[events]]", 0);
+    assert!(
+        matches!(&err, Error::InEvent { kind: "events", index: 0, line: l, time, .. } if *l == line && *time == 5.0),
+        "{err:?}"
+    );
+}
+
+#[test]
+fn item8_a_trigger_that_fails_when_it_fires_names_the_trigger_its_line_and_the_time() {
+    // `b` (3 m from `a`, at rest) is within 10 m after the first step; it is not attached.
+    let text = format!(
+        "{BASE}\n[[triggers]]\nname = \"release\"\nwhen = {{ frame = \"b.composite_body\", reference = \"a.composite_body\", below = 10.0 }}\nthen = {{ detach = {{ child = \"b\" }} }}\n"
+    );
+    let mut sim = scenario::load(&text, "t.toml").unwrap();
+    let err = sim.run().unwrap_err();
+    let line = line_of(&text, "[[triggers]]", 0);
+    assert!(
+        matches!(&err, Error::InEvent { kind: "triggers", index: 0, line: l, time, source, .. }
+            if *l == line && *time == 1.0 && matches!(**source, Error::NotAttached { .. })),
+        "{err:?}"
+    );
+    assert!(
+        err.to_string()
+            .starts_with(&format!("t.toml:{line}: triggers[0] at t = 1 s: cannot detach")),
+        "{err}"
+    );
+}
+
+#[test]
+fn item8_an_event_of_a_simulation_built_in_code_is_named_by_its_position() {
+    let mut world = dynbody::sim::World::new();
+    let space = world.add_frame("space", None, true).unwrap();
+    let core = dynbody::mass::MassProperties::new(
+        1.0,
+        Vector3::zeros(),
+        Matrix3::identity(),
+        dynbody::math::InertiaTensor::new(Matrix3::identity(), || "b".into()).unwrap(),
+        || "b".into(),
+    )
+    .unwrap();
+    let b = world.add_body("b", core, space, Default::default()).unwrap();
+    let second = dynbody::time::duration_from_seconds(1.0, "t").unwrap();
+    // At the start (before a step, which would need a state).
+    let events = vec![(
+        dynbody::time::Duration::ZERO,
+        dynbody::sim::Action::Detach {
+            child: b,
+            parent: None,
+        },
+    )];
+    let mut sim = dynbody::sim::Simulation::new(world, second, second, events, None, Vec::new());
+    let err = sim.run().unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "events[0] at t = 0 s: cannot detach body 'b': it is not attached to a parent"
+    );
+}
+
+#[test]
 fn item8_errors_of_other_entries_are_located_at_the_entry() {
     // A body with an unknown integration frame: the [[bodies]] line.
     let text = BASE.replacen(

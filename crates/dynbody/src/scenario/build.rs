@@ -14,7 +14,7 @@ use crate::integ::IntegratorKind;
 use crate::loads::{Load, LoadCategory};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
-use crate::sim::{Action, OwnedGeometry, Probe, Simulation, World};
+use crate::sim::{Action, Origins, OwnedGeometry, Probe, Simulation, World};
 use crate::time::{duration_from_seconds, parse_epoch};
 
 fn v3(a: [f64; 3]) -> Vector3 {
@@ -356,12 +356,21 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
         add_load(&mut world, source, i, l).map_err(|e| locator.locate(e, &format!("loads[{i}]")))?;
     }
 
-    let mut events = Vec::new();
+    // Events, with their entry and line, in time order (stable: file order at equal times).
+    let mut scheduled = Vec::new();
     for (i, e) in file.events.iter().enumerate() {
-        events.extend(
-            event(&world, source, i, e, duration).map_err(|e| locator.locate(e, &format!("events[{i}]")))?,
-        );
+        let line = locator.line(&format!("events[{i}]"));
+        for (time, action) in
+            event(&world, source, i, e, duration).map_err(|e| locator.locate(e, &format!("events[{i}]")))?
+        {
+            scheduled.push((time, action, (i, line)));
+        }
     }
+    scheduled.sort_by_key(|(time, _, _)| *time);
+    let (events, event_origins): (Vec<_>, Vec<_>) = scheduled
+        .into_iter()
+        .map(|(time, action, origin)| ((time, action), origin))
+        .unzip();
 
     let (interval, probes) = match &file.recording {
         None => (None, Vec::new()),
@@ -393,13 +402,24 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     };
     let frame_switches = super::environment::frame_switches(&world, &file.frame_switches, source)?;
     let mut triggers = Vec::new();
+    let mut trigger_origins = Vec::new();
     for (i, t) in file.triggers.iter().enumerate() {
-        triggers
-            .extend(trigger(&world, source, i, t).map_err(|e| locator.locate(e, &format!("triggers[{i}]")))?);
+        let line = locator.line(&format!("triggers[{i}]"));
+        for trigger in
+            trigger(&world, source, i, t).map_err(|e| locator.locate(e, &format!("triggers[{i}]")))?
+        {
+            triggers.push(trigger);
+            trigger_origins.push((i, line));
+        }
     }
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
     simulation.triggers = triggers;
+    simulation.origins = Origins {
+        file: source.into(),
+        events: event_origins,
+        triggers: trigger_origins,
+    };
     simulation.recording_file = file.recording.as_ref().and_then(|r| r.file.clone());
     Ok(simulation)
 }

@@ -9,7 +9,8 @@ mod user_states;
 pub(crate) mod world;
 
 pub use simulation::{
-    Action, Condition, FrameSwitchTrigger, OwnedGeometry, Probe, Recording, Simulation, SwitchSense, Trigger,
+    Action, Condition, FrameSwitchTrigger, Origins, OwnedGeometry, Probe, Recording, Simulation, SwitchSense,
+    Trigger,
 };
 pub use user_states::{UserStateDerivative, UserStates};
 pub use world::World;

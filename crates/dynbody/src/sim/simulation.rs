@@ -170,6 +170,39 @@ pub struct Trigger {
     pub fired_at: Option<f64>,
 }
 
+/// Where the scheduled actions come from, for the errors they raise when they fire (filled
+/// by the scenario builder; empty for a Simulation built in code).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Origins {
+    /// The scenario file.
+    pub file: String,
+    /// `(index in [[events]], line)` of each of `Simulation::events`, in the same order.
+    pub events: Vec<(usize, usize)>,
+    /// `(index in [[triggers]], line)` of each of `Simulation::triggers`, in the same order.
+    pub triggers: Vec<(usize, usize)>,
+}
+
+impl Origins {
+    /// `error` raised at `time` (s) by the action at `position` of `events` or `triggers`
+    /// (`kind`), wrapped in [`Error::InEvent`].
+    fn wrap(&self, kind: &'static str, position: usize, time: f64, error: Error) -> Error {
+        let table = if kind == "events" {
+            &self.events
+        } else {
+            &self.triggers
+        };
+        let (index, line) = table.get(position).copied().unwrap_or((position, 0));
+        Error::InEvent {
+            file: self.file.clone(),
+            kind,
+            index,
+            line,
+            time,
+            source: Box::new(error),
+        }
+    }
+}
+
 /// One recorded quantity.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Probe {
@@ -322,6 +355,8 @@ pub struct Simulation {
     pub frame_switches: Vec<FrameSwitchTrigger>,
     /// Condition-triggered actions (checked after every step, after the frame switches).
     pub triggers: Vec<Trigger>,
+    /// Where `events` and `triggers` come from (for their errors).
+    pub origins: Origins,
     next_event: usize,
 }
 
@@ -355,6 +390,7 @@ impl Simulation {
             steps_taken: 0,
             frame_switches: Vec::new(),
             triggers: Vec::new(),
+            origins: Origins::default(),
             next_event: 0,
         }
     }
@@ -401,7 +437,8 @@ impl Simulation {
                 break;
             }
             let action = action.clone();
-            self.apply_action(action)?;
+            self.apply_action(action)
+                .map_err(|e| self.origins.wrap("events", self.next_event, now.to_seconds(), e))?;
             self.next_event += 1;
             applied = true;
         }
@@ -465,14 +502,19 @@ impl Simulation {
                 distance,
                 sense,
             } = self.triggers[k].condition;
-            let d = self.world.relative_state(frame, reference)?.position.norm();
+            let now = self.world.clock.elapsed_seconds();
+            let d = match self.world.relative_state(frame, reference) {
+                Ok(s) => s.position.norm(),
+                Err(e) => return Err(self.origins.wrap("triggers", k, now, e)),
+            };
             let due = match sense {
                 SwitchSense::Approach => d < distance,
                 SwitchSense::Departure => d > distance,
             };
             if due {
                 let action = self.triggers[k].action.clone();
-                self.apply_action(action)?;
+                self.apply_action(action)
+                    .map_err(|e| self.origins.wrap("triggers", k, now, e))?;
                 self.triggers[k].fired_at = Some(self.world.clock.elapsed_seconds());
                 fired = true;
             }
