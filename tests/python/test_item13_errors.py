@@ -288,6 +288,58 @@ def test_item10_a_scenario_that_is_not_utf8_names_the_line_column_and_byte_offse
 RECORDED = BASE + '\n[recording]\ninterval = 1.0\nvariables = ["b.dock.position"]\n'
 
 
+def test_item10_remove_body_refuses_a_body_the_recording_refers_to():
+    sim = dynbody.Simulation.from_toml(RECORDED, "s.toml")
+    before = world_snapshot(sim.world)
+    with pytest.raises(TopologyError) as info:
+        sim.world.remove_body("b")
+    assert str(info.value) == (
+        "cannot remove body 'b': recording variable 'b.dock.position' of the simulation still refers to it "
+        "(its frame 'b.dock')"
+    )
+    assert world_snapshot(sim.world) == before
+    sim.world.remove_body("a")  # nothing refers to it
+    sim.run()
+    assert sim.finished
+    sim.world.remove_body("b")  # the run is over
+    assert sim.world.bodies() == []
+
+
+def test_item10_remove_body_refuses_a_body_a_pending_event_or_trigger_refers_to():
+    text = with_events((5.0, 'set_state = { body = "b", frame = "composite_body", velocity = [0.0, 0.1, 0.0] }'))
+    sim = dynbody.Simulation.from_toml(text, "s.toml")
+    line = line_of(text, "[[events]]")
+    with pytest.raises(TopologyError, match=rf"events\[0\] \(line {line}, at t = 5 s\) of the simulation"):
+        sim.world.remove_body("b")
+    sim.run_until(5.0)  # the event has fired
+    sim.world.remove_body("b")
+    sim.run()
+    assert sim.finished
+
+    text = BASE + (
+        '\n[[triggers]]\nname = "far"\nwhen = { frame = "b.dock", reference = "a.port", above = 100.0 }\n'
+        'then = { detach_from_frame = { body = "a" } }\n'
+    )
+    sim = dynbody.Simulation.from_toml(text, "s.toml")
+    with pytest.raises(TopologyError, match=r"triggers\[0\] 'far' of the simulation still refers to it \(its frame"):
+        sim.world.remove_body("b")
+
+
+def test_item10_remove_body_refuses_a_body_an_unfired_frame_switch_refers_to():
+    sim = dynbody.Simulation.from_toml(BASE, "s.toml")
+    sim.add_frame_switch("a", "space", 50.0)
+    with pytest.raises(TopologyError, match="^cannot remove body 'a': frame switch 0 of the simulation still refers"):
+        sim.world.remove_body("a")
+    sim.clear_frame_switches()
+    sim.world.remove_body("a")
+    assert sim.world.bodies() == ["b"]
+
+
+def test_item10_a_world_of_its_own_removes_bodies_as_before(world):
+    world.remove_body("a")
+    assert world.bodies() == []
+
+
 # --- item 11: accepted nonsense -------------------------------------------------------------
 
 

@@ -18,7 +18,9 @@
 //!     │                                           handle, already attached, not attached,
 //!     │                                           DynBody mass under a pure mass body, a
 //!     │                                           frame that is not a body frame of the
-//!     │                                           body's tree
+//!     │                                           body's tree, removing a body that a
+//!     │                                           simulation's recording or events still
+//!     │                                           refer to
 //!     ├── IncompleteStateError                    an operation needs state items (position,
 //!     │                                           velocity, attitude, rate) not initialized
 //!     ├── TimeError               (+ValueError)   unparsable epoch, bad clock step
@@ -113,7 +115,8 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         | E::StillAttached { .. }
         | E::FrameNotOfBody { .. }
         | E::NotInertial { .. }
-        | E::DynBodyUnderMassBody { .. } => Kind::Topology,
+        | E::DynBodyUnderMassBody { .. }
+        | E::InUse { .. } => Kind::Topology,
         E::IncompleteState { .. } => Kind::IncompleteState,
         E::Time { .. } => Kind::Time,
         E::DataFile { .. } => Kind::DataFile,
@@ -192,8 +195,9 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
             "The operation would break a frame or mass tree: a cycle, removing a frame or body \
              that has children (or a parent), frames in different trees, an inertial-frame \
              rule, attaching a body that is already attached, detaching one that is not, \
-             a DynBody's mass under a pure mass body, or a frame passed to a body's setter \
-             that is not a body frame of that body's tree.",
+             a DynBody's mass under a pure mass body, a frame passed to a body's setter \
+             that is not a body frame of that body's tree, or removing a body that a \
+             Simulation's recording, events or triggers still refer to.",
             &[b],
         )?,
         incomplete_state: new_class(

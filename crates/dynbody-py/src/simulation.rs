@@ -11,7 +11,11 @@
 //! placeholder.
 //!
 //! The handles of the schedule (events' loads and bodies, recorded frames) stay valid
-//! whatever Python adds to the World; the engine reports a stale one at run time.
+//! whatever Python adds to the World. Removing a body that the schedule still refers to
+//! (the recording, a pending event or trigger, an unfired frame switch) is refused by
+//! `World.remove_body` (TopologyError naming what refers to it): the Simulation keeps the
+//! World's `simulation_references` up to date after it is built, after every run and when
+//! its frame switches change.
 
 use std::panic::{catch_unwind, resume_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
@@ -22,10 +26,12 @@ use pyo3::exceptions::PyImportError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use dynbody::sim::{FrameSwitchTrigger, Simulation, SwitchSense};
+use dynbody::frame::FrameId;
+use dynbody::handles::BodyId;
+use dynbody::sim::{Action, FrameSwitchTrigger, Probe, Simulation, SwitchSense};
 
 use crate::errors::{invalid_value, to_py, IntoPyResult};
-use crate::world::PyWorld;
+use crate::world::{PyWorld, SimulationReference};
 
 /// Recorded samples of a run (a snapshot: later steps do not change it).
 ///
@@ -223,7 +229,9 @@ impl PyRecording {
 /// ``world`` is the simulation's :class:`World` (always the same object): inspect or change
 /// it with the whole World API before ``run()`` — set a load, change the integrator, add a
 /// body — and those changes are what runs. Scheduled events and recorded variables refer to
-/// the scenario's loads, bodies and frames.
+/// the scenario's loads, bodies and frames: ``world.remove_body`` refuses (TopologyError) a
+/// body that the recording, a pending event or trigger or an unfired frame switch still
+/// refers to, until the run is over.
 ///
 /// An error raised when an event or trigger fires is of the class of the underlying error,
 /// its message prefixed with the scenario entry, its line and the simulation time:
@@ -245,18 +253,143 @@ pub struct PySimulation {
     world: Py<PyWorld>,
     source: String,
     finished: bool,
+    /// Whether the events at the current time have all been applied (after a run that
+    /// ended without error; not before the first run, whose events at 0 s are pending).
+    applied_now: bool,
 }
 
 impl PySimulation {
     fn build(py: Python<'_>, text: &str, source: &str) -> PyResult<Self> {
         let mut sim = dynbody::scenario::load(text, source).py()?;
         let world = std::mem::take(&mut sim.world);
-        Ok(Self {
+        let this = Self {
             sim,
             world: Py::new(py, PyWorld::from_world(world))?,
             source: source.to_owned(),
             finished: false,
-        })
+            applied_now: false,
+        };
+        this.refresh_references(py)?;
+        Ok(this)
+    }
+
+    /// Tells the World what the simulation still refers to (see
+    /// `PyWorld::simulation_references`): nothing once finished.
+    fn refresh_references(&self, py: Python<'_>) -> PyResult<()> {
+        let mut world = self.world.bind(py).try_borrow_mut()?;
+        world.simulation_references = if self.finished {
+            Vec::new()
+        } else {
+            references(&self.sim, &world.world, self.applied_now)
+        };
+        Ok(())
+    }
+}
+
+/// What `sim` still refers to: its recording variables, its pending events (after the
+/// current time, or at it unless `applied_now`), its unfired triggers and frame switches.
+/// `world` (the simulation's World) resolves the names of state initializations.
+fn references(sim: &Simulation, world: &dynbody::sim::World, applied_now: bool) -> Vec<SimulationReference> {
+    let now = world.clock().elapsed();
+    let mut out = Vec::new();
+    for (name, probe) in &sim.probes {
+        out.push(SimulationReference {
+            user: format!("recording variable '{name}'"),
+            bodies: Vec::new(),
+            frames: probe_frames(probe),
+        });
+    }
+    for (k, (time, action)) in sim.events.iter().enumerate() {
+        if *time < now || (*time == now && applied_now) {
+            continue;
+        }
+        let (index, line) = sim.origins.events.get(k).copied().unwrap_or((k, 0));
+        let line = if line > 0 {
+            format!("line {line}, ")
+        } else {
+            String::new()
+        };
+        let (bodies, frames) = action_references(world, action);
+        out.push(SimulationReference {
+            user: format!("events[{index}] ({line}at t = {} s)", time.to_seconds()),
+            bodies,
+            frames,
+        });
+    }
+    for (k, t) in sim.triggers.iter().enumerate() {
+        if t.fired_at.is_some() {
+            continue;
+        }
+        let index = sim.origins.triggers.get(k).map_or(k, |(index, _)| *index);
+        let (bodies, mut frames) = action_references(world, &t.action);
+        let dynbody::sim::Condition::Distance { frame, reference, .. } = t.condition;
+        frames.extend([frame, reference]);
+        out.push(SimulationReference {
+            user: format!("triggers[{index}] '{}'", t.name),
+            bodies,
+            frames,
+        });
+    }
+    for (k, s) in sim.frame_switches.iter().enumerate() {
+        if s.fired_at.is_none() {
+            out.push(SimulationReference {
+                user: format!("frame switch {k}"),
+                bodies: vec![s.body],
+                frames: vec![s.frame, s.reference],
+            });
+        }
+    }
+    out
+}
+
+/// The frames a recorded variable reads.
+fn probe_frames(probe: &Probe) -> Vec<FrameId> {
+    match *probe {
+        Probe::State { frame, reference, .. }
+        | Probe::Euler { frame, reference, .. }
+        | Probe::Elements { frame, reference, .. } => vec![frame, reference],
+        Probe::Derivative { frame, .. } => vec![frame],
+        Probe::Geodetic { frame, fixed, .. } | Probe::Ned { frame, fixed, .. } => vec![frame, fixed],
+        Probe::Lvlh {
+            frame,
+            vehicle,
+            planet,
+            ..
+        } => vec![frame, vehicle, planet],
+    }
+}
+
+/// The bodies and frames an event's action names (those of a state initialization by name,
+/// as far as they exist now).
+fn action_references(world: &dynbody::sim::World, action: &Action) -> (Vec<BodyId>, Vec<FrameId>) {
+    match action {
+        Action::SetLoad(id, _) | Action::SetLoadActive(id, _) => (vec![id.body], Vec::new()),
+        Action::Attach { child, parent, .. } => (vec![*child, *parent], Vec::new()),
+        Action::Detach { child, parent } => (std::iter::once(*child).chain(*parent).collect(), Vec::new()),
+        Action::AttachToFrame {
+            body,
+            reference,
+            body_frame,
+            ..
+        } => (vec![*body], vec![*reference, *body_frame]),
+        Action::DetachFromFrame(body) | Action::SetMass { body, .. } | Action::SetGravity { body, .. } => {
+            (vec![*body], Vec::new())
+        }
+        Action::SwitchFrame { body, frame } | Action::SetState { body, frame, .. } => {
+            (vec![*body], vec![*frame])
+        }
+        Action::Initialize(init) => {
+            let mut bodies: Vec<BodyId> = world.body_id(&init.body).into_iter().collect();
+            let mut frames = Vec::new();
+            match &init.reference {
+                dynbody::actions::Reference::Frame(name) => frames.extend(world.frame_id(name).ok()),
+                dynbody::actions::Reference::Lvlh { vehicle, .. } => {
+                    bodies.extend(world.body_id(vehicle).ok())
+                }
+                dynbody::actions::Reference::Ned { .. } => {}
+            }
+            (bodies, frames)
+        }
     }
 }
 
@@ -272,12 +405,14 @@ impl PySimulation {
         std::mem::swap(&mut self.sim.world, &mut world.world);
         let done = world.world.clock().elapsed() >= self.sim.duration;
         drop(world);
-        match outcome {
-            Ok(result) => result.py()?,
+        let result = match outcome {
+            Ok(result) => result,
             Err(panic) => resume_unwind(panic),
-        }
-        self.finished = done;
-        Ok(())
+        };
+        self.applied_now = result.is_ok();
+        self.finished = done && result.is_ok();
+        self.refresh_references(py)?;
+        result.py()
     }
 }
 
@@ -440,13 +575,14 @@ impl PySimulation {
             sense,
             fired_at: None,
         });
-        Ok(())
+        self.refresh_references(py)
     }
 
     /// Removes every frame-switch trigger (those of the scenario's ``[[frame_switches]]``
     /// too).
-    fn clear_frame_switches(&mut self) {
+    fn clear_frame_switches(&mut self, py: Python<'_>) -> PyResult<()> {
         self.sim.frame_switches.clear();
+        self.refresh_references(py)
     }
 
     /// The frame-switch triggers, in the order added: dicts with ``body``, ``frame``,

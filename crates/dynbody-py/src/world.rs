@@ -198,6 +198,22 @@ pub struct PyWorld {
     /// The first exception raised by a Python user-state derivative during a step; re-raised
     /// by the step (which then fails with nothing changed).
     user_state_error: Arc<Mutex<Option<PyErr>>>,
+    /// What the Simulation whose World this is still refers to (its recording, pending
+    /// events and triggers, unfired frame switches; kept up to date by the Simulation):
+    /// `remove_body` refuses to remove a body one of them names. Empty for a World of its own.
+    pub(crate) simulation_references: Vec<SimulationReference>,
+}
+
+/// Bodies and frames that one part of a Simulation (a recording variable, an event, ...)
+/// refers to.
+pub(crate) struct SimulationReference {
+    /// The part, e.g. `recording variable 'x.structure.position'` or `events[3] (line 41, at
+    /// t = 10 s)`.
+    pub(crate) user: String,
+    /// The bodies it names.
+    pub(crate) bodies: Vec<BodyId>,
+    /// The frames it names.
+    pub(crate) frames: Vec<FrameId>,
 }
 
 impl PyWorld {
@@ -206,7 +222,35 @@ impl PyWorld {
         Self {
             world,
             user_state_error: Arc::default(),
+            simulation_references: Vec::new(),
         }
+    }
+
+    /// `Err(InUse)` when a part of the Simulation whose World this is refers to `body` or to
+    /// one of its frames.
+    fn check_not_referenced(&self, body: BodyId) -> PyResult<()> {
+        let b = self.world.body(body).py()?;
+        for r in &self.simulation_references {
+            let detail = if r.bodies.contains(&body) {
+                Some(String::new())
+            } else {
+                b.frames().iter().find(|f| r.frames.contains(&f.frame)).map(|f| {
+                    format!(
+                        " (its frame '{}')",
+                        self.world.frames().name(f.frame).unwrap_or("?")
+                    )
+                })
+            };
+            if let Some(detail) = detail {
+                return Err(crate::errors::to_py(dynbody::Error::InUse {
+                    kind: "body",
+                    name: b.name().to_owned(),
+                    user: format!("{} of the simulation", r.user),
+                    detail,
+                }));
+            }
+        }
+        Ok(())
     }
 
     /// The stashed user-state exception if there is one, else `error` as a Python exception.
@@ -510,9 +554,13 @@ impl PyWorld {
     /// Removes the body ``name``: a kinematic hold is released, its children are detached
     /// (each keeps its state), it is detached from its parent, payload mass bodies on it are
     /// set free, and its frames, mass and name are removed. Raises TopologyError when a frame
-    /// other than its body frames hangs under one of them.
+    /// other than its body frames hangs under one of them, or, for the World of a
+    /// :class:`Simulation`, while the simulation's recording, a pending event or trigger or
+    /// an unfired frame switch still refers to the body or one of its frames (the message
+    /// names it). Nothing changes on error.
     fn remove_body(&mut self, name: &str) -> PyResult<()> {
         let id = self.body_id(name)?;
+        self.check_not_referenced(id)?;
         self.world.remove_body(id).py()
     }
 

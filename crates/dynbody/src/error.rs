@@ -146,6 +146,20 @@ pub enum Error {
         expected: String,
     },
 
+    /// An object cannot be removed while something still refers to it (e.g. a simulation's
+    /// recording or a scheduled event refers to a body or one of its frames).
+    #[error("cannot remove {kind} '{name}': {user} still refers to it{detail}")]
+    InUse {
+        /// `"body"`, ...
+        kind: &'static str,
+        /// The object.
+        name: String,
+        /// What refers to it, e.g. `"recording variable 'x.structure.position'"`.
+        user: String,
+        /// What exactly it refers to, e.g. `" (its frame 'x.structure')"`; may be empty.
+        detail: String,
+    },
+
     /// Re-parenting `frame` under `new_parent` would make a cycle (the new parent is the
     /// frame itself or one of its descendants).
     #[error("cannot make '{new_parent}' the parent of {kind} '{child}': '{new_parent}' is '{child}' or one of its descendants (cycle)")]
