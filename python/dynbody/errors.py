@@ -9,12 +9,14 @@
     ├── InvalidInertiaError    ValueError  inertia not symmetric / positive definite / triangle
     ├── InvalidValueError      ValueError  value out of range, invalid name, wrong array shape
     ├── UnknownNameError       LookupError no frame / mass body / mass point / body / Euler
-    │                                      sequence / time scale of that name
+    │                                      sequence / time scale / integrator of that name
+    │                                      (the valid integrators listed)
     ├── DuplicateNameError     ValueError  a frame / body / point of that name exists already
     ├── TopologyError                      cycle, second parent, removing or detaching what
     │                                      cannot be, frames not connected, inertial-frame
     │                                      rule, a DynBody's mass under a pure mass body, a
-    │                                      frame that is not a body frame of the body's tree
+    │                                      frame that is not a body frame of the body's tree,
+    │                                      removing a body a Simulation still refers to
     ├── IncompleteStateError               an operation needs state items (position,
     │                                      velocity, attitude, rate) not yet initialized
     ├── TimeError              ValueError  unparsable epoch, invalid clock step
@@ -32,9 +34,14 @@
                                            ``file``, ``line``, ``column`` (None if unknown)
 
 Each message is the engine's text and names the offending frame or argument. A
-``ScenarioError`` reads ``file:line:column: message`` for a malformed file and
-``file: <entry>: message`` for an entry that cannot be built (``bodies[1] 'payload': ...``). An argument
-that cannot be converted to a float array at all raises the built-in ``TypeError``.
+``ScenarioError`` reads ``file:line:column: message`` for a malformed file (or one that is
+not UTF-8: the first invalid byte) and ``file:line:column: <entry>: message`` for an entry
+that cannot be built (``bodies[1] 'payload': ...``, at the entry's line). An error raised
+when a scenario's event or trigger fires is of the class of the underlying error, its
+message prefixed with the entry, its line and the time
+(``file.toml:57: events[4] at t = 120 s: ...``). An argument that cannot be converted to a
+float (array) at all raises the built-in ``TypeError``; a number too large for a 64-bit
+float (``10**400``) raises ``InvalidValueError`` naming the argument.
 """
 
 from ._core import (
