@@ -9,14 +9,18 @@
 //!     ├── InvalidInertiaError     (+ValueError)   inertia tensor not symmetric / positive / triangle
 //!     ├── InvalidValueError       (+ValueError)   value out of range, bad name, wrong array shape
 //!     ├── UnknownNameError        (+LookupError)  no frame / body / mass body / mass point /
-//!     │                                           sequence / time scale of that name
+//!     │                                           sequence / time scale / integrator of that
+//!     │                                           name (the message lists the valid choices
+//!     │                                           of a fixed set)
 //!     ├── DuplicateNameError      (+ValueError)   name already taken
 //!     ├── TopologyError                           cycle, frame or body with children, not
 //!     │                                           connected, inertial-frame rule, stale
 //!     │                                           handle, already attached, not attached,
 //!     │                                           DynBody mass under a pure mass body, a
 //!     │                                           frame that is not a body frame of the
-//!     │                                           body's tree
+//!     │                                           body's tree, removing a body that a
+//!     │                                           simulation's recording or events still
+//!     │                                           refer to
 //!     ├── IncompleteStateError                    an operation needs state items (position,
 //!     │                                           velocity, attitude, rate) not initialized
 //!     ├── TimeError               (+ValueError)   unparsable epoch, bad clock step
@@ -41,6 +45,10 @@
 //! and kept in a [`PyOnceLock`]. The message of every exception is the engine error's
 //! `Display` text, which names the offending object — except a `ScenarioError` whose location
 //! is unknown (line 0), whose message is `file: message` instead of `file:0:0: message`.
+//!
+//! An error raised when a scheduled event or a trigger fires (`Error::InEvent`), like one
+//! raised inside a body action (`Error::InAction`), is of the class of the error inside it;
+//! its message adds the context: `file:line: events[3] at t = 12.5 s: <the error>`.
 
 use pyo3::exceptions::{PyException, PyLookupError, PyOSError, PyValueError};
 use pyo3::prelude::*;
@@ -99,7 +107,7 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         E::NotOrthonormal { .. } | E::NotProperRotation { .. } => Kind::InvalidMatrix,
         E::InvalidInertia { .. } => Kind::InvalidInertia,
         E::InvalidValue { .. } | E::InvalidName { .. } => Kind::InvalidValue,
-        E::UnknownName { .. } | E::UnknownPoint { .. } => Kind::UnknownName,
+        E::UnknownName { .. } | E::UnknownPoint { .. } | E::UnknownChoice { .. } => Kind::UnknownName,
         E::DuplicateName { .. } => Kind::DuplicateName,
         E::Cycle { .. }
         | E::HasChildren { .. }
@@ -111,7 +119,8 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         | E::StillAttached { .. }
         | E::FrameNotOfBody { .. }
         | E::NotInertial { .. }
-        | E::DynBodyUnderMassBody { .. } => Kind::Topology,
+        | E::DynBodyUnderMassBody { .. }
+        | E::InUse { .. } => Kind::Topology,
         E::IncompleteState { .. } => Kind::IncompleteState,
         E::Time { .. } => Kind::Time,
         E::DataFile { .. } => Kind::DataFile,
@@ -120,6 +129,9 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         // An error inside a body action is of its own kind (the message names the action).
         E::InAction { error, .. } => kind_of(error),
         E::InBody { source, .. } => kind_of(source),
+        // So is an error of a scheduled event or trigger (the message names the entry, its
+        // line and the simulation time).
+        E::InEvent { source, .. } => kind_of(source),
         E::Scenario { .. } => Kind::Scenario,
         E::BelowSurface { .. } => Kind::SurfaceImpact,
         // `dynbody::Error` is `#[non_exhaustive]`: a variant added later is still a DynbodyError.
@@ -174,7 +186,9 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
         unknown_name: new_class(
             py,
             "UnknownNameError",
-            "No frame, body, mass body, mass point, Euler sequence or time scale has this name.",
+            "No frame, body, mass body, mass point, Euler sequence, time scale or integrator has \
+             this name (for a fixed set of choices, such as the integrators, the message lists \
+             them).",
             &[b, &lookup_error],
         )?,
         duplicate_name: v(
@@ -187,8 +201,9 @@ fn create(py: Python<'_>) -> PyResult<Exceptions> {
             "The operation would break a frame or mass tree: a cycle, removing a frame or body \
              that has children (or a parent), frames in different trees, an inertial-frame \
              rule, attaching a body that is already attached, detaching one that is not, \
-             a DynBody's mass under a pure mass body, or a frame passed to a body's setter \
-             that is not a body frame of that body's tree.",
+             a DynBody's mass under a pure mass body, a frame passed to a body's setter \
+             that is not a body frame of that body's tree, or removing a body that a \
+             Simulation's recording, events or triggers still refer to.",
             &[b],
         )?,
         incomplete_state: new_class(
@@ -345,17 +360,6 @@ pub fn to_py(err: dynbody::Error) -> PyErr {
             Kind::SurfaceImpact => &e.surface_impact,
         };
         PyErr::from_type(class.bind(py).clone(), (err.to_string(),))
-    })
-}
-
-/// A `ScenarioError` raised by the bindings themselves (a scenario file that cannot be read),
-/// with no location in the text.
-pub fn scenario(file: &str, message: impl Into<String>) -> PyErr {
-    to_py(dynbody::Error::Scenario {
-        file: file.into(),
-        line: 0,
-        column: 0,
-        message: message.into(),
     })
 }
 

@@ -102,11 +102,6 @@ fn integrated_name(i: IntegratedFrame) -> &'static str {
     }
 }
 
-/// The integrator names, comma-separated (for error messages and docs).
-fn integrator_names() -> String {
-    IntegratorKind::ALL.map(IntegratorKind::name).join(", ")
-}
-
 /// A load category name (`"effector"`, `"environmental"`, `"non_transmitted"`).
 fn category_arg(name: &str) -> PyResult<LoadCategory> {
     LoadCategory::from_name(name).map_err(|_| {
@@ -203,6 +198,22 @@ pub struct PyWorld {
     /// The first exception raised by a Python user-state derivative during a step; re-raised
     /// by the step (which then fails with nothing changed).
     user_state_error: Arc<Mutex<Option<PyErr>>>,
+    /// What the Simulation whose World this is still refers to (its recording, pending
+    /// events and triggers, unfired frame switches; kept up to date by the Simulation):
+    /// `remove_body` refuses to remove a body one of them names. Empty for a World of its own.
+    pub(crate) simulation_references: Vec<SimulationReference>,
+}
+
+/// Bodies and frames that one part of a Simulation (a recording variable, an event, ...)
+/// refers to.
+pub(crate) struct SimulationReference {
+    /// The part, e.g. `recording variable 'x.structure.position'` or `events[3] (line 41, at
+    /// t = 10 s)`.
+    pub(crate) user: String,
+    /// The bodies it names.
+    pub(crate) bodies: Vec<BodyId>,
+    /// The frames it names.
+    pub(crate) frames: Vec<FrameId>,
 }
 
 impl PyWorld {
@@ -211,7 +222,35 @@ impl PyWorld {
         Self {
             world,
             user_state_error: Arc::default(),
+            simulation_references: Vec::new(),
         }
+    }
+
+    /// `Err(InUse)` when a part of the Simulation whose World this is refers to `body` or to
+    /// one of its frames.
+    fn check_not_referenced(&self, body: BodyId) -> PyResult<()> {
+        let b = self.world.body(body).py()?;
+        for r in &self.simulation_references {
+            let detail = if r.bodies.contains(&body) {
+                Some(String::new())
+            } else {
+                b.frames().iter().find(|f| r.frames.contains(&f.frame)).map(|f| {
+                    format!(
+                        " (its frame '{}')",
+                        self.world.frames().name(f.frame).unwrap_or("?")
+                    )
+                })
+            };
+            if let Some(detail) = detail {
+                return Err(crate::errors::to_py(dynbody::Error::InUse {
+                    kind: "body",
+                    name: b.name().to_owned(),
+                    user: format!("{} of the simulation", r.user),
+                    detail,
+                }));
+            }
+        }
+        Ok(())
     }
 
     /// The stashed user-state exception if there is one, else `error` as a Python exception.
@@ -349,7 +388,7 @@ impl PyWorld {
         &mut self,
         name: &str,
         integration_frame: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -413,7 +452,7 @@ impl PyWorld {
     fn add_mass_body(
         &mut self,
         name: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -515,9 +554,13 @@ impl PyWorld {
     /// Removes the body ``name``: a kinematic hold is released, its children are detached
     /// (each keeps its state), it is detached from its parent, payload mass bodies on it are
     /// set free, and its frames, mass and name are removed. Raises TopologyError when a frame
-    /// other than its body frames hangs under one of them.
+    /// other than its body frames hangs under one of them, or, for the World of a
+    /// :class:`Simulation`, while the simulation's recording, a pending event or trigger or
+    /// an unfired frame switch still refers to the body or one of its frames (the message
+    /// names it). Nothing changes on error.
     fn remove_body(&mut self, name: &str) -> PyResult<()> {
         let id = self.body_id(name)?;
+        self.check_not_referenced(id)?;
         self.world.remove_body(id).py()
     }
 
@@ -545,7 +588,7 @@ impl PyWorld {
     fn set_core_properties(
         &mut self,
         body: &str,
-        mass: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::mass)] mass: f64,
         center_of_mass: &Bound<'_, PyAny>,
         inertia: Option<&Bound<'_, PyAny>>,
         principal_moments: Option<&Bound<'_, PyAny>>,
@@ -1140,7 +1183,10 @@ impl PyWorld {
     /// TimeError (``seconds`` NaN, infinite, below 1 ns or above 2e10 s), NonFiniteError
     /// (the integrated state became non-finite). On error nothing changes: states and
     /// clock stay as they were.
-    fn step(&mut self, seconds: f64) -> PyResult<()> {
+    fn step(
+        &mut self,
+        #[pyo3(from_py_with = crate::convert::float_arg::seconds)] seconds: f64,
+    ) -> PyResult<()> {
         let step = duration_from_seconds(seconds, "argument 'seconds'").py()?;
         self.world.step(step).map_err(|e| self.step_error(e))
     }
@@ -1153,7 +1199,12 @@ impl PyWorld {
     /// numpy-free lists: m, m/s, left quaternion, rad/s in body axes) and the values, and returns their
     /// time derivatives (a sequence of the same length). An exception it raises is re-raised
     /// by the step, which then changes nothing. Replaces any user states the body had.
-    fn set_user_states(&mut self, body: &str, initial: Vec<f64>, derivative: Py<PyAny>) -> PyResult<()> {
+    fn set_user_states(
+        &mut self,
+        body: &str,
+        #[pyo3(from_py_with = crate::convert::float_arg::initial)] initial: Vec<f64>,
+        derivative: Py<PyAny>,
+    ) -> PyResult<()> {
         let id = self.body_id(body)?;
         let stash = self.user_state_error.clone();
         let f: dynbody::sim::UserStateDerivative = Arc::new(move |t, state, y, dy| {
@@ -1172,7 +1223,7 @@ impl PyWorld {
                             y.to_vec(),
                         ),
                     )?;
-                    let values: Vec<f64> = out.extract(py)?;
+                    let values = crate::convert::floats(out.bind(py), "the user-state derivative's result")?;
                     if values.len() != n {
                         return Err(invalid_value(
                             "the user-state derivative's result".to_string(),
@@ -1210,7 +1261,12 @@ impl PyWorld {
     /// from one of them meanwhile raises RuntimeError "Already mutably borrowed") and Ctrl-C is
     /// honoured every 10 000 steps. Errors as ``step``; on an error (or KeyboardInterrupt)
     /// the world keeps the state of the last completed step.
-    fn run(&mut self, py: Python<'_>, duration: f64, step: f64) -> PyResult<u64> {
+    fn run(
+        &mut self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = crate::convert::float_arg::duration)] duration: f64,
+        #[pyo3(from_py_with = crate::convert::float_arg::step)] step: f64,
+    ) -> PyResult<u64> {
         let step = duration_from_seconds(step, "argument 'step'").py()?;
         if duration == 0.0 {
             return Ok(0);
@@ -1267,14 +1323,10 @@ impl PyWorld {
     /// Chooses the integration method of every root body by name: ``"euler"``,
     /// ``"symplectic_euler"``, ``"rk2_heun"``, ``"rk2_midpoint"``, ``"rk4"`` (the default),
     /// ``"rkf45"``, ``"rkf78"``, ``"abm4"``, ``"velocity_verlet"``, ``"beeman"``. Multistep
-    /// histories restart. Raises UnknownNameError (the message lists the names).
+    /// histories restart. Names are case-insensitive (``"RK4"`` is ``"rk4"``). Raises
+    /// UnknownNameError (the message lists the names).
     fn set_integrator(&mut self, name: &str) -> PyResult<()> {
-        let kind: IntegratorKind = name.parse().map_err(|_| {
-            unknown_name(format!(
-                "unknown integrator '{name}' (expected one of {})",
-                integrator_names()
-            ))
-        })?;
+        let kind: IntegratorKind = name.parse().py()?;
         self.world.set_integrator(kind);
         Ok(())
     }
@@ -1303,7 +1355,7 @@ impl PyWorld {
         &mut self,
         kind: &str,
         acceleration: Option<&Bound<'_, PyAny>>,
-        mu: Option<f64>,
+        #[pyo3(from_py_with = crate::convert::float_arg::opt_mu)] mu: Option<f64>,
     ) -> PyResult<()> {
         let what = || format!("gravity field '{kind}'");
         let field = match (kind, acceleration, mu) {
@@ -1413,7 +1465,10 @@ impl PyWorld {
 
     /// Sets ``orientation_update_interval`` (s, ≥ 0; 0 recomputes them at every step).
     /// Raises InvalidValueError (negative, no environment), NonFiniteError.
-    fn set_orientation_update_interval(&mut self, seconds: f64) -> PyResult<()> {
+    fn set_orientation_update_interval(
+        &mut self,
+        #[pyo3(from_py_with = crate::convert::float_arg::seconds)] seconds: f64,
+    ) -> PyResult<()> {
         self.world.set_orientation_update_interval(seconds).py()
     }
 

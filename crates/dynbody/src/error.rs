@@ -121,15 +121,43 @@ pub enum Error {
         name: String,
     },
 
-    /// Names must be non-empty and free of surrounding white space.
+    /// Names must be non-empty, free of surrounding white space and of control characters
+    /// (see [`Error::check_name`]). Control characters in the name are shown escaped
+    /// (`\u{0}`, `\n`, `\t`), so that they are visible in the message.
     #[error(
-        "invalid {kind} name '{name}': names must be non-empty and have no leading or trailing white space"
+        "invalid {kind} name '{}': names must be non-empty, have no leading or trailing white space and contain no control characters",
+        escape_controls(name)
     )]
     InvalidName {
         /// `"frame"`, ...
         kind: &'static str,
         /// The name.
         name: String,
+    },
+
+    /// A name that is not one of a fixed set of choices (an integrator, ...).
+    #[error("unknown {kind} '{name}' (expected one of {expected})")]
+    UnknownChoice {
+        /// `"integrator"`, ...
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The valid names, comma-separated.
+        expected: String,
+    },
+
+    /// An object cannot be removed while something still refers to it (e.g. a simulation's
+    /// recording or a scheduled event refers to a body or one of its frames).
+    #[error("cannot remove {kind} '{name}': {user} still refers to it{detail}")]
+    InUse {
+        /// `"body"`, ...
+        kind: &'static str,
+        /// The object.
+        name: String,
+        /// What refers to it, e.g. `"recording variable 'x.structure.position'"`.
+        user: String,
+        /// What exactly it refers to, e.g. `" (its frame 'x.structure')"`; may be empty.
+        detail: String,
     },
 
     /// Re-parenting `frame` under `new_parent` would make a cycle (the new parent is the
@@ -337,6 +365,26 @@ pub enum Error {
         source: Box<Error>,
     },
 
+    /// An error raised when a scheduled event or a trigger of a simulation fired (the inner
+    /// error keeps its kind: a topology rule, an incomplete state, ...). `file` and `line`
+    /// locate the scenario entry (`events[index]` or `triggers[index]`; empty and 0 when the
+    /// simulation was not built from a scenario); `time` is the simulation time, s.
+    #[error("{}{kind}[{index}] at t = {time} s: {source}", location(file, *line))]
+    InEvent {
+        /// The scenario file (empty when unknown).
+        file: String,
+        /// `"events"` or `"triggers"`.
+        kind: &'static str,
+        /// The entry's index in its table.
+        index: usize,
+        /// The entry's 1-based line (0 when unknown).
+        line: usize,
+        /// Simulation time (s from the start) when it fired.
+        time: f64,
+        /// What went wrong.
+        source: Box<Error>,
+    },
+
     /// A body's composite centre of mass is below the reference surface of a planet (an
     /// altitude typed in the wrong unit, a periapsis inside the planet): the run stops.
     #[error("body '{body}' is {depth:.3} m below the reference surface of {planet} at t = {time} s (altitude {altitude:.3} m); check the initial state's units, or set [simulation] surface_check = false to fly through")]
@@ -363,7 +411,43 @@ pub enum Error {
     },
 }
 
+/// `name` with its control characters escaped (`\u{0}`, `\n`, ...), the rest as is.
+pub(crate) fn escape_controls(name: &str) -> String {
+    name.chars()
+        .flat_map(|c| {
+            let escaped: Vec<char> = if c.is_control() {
+                c.escape_default().collect()
+            } else {
+                vec![c]
+            };
+            escaped
+        })
+        .collect()
+}
+
+/// `file:line: ` (or `file: `, or nothing) before a located message.
+fn location(file: &str, line: usize) -> String {
+    match (file.is_empty(), line) {
+        (true, _) => String::new(),
+        (false, 0) => format!("{file}: "),
+        (false, line) => format!("{file}:{line}: "),
+    }
+}
+
 impl Error {
+    /// The rule for the names of frames, bodies, mass bodies, mass points, loads, events
+    /// and actions: non-empty, no leading or trailing white space, no control characters
+    /// (NUL, newline, tab, DEL, the C1 controls, ...). `Err(InvalidName)` of `kind` otherwise.
+    pub fn check_name(kind: &'static str, name: &str) -> Result<()> {
+        if name.is_empty() || name.trim() != name || name.chars().any(char::is_control) {
+            return Err(Error::InvalidName {
+                kind,
+                name: name.into(),
+            });
+        }
+        Ok(())
+    }
+
     /// `Err(NonFinite)` naming `what` unless every number is finite.
     pub fn check_finite(what: impl FnOnce() -> String, values: &[f64]) -> Result<()> {
         if values.iter().all(|v| v.is_finite()) {
