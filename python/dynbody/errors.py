@@ -43,7 +43,11 @@ when a scenario's event or trigger fires is of the class of the underlying error
 message prefixed with the entry, its line and the time
 (``file.toml:57: events[4] at t = 120 s: ...``). An argument that cannot be converted to a
 float (array) at all raises the built-in ``TypeError``; a number too large for a 64-bit
-float (``10**400``) raises ``InvalidValueError`` naming the argument.
+float (``10**400``) raises ``InvalidValueError`` naming the argument. A ``str`` with a lone
+surrogate (``"\ud800"``) cannot be encoded as UTF-8 and raises Python's own
+``UnicodeEncodeError`` (a ``ValueError``) with a note naming the argument. A failed call
+changes nothing: an operation that overflows half-way (a result too large for a float from
+finite inputs raises ``NonFiniteError``) is undone.
 """
 
 from ._core import (

@@ -19,11 +19,11 @@ from reference_impl import hamilton_matrix
 
 # Known engine bugs whose inputs the machines can leave out, to look for further bugs while
 # they are open: DYNBODY_STATEFUL_AVOID=surrogate,overflow,overflow_sums,inertia_inverse,clock_span
-# (comma-separated ids, each naming the test_bug_* regression tests of test_stateful.py it
+# (comma-separated ids, each naming the test_regression_* tests of test_stateful.py it
 # stands for: surrogate_names, overflow_error, the *_overflow ones (composite, mated pose,
 # reparent, integration-frame switch, vehicle point, attach in flight), inertia_inverse,
 # step_past_the_clock_span). The default, empty, leaves every
-# input in: the machines fail until the bugs are fixed.
+# input in.
 AVOID = {a.strip() for a in os.environ.get("DYNBODY_STATEFUL_AVOID", "").split(",") if a.strip()}
 
 
@@ -233,6 +233,10 @@ def check_call(label, call, tag, before_snapshot, take_snapshot, allowed=()):
             isinstance(e, dynbody.DynbodyError)
             or (tag in (TYPE, LOOSE) and type(e) is TypeError)
             or isinstance(e, tuple(allowed))
+            # A str with a lone surrogate cannot be encoded as UTF-8: Python's own
+            # UnicodeEncodeError (a ValueError) with a note naming the argument, raised by the
+            # argument conversion before the engine runs (documented in dynbody.errors).
+            or (isinstance(e, UnicodeEncodeError) and e.reason == "surrogates not allowed")
         ):
             raise CallFailure(
                 f"{label} raised {type(e).__module__}.{type(e).__qualname__} (mro "

@@ -30,10 +30,10 @@ impl World {
                 });
             }
         }
-        let mut world = self.clone();
-        let report = world.apply_actions_in_place(actions)?;
-        *self = world;
-        Ok(report)
+        self.transaction(
+            || "body actions".to_string(),
+            |world| world.apply_actions_in_place(actions),
+        )
     }
 
     fn apply_actions_in_place(&mut self, actions: &[BodyAction]) -> Result<ActionReport> {
@@ -322,10 +322,11 @@ impl World {
                 });
             }
         }
-        let mut world = self.clone();
-        world.apply_state_init(init)?;
-        *self = world;
-        Ok(())
+        let body = init.body.clone();
+        self.transaction(
+            || format!("state initialization of '{body}'"),
+            |world| world.apply_state_init(init),
+        )
     }
 
     /// Applies one state initialization (its requirement met) and propagates the tree.
@@ -336,7 +337,7 @@ impl World {
         let relative = self.subject_in_reference(init)?;
         let state = FrameState::compose(&reference, &relative);
         self.set_state(body, init.values.items(), &state, subject)?;
-        self.propagate_state(body)?;
+        self.propagate_state_in_place(body)?;
         Ok(())
     }
 }

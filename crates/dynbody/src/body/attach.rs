@@ -24,6 +24,19 @@ impl World {
     /// Rules, checked before anything changes: both bodies exist and are in different trees;
     /// the points exist; the trees are either both fully initialized or both without state.
     pub fn attach(&mut self, child: BodyId, parent: BodyId, geometry: AttachGeometry) -> Result<()> {
+        let (child_name, parent_name) = (self.body_name_or_handle(child), self.body_name_or_handle(parent));
+        self.transaction(
+            || format!("attachment of '{child_name}' to '{parent_name}'"),
+            |world| world.attach_in_transaction(child, parent, geometry),
+        )
+    }
+
+    fn attach_in_transaction(
+        &mut self,
+        child: BodyId,
+        parent: BodyId,
+        geometry: AttachGeometry,
+    ) -> Result<()> {
         let child_name = self.body(child)?.name.clone();
         let parent_name = self.body(parent)?.name.clone();
         let (child_root, parent_root) = (self.root_body(child)?, self.root_body(parent)?);

@@ -99,6 +99,14 @@ impl World {
     /// `<body>.<point>` (DynBody_8.1). If the body's tree already has initialized state, the
     /// new frame receives every item the integrated frame knows.
     pub fn register_vehicle_point(&mut self, body: BodyId, point: &str) -> Result<FrameId> {
+        let name = self.body_name_or_handle(body);
+        self.transaction(
+            || format!("vehicle point '{name}.{point}'"),
+            |world| world.register_vehicle_point_in_transaction(body, point),
+        )
+    }
+
+    fn register_vehicle_point_in_transaction(&mut self, body: BodyId, point: &str) -> Result<FrameId> {
         let b = self.body(body)?;
         let node = self.mass.get(b.mass)?;
         node.point(point)?;
@@ -139,6 +147,14 @@ impl World {
     /// every other frame (the composite CoM moves) is propagated from it, as JEOD does when
     /// mass appears on a body after initialization (spec §3.4.5).
     pub fn set_core_properties(&mut self, body: BodyId, core: MassProperties) -> Result<()> {
+        let name = self.body_name_or_handle(body);
+        self.transaction(
+            || format!("mass change of '{name}'"),
+            |world| world.set_core_properties_in_transaction(body, core),
+        )
+    }
+
+    fn set_core_properties_in_transaction(&mut self, body: BodyId, core: MassProperties) -> Result<()> {
         let mass = self.body(body)?.mass;
         let root = self.root_body(body)?;
         // Items set but not yet propagated are propagated first, so the mass change does not

@@ -12,6 +12,14 @@ impl World {
     /// root's core body frame (spec §3.4.16, set_state_source). The child keeps the parent's
     /// integration frame (spec §4.2.2). Multi-step integrators restart.
     pub fn detach(&mut self, child: BodyId) -> Result<()> {
+        let name = self.body_name_or_handle(child);
+        self.transaction(
+            || format!("detachment of '{name}'"),
+            |world| world.detach_in_transaction(child),
+        )
+    }
+
+    fn detach_in_transaction(&mut self, child: BodyId) -> Result<()> {
         let b = self.body(child)?;
         let Some(parent) = b.parent else {
             return Err(Error::NotAttached {
@@ -34,13 +42,13 @@ impl World {
         // The remaining tree: its root's core body is still right.
         let core = self.bodies[root].frames[CORE_BODY].frame;
         self.set_state_source(root, had_state, core)?;
-        self.propagate_state(root)?;
+        self.propagate_state_in_place(root)?;
         // The child's tree: its frames are right; make its core body the source as well.
         let child_core = self.bodies[child].frames[CORE_BODY].frame;
         let child_items = self.bodies[child].frames[CORE_BODY].items;
         if !child_items.is_empty() {
             self.set_state_source(child, child_items, child_core)?;
-            self.propagate_state(child)?;
+            self.propagate_state_in_place(child)?;
         }
         Ok(())
     }

@@ -14,6 +14,14 @@ impl World {
     /// body frame. Pending set items are propagated first. A tree with no state only moves
     /// its frames; a partial state cannot be carried over and is an error.
     pub fn switch_integration_frame(&mut self, body: BodyId, new_frame: FrameId) -> Result<()> {
+        let name = self.body_name_or_handle(body);
+        self.transaction(
+            || format!("switch of the integration frame of '{name}'"),
+            |world| world.switch_integration_frame_in_transaction(body, new_frame),
+        )
+    }
+
+    fn switch_integration_frame_in_transaction(&mut self, body: BodyId, new_frame: FrameId) -> Result<()> {
         let root = self.root_body(body)?;
         let name = self.bodies[root].name.clone();
         self.check_integration_frame(&name, new_frame)?;
@@ -40,7 +48,7 @@ impl World {
         self.frames
             .common_ancestor(self.bodies[root].integration_frame, new_frame)?;
         if known == StateItems::ALL {
-            self.propagate_state(root)?;
+            self.propagate_state_in_place(root)?;
             let integrated = self.bodies[root].frames[self.integrated_index(root)].frame;
             let new_state = self.frames.relative_state(integrated, new_frame)?;
             self.set_integration_frame_without_preserving_state(root, new_frame)?;

@@ -36,6 +36,24 @@ impl World {
         pose: Pose,
         points: Option<(&str, &str)>,
     ) -> Result<()> {
+        let name = self
+            .mass
+            .get(mass)
+            .map(|n| n.name().to_string())
+            .unwrap_or_default();
+        self.transaction(
+            || format!("attachment of mass body '{name}'"),
+            |world| world.attach_mass_body_in_transaction(mass, parent, pose, points),
+        )
+    }
+
+    fn attach_mass_body_in_transaction(
+        &mut self,
+        mass: MassId,
+        parent: MassId,
+        pose: Pose,
+        points: Option<(&str, &str)>,
+    ) -> Result<()> {
         self.check_pure(mass)?;
         let pose = match points {
             Some((child_point, parent_point)) => {
@@ -56,6 +74,18 @@ impl World {
     /// Detaches a pure mass body from whatever it hangs on; a DynBody it was on keeps its
     /// structural state, and its frames are propagated from it.
     pub fn detach_mass_body(&mut self, mass: MassId) -> Result<()> {
+        let name = self
+            .mass
+            .get(mass)
+            .map(|n| n.name().to_string())
+            .unwrap_or_default();
+        self.transaction(
+            || format!("detachment of mass body '{name}'"),
+            |world| world.detach_mass_body_in_transaction(mass),
+        )
+    }
+
+    fn detach_mass_body_in_transaction(&mut self, mass: MassId) -> Result<()> {
         self.check_pure(mass)?;
         let parent = self.mass.get(mass)?.parent().ok_or_else(|| Error::NotAttached {
             kind: "mass body",
@@ -102,7 +132,7 @@ impl World {
     /// Propagates items set but not yet propagated (so a mass change does not drop them).
     pub(crate) fn propagate_pending(&mut self, root: BodyId) -> Result<()> {
         if self.bodies[root].sources.iter().any(Option::is_some) {
-            self.propagate_state(root)?;
+            self.propagate_state_in_place(root)?;
         }
         Ok(())
     }
@@ -122,7 +152,7 @@ impl World {
         for item in known.iter() {
             self.bodies[root].sources[item.index()] = Some(structure);
         }
-        self.propagate_state(root)?;
+        self.propagate_state_in_place(root)?;
         Ok(())
     }
 }

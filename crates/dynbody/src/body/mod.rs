@@ -30,6 +30,7 @@ mod mass_bodies;
 mod propagate;
 mod remove;
 mod set_state;
+mod transaction;
 
 pub use attach_init::AttachGeometry;
 pub use items::{StateItem, StateItems};

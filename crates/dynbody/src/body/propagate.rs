@@ -22,7 +22,19 @@ impl World {
     /// in the order of spec Table 3.1. An item whose prerequisites are not yet known stays
     /// where it was set (and uninitialized elsewhere). Returns the items now known at the
     /// integrated frame, which becomes the source of all of them.
+    ///
+    /// Nothing changes when it fails, or when a propagated state would overflow (a vehicle
+    /// point 1e300 m out on a spinning body): `NonFinite` naming the frame.
     pub fn propagate_state(&mut self, body: BodyId) -> Result<StateItems> {
+        let name = self.body_name_or_handle(body);
+        self.transaction(
+            || format!("state propagation of '{name}'"),
+            |world| world.propagate_state_in_place(body),
+        )
+    }
+
+    /// [`Self::propagate_state`] without its transaction, for callers that run in one.
+    pub(crate) fn propagate_state_in_place(&mut self, body: BodyId) -> Result<StateItems> {
         let root = self.root_body(body)?;
         let integrated = self.integrated_index(root);
         let integrated_frame = self.bodies[root].frames[integrated].frame;

@@ -185,7 +185,24 @@ impl FrameTree {
                     });
                 }
                 match mode {
-                    Reparent::PreserveWorldState => self.relative_state(id, p)?,
+                    Reparent::PreserveWorldState => {
+                        let state = self.relative_state(id, p)?;
+                        let finite = state
+                            .position
+                            .iter()
+                            .chain(state.velocity.iter())
+                            .chain(state.ang_vel.iter())
+                            .all(|v| v.is_finite());
+                        if !finite {
+                            return Err(Error::NonFinite {
+                                what: format!(
+                                    "state of frame '{}' relative to its new parent '{}' (it overflows)",
+                                    frame.name, parent_frame.name
+                                ),
+                            });
+                        }
+                        state
+                    }
                     Reparent::KeepRelativeState => frame.state,
                 }
             }

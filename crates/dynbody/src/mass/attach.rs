@@ -15,8 +15,7 @@ impl MassTree {
     /// does not go under a pure mass body.
     pub fn attach(&mut self, child: MassId, parent: MassId, pose: Pose) -> Result<()> {
         self.validate_attach(child, parent)?;
-        self.link(child, parent, pose);
-        Ok(())
+        self.link(child, parent, pose)
     }
 
     /// Attaches `child` to `parent` by mated points: the child's point `child_point` is placed
@@ -32,8 +31,7 @@ impl MassTree {
     ) -> Result<()> {
         self.validate_attach(child, parent)?;
         let pose = self.mated_points_pose(child, child_point, parent, parent_point)?;
-        self.link(child, parent, pose);
-        Ok(())
+        self.link(child, parent, pose)
     }
 
     /// The structure pose that mating `child_point` to `parent_point` would give the child.
@@ -46,7 +44,17 @@ impl MassTree {
     ) -> Result<Pose> {
         let cp = self.get(child)?.point(child_point)?;
         let pp = self.get(parent)?.point(parent_point)?;
-        Ok(mated_pose(pp, cp))
+        let pose = mated_pose(pp, cp);
+        Error::check_finite(
+            || {
+                format!(
+                    "pose of mass body '{}' mated at point '{child_point}' to point '{parent_point}'",
+                    self.nodes[child].name
+                )
+            },
+            pose.position().as_slice(),
+        )?;
+        Ok(pose)
     }
 
     /// Detaches `child` (with its subtree) from its parent; it becomes a root and the old
@@ -59,11 +67,26 @@ impl MassTree {
                 name: node.name.clone(),
             });
         };
+        let index = self.nodes[parent]
+            .children
+            .iter()
+            .position(|&c| c == child)
+            .unwrap_or(0);
         self.nodes[parent].children.retain(|&c| c != child);
         let node = &mut self.nodes[child];
         node.parent = None;
-        node.structure_pose = Pose::identity();
+        let pose = std::mem::take(&mut node.structure_pose); // the identity
         self.update_composites_from(parent);
+        if let Err(error) = self.check_composites_from(parent) {
+            // Undo, with the child back at its place among the siblings (their order decides
+            // the composite's round-off).
+            self.nodes[parent].children.insert(index, child);
+            let node = &mut self.nodes[child];
+            node.parent = Some(parent);
+            node.structure_pose = pose;
+            self.update_composites_from(parent);
+            return Err(error);
+        }
         Ok(())
     }
 
@@ -95,11 +118,22 @@ impl MassTree {
         Ok(())
     }
 
-    fn link(&mut self, child: MassId, parent: MassId, pose: Pose) {
+    /// Links `child` under `parent` at `pose` and updates the composites; when one of them
+    /// overflows (`NonFinite`), the link is undone and the old composites come back exactly.
+    fn link(&mut self, child: MassId, parent: MassId, pose: Pose) -> Result<()> {
         let node = &mut self.nodes[child];
         node.parent = Some(parent);
         node.structure_pose = pose;
         self.nodes[parent].children.push(child);
         self.update_composites_from(parent);
+        if let Err(error) = self.check_composites_from(parent) {
+            self.nodes[parent].children.pop();
+            let node = &mut self.nodes[child];
+            node.parent = None;
+            node.structure_pose = Pose::identity();
+            self.update_composites_from(parent);
+            return Err(error);
+        }
+        Ok(())
     }
 }

@@ -12,6 +12,7 @@
 
 use super::tree::MassTree;
 use super::MassProperties;
+use crate::error::Result;
 use crate::handles::MassId;
 use crate::math::{InertiaTensor, Matrix3, Vector3};
 
@@ -26,6 +27,21 @@ impl MassTree {
             node.composite = composite;
             cursor = node.parent;
         }
+    }
+
+    /// `NonFinite` naming the first composite from `start` up to its root that overflowed
+    /// (finite parts far apart, or extreme masses, can sum to infinity). The caller undoes its
+    /// change and calls [`Self::update_composites_from`] again: a composite is a pure function
+    /// of the cores, the poses and the children's order, so the old values come back exactly.
+    pub(super) fn check_composites_from(&self, start: MassId) -> Result<()> {
+        let mut cursor = Some(start);
+        while let Some(id) = cursor {
+            let node = &self.nodes[id];
+            node.composite
+                .check_finite(|| format!("composite mass properties of mass body '{}'", node.name))?;
+            cursor = node.parent;
+        }
+        Ok(())
     }
 
     /// The composite of `id` from its core and its children's (current) composites.

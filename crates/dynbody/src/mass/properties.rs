@@ -34,7 +34,30 @@ impl MassProperties {
         Error::check_finite(|| format!("{} center of mass", what()), center_of_mass.as_slice())?;
         validate_transformation_matrix(&t_struct_body, || format!("{} T_struct_body", what()))?;
         let t = LeftQuaternion::from_matrix_unchecked(&t_struct_body).matrix();
-        Ok(Self::assemble(mass, center_of_mass, t, inertia_body))
+        let properties = Self::assemble(mass, center_of_mass, t, inertia_body);
+        properties.check_finite(|| {
+            format!(
+                "{} inertia (its inverse or its structural-axis form overflows)",
+                what()
+            )
+        })?;
+        Ok(properties)
+    }
+
+    /// `NonFinite` naming `what` unless every element (the mass, the CoM, the inertia, its
+    /// inverse and its structural-axis form) is finite: a composite of finite parts, or the
+    /// inverse of an extreme tensor, can still overflow.
+    pub(crate) fn check_finite(&self, what: impl FnOnce() -> String) -> Result<()> {
+        let finite = self.mass.is_finite()
+            && self.position.iter().all(|v| v.is_finite())
+            && self.inertia.matrix().iter().all(|v| v.is_finite())
+            && self.inverse_inertia.iter().all(|v| v.is_finite())
+            && self.inertia_struct.iter().all(|v| v.is_finite());
+        if finite {
+            Ok(())
+        } else {
+            Err(Error::NonFinite { what: what() })
+        }
     }
 
     /// Body axes aligned with the structural axes, inertia as a full tensor (kg·m², tensor

@@ -200,8 +200,13 @@ impl MassTree {
     /// updates the composites of it and its ancestors.
     pub fn set_core_properties(&mut self, id: MassId, core: MassProperties) -> Result<()> {
         self.get(id)?;
-        self.nodes[id].core = core;
+        let old = std::mem::replace(&mut self.nodes[id].core, core);
         self.update_composites_from(id);
+        if let Err(error) = self.check_composites_from(id) {
+            self.nodes[id].core = old;
+            self.update_composites_from(id);
+            return Err(error);
+        }
         Ok(())
     }
 

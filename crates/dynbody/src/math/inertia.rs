@@ -83,11 +83,15 @@ impl InertiaTensor {
     }
 
     /// The inverse tensor (1/(kg·m²)), by nalgebra's closed-form 3×3 inverse (cofactors over
-    /// the determinant; a Cholesky inverse cost 4× more in the composite benchmark). The
-    /// tensor is positive definite by construction, so the determinant is positive; the
-    /// zero fallback is unreachable and only keeps this function panic-free.
+    /// the determinant; a Cholesky inverse cost 4× more in the composite benchmark) of the
+    /// tensor scaled by its largest element `s`: `I⁻¹ = (I/s)⁻¹ / s`. Unscaled, the
+    /// determinant (the cube of the moments) under- or overflows for moments beyond about
+    /// 1e±102 kg·m² and the cofactor formula gives zeros or NaN; scaled, its elements are of
+    /// order one. The tensor is positive definite by construction, so the determinant is
+    /// positive; the zero fallback is unreachable and only keeps this function panic-free.
     pub fn inverse(&self) -> Matrix3 {
-        let inverse = self.0.try_inverse().unwrap_or_else(Matrix3::zeros);
+        let scale = self.0.amax();
+        let inverse = (self.0 / scale).try_inverse().unwrap_or_else(Matrix3::zeros) / scale;
         (inverse + inverse.transpose()) * 0.5
     }
 
@@ -212,6 +216,27 @@ mod tests {
             assert_eq!(inv, inv.transpose());
             // Relative residual ~ condition number (1e7) × ε ≈ 2e-9 in the worst case.
             assert!((i.matrix() * inv - Matrix3::identity()).amax() < 1e-8);
+        }
+    }
+
+    /// Moments beyond 1e±102 kg·m² overflow or underflow the unscaled determinant (its cube);
+    /// the scaled inverse is still the inverse: for a diagonal tensor 1/moment to a few ulps
+    /// (the scaling by the largest element is a multiplication by a power-of-two multiple, so
+    /// the only round-off is that of the 3×3 inverse of moments of order one: 4ε).
+    #[test]
+    fn inverse_of_extreme_tensors() {
+        for scale in [1e-300, 1e-120, 1e150, 1e300] {
+            let moments = Vector3::new(2.0, 3.0, 4.0) * scale;
+            let i = InertiaTensor::new(Matrix3::from_diagonal(&moments), w).unwrap();
+            let inv = i.inverse();
+            for k in 0..3 {
+                let expected = 1.0 / moments[k];
+                assert!(
+                    (inv[(k, k)] - expected).abs() <= 4.0 * f64::EPSILON * expected,
+                    "{scale}: {inv}"
+                );
+            }
+            assert!((i.matrix() * inv - Matrix3::identity()).amax() < 1e-15);
         }
     }
 

@@ -127,6 +127,8 @@ impl World {
                 reason: "a step must be positive".into(),
             });
         }
+        // Before anything changes: the clock must be able to take the step.
+        self.clock.check_advance(step)?;
         let t = self.clock.elapsed_seconds();
         self.roots.clear();
         self.roots.extend(

@@ -52,6 +52,15 @@ impl SimClock {
     ///
     /// Errors: [`Error::Time`] naming the step; the clock is then unchanged.
     pub fn advance(&mut self, step: Duration) -> Result<()> {
+        self.check_advance(step)?;
+        self.elapsed += step;
+        Ok(())
+    }
+
+    /// The error [`Self::advance`] would return for `step` (not positive, or past the end of
+    /// the supported span of epochs), without advancing: callers that change other state
+    /// with the clock check first.
+    pub fn check_advance(&self, step: Duration) -> Result<()> {
         if step <= Duration::ZERO {
             return Err(Error::Time {
                 what: format!("clock step {step}"),
@@ -69,7 +78,6 @@ impl SimClock {
                 ),
             });
         }
-        self.elapsed += step;
         Ok(())
     }
 }
