@@ -13,7 +13,7 @@ use dynbody::actions::{ActionKind, ActionReport, BodyAction, Reference, StateIni
 use dynbody::body::AttachGeometry;
 use dynbody::derived::Geodetic;
 use dynbody::math::{LeftQuaternion, Vector3};
-use dynbody::sim::OwnedGeometry;
+use dynbody::body::OwnedGeometry;
 
 use crate::convert::{array4, matrix3, vector3};
 use crate::derived::shape_arg;

@@ -28,7 +28,7 @@ use pyo3::types::{PyDict, PyList};
 
 use dynbody::frame::FrameId;
 use dynbody::handles::BodyId;
-use dynbody::sim::{Action, FrameSwitchTrigger, Probe, Simulation, SwitchSense};
+use dynbody::sim::{Event, FrameSwitchTrigger, Probe, Simulation, SwitchSense};
 
 use crate::errors::{invalid_value, to_py, IntoPyResult};
 use crate::world::{PyWorld, SimulationReference};
@@ -311,7 +311,7 @@ impl PySimulation {
 /// What `sim` still refers to: its recording variables, its pending events (after the
 /// current time, or at it unless `applied_now`), its unfired triggers and frame switches.
 /// `world` (the simulation's World) resolves the names of state initializations.
-fn references(sim: &Simulation, world: &dynbody::sim::World, applied_now: bool) -> Vec<SimulationReference> {
+fn references(sim: &Simulation, world: &dynbody::world::World, applied_now: bool) -> Vec<SimulationReference> {
     let now = world.clock().elapsed();
     let mut out = Vec::new();
     for (name, probe) in &sim.probes {
@@ -383,24 +383,24 @@ fn probe_frames(probe: &Probe) -> Vec<FrameId> {
 
 /// The bodies and frames an event's action names (those of a state initialization by name,
 /// as far as they exist now).
-fn action_references(world: &dynbody::sim::World, action: &Action) -> (Vec<BodyId>, Vec<FrameId>) {
+fn action_references(world: &dynbody::world::World, action: &Event) -> (Vec<BodyId>, Vec<FrameId>) {
     match action {
-        Action::SetLoad(id, _) | Action::SetLoadActive(id, _) => (vec![id.body], Vec::new()),
-        Action::Attach { child, parent, .. } => (vec![*child, *parent], Vec::new()),
-        Action::Detach { child, parent } => (std::iter::once(*child).chain(*parent).collect(), Vec::new()),
-        Action::AttachToFrame {
+        Event::SetLoad(id, _) | Event::SetLoadActive(id, _) => (vec![id.body], Vec::new()),
+        Event::Attach { child, parent, .. } => (vec![*child, *parent], Vec::new()),
+        Event::Detach { child, parent } => (std::iter::once(*child).chain(*parent).collect(), Vec::new()),
+        Event::AttachToFrame {
             body,
             reference,
             body_frame,
             ..
         } => (vec![*body], vec![*reference, *body_frame]),
-        Action::DetachFromFrame(body) | Action::SetMass { body, .. } | Action::SetGravity { body, .. } => {
+        Event::DetachFromFrame(body) | Event::SetMass { body, .. } | Event::SetGravity { body, .. } => {
             (vec![*body], Vec::new())
         }
-        Action::SwitchFrame { body, frame } | Action::SetState { body, frame, .. } => {
+        Event::SwitchFrame { body, frame } | Event::SetState { body, frame, .. } => {
             (vec![*body], vec![*frame])
         }
-        Action::Initialize(init) => {
+        Event::Initialize(init) => {
             let mut bodies: Vec<BodyId> = world.body_id(&init.body).into_iter().collect();
             let mut frames = Vec::new();
             match &init.reference {

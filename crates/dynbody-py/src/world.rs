@@ -1,4 +1,4 @@
-//! `World`: the frames, mass bodies and DynBodies of `dynbody::sim::World`, addressed by
+//! `World`: the frames, mass bodies and DynBodies of `dynbody::world::World`, addressed by
 //! frame and body name.
 
 use std::sync::{Arc, Mutex};
@@ -15,7 +15,7 @@ use dynbody::handles::BodyId;
 use dynbody::integ::IntegratorKind;
 use dynbody::loads::{Load, LoadCategory, LoadId};
 use dynbody::math::{LeftQuaternion, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::time::{duration_from_seconds, Duration};
 
 use crate::convert::{arg, array4, matrix3, matrix_to_py, vector3, vector_to_py};
@@ -1207,7 +1207,7 @@ impl PyWorld {
     ) -> PyResult<()> {
         let id = self.body_id(body)?;
         let stash = self.user_state_error.clone();
-        let f: dynbody::sim::UserStateDerivative = Arc::new(move |t, state, y, dy| {
+        let f: dynbody::world::UserStateDerivative = Arc::new(move |t, state, y, dy| {
             Python::attach(|py| {
                 let q = state.attitude.quaternion();
                 let n = dy.len();

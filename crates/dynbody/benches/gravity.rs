@@ -29,7 +29,7 @@ use dynbody::env::{
 use dynbody::frame::FrameState;
 use dynbody::mass::MassProperties;
 use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::time::{duration_from_seconds, parse_epoch};
 
 /// The textbook evaluation: U = μ/r Σ (R/r)^n P̄nm(sin φ)(C̄ cos mλ + S̄ sin mλ); the

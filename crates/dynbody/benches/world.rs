@@ -11,7 +11,7 @@ use dynbody::frame::FrameState;
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::MassProperties;
 use dynbody::math::{LeftQuaternion, Matrix3, Pose, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::time::duration_from_seconds;
 use std::hint::black_box;
 

@@ -61,5 +61,7 @@ pub mod orbit;
 pub mod scenario;
 pub mod sim;
 pub mod time;
+pub mod world;
 
 pub use error::{Error, Result};
+pub use world::World;

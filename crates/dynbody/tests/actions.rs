@@ -9,7 +9,7 @@ use dynbody::frame::FrameState;
 use dynbody::mass::{MassPoint, MassProperties};
 use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
 use dynbody::orbit::ElementSet;
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::Error;
 
 fn world_with(names: &[&str]) -> World {
@@ -397,7 +397,7 @@ fn mass_and_attachment_actions_come_first_and_bad_actions_change_nothing() {
             kind: ActionKind::Attach {
                 child: "module".into(),
                 parent: "target".into(),
-                geometry: dynbody::sim::OwnedGeometry::Pose(pose),
+                geometry: dynbody::body::OwnedGeometry::Pose(pose),
             },
         },
         BodyAction {

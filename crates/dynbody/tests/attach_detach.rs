@@ -10,7 +10,7 @@ use dynbody::frame::FrameState;
 use dynbody::handles::{BodyId, FrameId};
 use dynbody::mass::{MassPoint, MassProperties};
 use dynbody::math::{InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::Error;
 use proptest::prelude::*;
 

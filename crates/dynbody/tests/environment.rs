@@ -11,7 +11,8 @@ use dynbody::frame::FrameState;
 use dynbody::handles::BodyId;
 use dynbody::mass::MassProperties;
 use dynbody::math::{InertiaTensor, LeftQuaternion, Matrix3, Vector3};
-use dynbody::sim::{FrameSwitchTrigger, Simulation, SwitchSense, World};
+use dynbody::sim::{FrameSwitchTrigger, Simulation, SwitchSense};
+use dynbody::world::World;
 use dynbody::time::Duration;
 use dynbody::Error;
 

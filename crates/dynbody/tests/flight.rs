@@ -9,7 +9,7 @@ use dynbody::handles::{BodyId, FrameId};
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::{MassPoint, MassProperties};
 use dynbody::math::{EulerSequence, LeftQuaternion, Matrix3, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::time::duration_from_seconds;
 
 fn world_with_body(
@@ -248,7 +248,7 @@ fn user_states_integrate_in_lockstep() {
     .unwrap();
     w.set_state(b, StateItems::ALL, &s, comp).unwrap();
     w.propagate_full_state(b).unwrap();
-    let derivative: dynbody::sim::UserStateDerivative = std::sync::Arc::new(|_t, body, y, dy| {
+    let derivative: dynbody::world::UserStateDerivative = std::sync::Arc::new(|_t, body, y, dy| {
         dy[0] = -0.1 * y[0];
         dy[1] = body.ang_vel.norm();
     });

@@ -7,7 +7,7 @@ use dynbody::handles::BodyId;
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::MassProperties;
 use dynbody::math::{EulerSequence, Matrix3, Pose, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::Error;
 
 fn body(w: &mut World, name: &str, mass: f64, com: Vector3) -> BodyId {

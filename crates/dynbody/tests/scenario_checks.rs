@@ -362,7 +362,7 @@ fn item8_a_trigger_that_fails_when_it_fires_names_the_trigger_its_line_and_the_t
 
 #[test]
 fn item8_an_event_of_a_simulation_built_in_code_is_named_by_its_position() {
-    let mut world = dynbody::sim::World::new();
+    let mut world = dynbody::world::World::new();
     let space = world.add_frame("space", None, true).unwrap();
     let core = dynbody::mass::MassProperties::new(
         1.0,
@@ -377,7 +377,7 @@ fn item8_an_event_of_a_simulation_built_in_code_is_named_by_its_position() {
     // At the start (before a step, which would need a state).
     let events = vec![(
         dynbody::time::Duration::ZERO,
-        dynbody::sim::Action::Detach {
+        dynbody::sim::Event::Detach {
             child: b,
             parent: None,
         },
@@ -507,7 +507,7 @@ fn item11_a_point_mass_gravity_needs_a_positive_mu() {
             "{mu}: {message}"
         );
     }
-    let mut world = dynbody::sim::World::new();
+    let mut world = dynbody::world::World::new();
     for mu in [-1.0, 0.0, f64::NAN] {
         assert!(world
             .set_gravity(dynbody::dynamics::GravityField::PointMass { mu })
@@ -520,7 +520,7 @@ fn item11_a_point_mass_gravity_needs_a_positive_mu() {
 
 #[test]
 fn item11_names_with_control_characters_are_rejected() {
-    let mut world = dynbody::sim::World::new();
+    let mut world = dynbody::world::World::new();
     for bad in ["a\0b", "a\nb", "tab\there", "del\u{7f}", "c1\u{85}"] {
         let err = world.add_frame(bad, None, true).unwrap_err();
         assert!(matches!(err, Error::InvalidName { kind: "frame", .. }), "{err:?}");

@@ -15,7 +15,7 @@ use dynbody::frame::FrameState;
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::{MassPoint, MassProperties};
 use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
-use dynbody::sim::World;
+use dynbody::world::World;
 use dynbody::time::Duration;
 
 fn add_body(w: &mut World, frame: &str) -> dynbody::handles::BodyId {

@@ -3,7 +3,7 @@
 //! `DynBodyInit*`).
 //!
 //! A simulation's initial conditions are a list of actions, each naming the bodies and
-//! frames it needs. [`World::apply_actions`] applies them in JEOD's order — mass-property
+//! frames it needs. [`crate::world::World::apply_actions`] applies them in JEOD's order — mass-property
 //! initializations first, then attachments, then state initializations — and within the
 //! state initializations repeats passes over the list, applying every action that is
 //! *ready* (the frames it is given relative to have the state it needs), until all are
@@ -28,10 +28,7 @@
 //! position and velocity of the subject relative to a planet's inertial or planet-fixed frame
 //! (in that frame's axes at the initialization time).
 
-mod apply;
-mod readiness;
 
-pub use apply::{default_shape, ActionReport};
 
 use serde::{Deserialize, Serialize};
 
@@ -39,7 +36,8 @@ use crate::derived::{Geodetic, PlanetShape};
 use crate::mass::MassProperties;
 use crate::math::{LeftQuaternion, Vector3};
 use crate::orbit::ElementSet;
-use crate::sim::OwnedGeometry;
+use crate::body::OwnedGeometry;
+use crate::error::Result;
 
 /// One body action (JEOD's `BodyAction`): a named initialization step.
 #[derive(Debug, Clone, PartialEq)]
@@ -166,4 +164,23 @@ impl StateValues {
             StateValues::Full { .. } => StateItems::ALL,
         }
     }
+}
+
+/// What [`crate::world::World::apply_actions`] did: the names of the actions in the order they applied.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ActionReport {
+    /// Action names in application order.
+    pub applied: Vec<String>,
+    /// Number of passes the state initializations took.
+    pub passes: usize,
+}
+
+/// The default shape of a planet: WGS-84 for the Earth, else a sphere of its radius.
+pub fn default_shape(env: &crate::env::Environment, planet: &str) -> Result<PlanetShape> {
+    if crate::env::naif_id(planet) == Some(399) {
+        return Ok(PlanetShape::wgs84());
+    }
+    Ok(PlanetShape::Spherical {
+        radius: env.radius(planet)?,
+    })
 }

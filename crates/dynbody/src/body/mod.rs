@@ -11,29 +11,18 @@
 //!
 //! Each body frame records which of its state items are initialized. States are set
 //! staged, on any body frame of a body's tree, which becomes the *source* of those items;
-//! [`crate::sim::World::propagate_state`] carries them to the root's integrated frame and
+//! [`crate::world::World::propagate_state`] carries them to the root's integrated frame and
 //! from there to every frame of the tree, in the order of spec Table 3.1.
 //!
-//! The operations are method groups of [`crate::sim::World`] (which owns the frames, the
-//! mass tree and the bodies), one file each: `create.rs` (bodies, vehicle points),
-//! `set_state.rs` (staged setters), `propagate.rs` (propagation), `frame_switch.rs`
-//! (integration frame), `attach_init.rs` (initialization-time attachment).
+//! This module holds the data (a [`DynBody`], its body frames, options, attach geometry and
+//! kinematic links); the operations on bodies are method groups of
+//! [`crate::world::World`], which owns the frames, the mass tree and the bodies.
 
-mod attach;
-mod attach_init;
-mod create;
-mod detach;
-mod frame_switch;
-mod items;
+mod geometry;
 mod kinematic;
-mod mass_bodies;
-mod propagate;
-mod remove;
-mod set_state;
-mod transaction;
 
-pub use attach_init::AttachGeometry;
-pub use items::{StateItem, StateItems};
+pub use crate::frame::{StateItem, StateItems};
+pub use geometry::{AttachGeometry, OwnedGeometry};
 pub use kinematic::KinematicLink;
 
 use serde::{Deserialize, Serialize};

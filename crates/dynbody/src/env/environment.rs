@@ -5,7 +5,7 @@
 //!
 //! # Frames
 //!
-//! Installing an [`EnvironmentSpec`] in a [`crate::sim::World`] creates the root
+//! Installing an [`EnvironmentSpec`] in a [`crate::world::World`] creates the root
 //! `SSB.inertial` (the solar-system barycentre, ICRF axes) and, for every planet `P`,
 //! `P.inertial` (origin at the planet's centre, ICRF axes, non-rotating) and, when the planet
 //! turns, `P.pfix` (planet-fixed, child of `P.inertial`). Planets that share an intermediate

@@ -6,9 +6,13 @@
 //!   to another, with the two operations (`compose`, `inverse`) every relative state is
 //!   built from.
 //! - [`FrameTree`]: the arena (add, remove, re-parent, set states, query relative states).
+//! - [`StateItems`]: which elements of a state (position, velocity, attitude, rate) are
+//!   initialized (JEOD `RefFrameItems`).
 
+mod items;
 mod state;
 mod tree;
 
+pub use items::{StateItem, StateItems};
 pub use state::FrameState;
 pub use tree::{Frame, FrameId, FrameTree, Reparent};

@@ -159,8 +159,8 @@ impl FrameState {
     }
 
     /// Copies the given items from `other` (the rest of `self` is unchanged).
-    pub(crate) fn copy_items(&mut self, other: &FrameState, items: crate::body::StateItems) {
-        use crate::body::StateItems;
+    pub(crate) fn copy_items(&mut self, other: &FrameState, items: super::StateItems) {
+        use super::StateItems;
         if items.contains(StateItems::POSITION) {
             self.position = other.position;
         }

@@ -70,6 +70,11 @@ impl Frame {
 pub struct FrameTree {
     frames: SlotMap<FrameId, Frame>,
     by_name: HashMap<String, FrameId>,
+    /// Counts the changes of the tree's shape (frames added, removed or re-parented), so
+    /// that what is derived from the shape (the order of kinematic holds) is recomputed
+    /// only when it changes. Not serialized: a restored tree starts a new count.
+    #[serde(skip)]
+    topology_generation: u64,
 }
 
 const KIND: &str = "frame";
@@ -88,6 +93,11 @@ impl FrameTree {
     /// True when there are no frames.
     pub fn is_empty(&self) -> bool {
         self.frames.is_empty()
+    }
+
+    /// The count of shape changes (see the field's doc): equal values mean the same shape.
+    pub fn topology_generation(&self) -> u64 {
+        self.topology_generation
     }
 
     /// All frames with their handles, in no particular order.
@@ -133,6 +143,7 @@ impl FrameTree {
             self.frames[p].children.push(id);
         }
         self.by_name.insert(name.into(), id);
+        self.topology_generation += 1;
         Ok(id)
     }
 
@@ -154,6 +165,7 @@ impl FrameTree {
         }
         self.by_name.remove(&name);
         self.frames.remove(id);
+        self.topology_generation += 1;
         Ok(())
     }
 
@@ -224,6 +236,7 @@ impl FrameTree {
         }
         // All checks passed: relink.
         let old_parent = frame.parent;
+        self.topology_generation += 1;
         if let Some(old) = old_parent {
             self.frames[old].children.retain(|&c| c != id);
         }

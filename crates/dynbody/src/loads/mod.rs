@@ -20,15 +20,24 @@
 //! gradient torque).
 
 mod collect;
-mod manage;
 
 pub use collect::CollectedLoads;
-pub use manage::LoadId;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::handles::BodyId;
 use crate::math::Vector3;
+
+/// Handle of one load: its body and its index among the body's loads (loads are never
+/// removed, only deactivated, so the index is stable).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct LoadId {
+    /// The owning body.
+    pub body: BodyId,
+    /// Index in the body's load list.
+    pub index: usize,
+}
 
 /// The three load categories (spec §3.1.1.8).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

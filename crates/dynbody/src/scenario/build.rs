@@ -14,7 +14,9 @@ use crate::integ::IntegratorKind;
 use crate::loads::{Load, LoadCategory};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
-use crate::sim::{Action, Origins, OwnedGeometry, Probe, Simulation, World};
+use crate::body::OwnedGeometry;
+use crate::sim::{Event, Origins, Probe, Simulation};
+use crate::world::World;
 use crate::time::{duration_from_seconds, parse_epoch};
 
 fn v3(a: [f64; 3]) -> Vector3 {
@@ -571,7 +573,7 @@ fn event(
     i: usize,
     e: &EventSpec,
     duration: crate::time::Duration,
-) -> Result<Vec<(crate::time::Duration, Action)>> {
+) -> Result<Vec<(crate::time::Duration, Event)>> {
     let Some(event_time) = e.time else {
         return Err(invalid(
             source,
@@ -654,7 +656,7 @@ fn trigger(world: &World, source: &str, i: usize, t: &TriggerSpec) -> Result<Vec
 }
 
 /// The actions of one event or trigger entry (a `set_load` with `active` gives two).
-fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result<Vec<Action>> {
+fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result<Vec<Event>> {
     let mut out = Vec::new();
     let at = at.to_string();
     let forms = [
@@ -679,13 +681,13 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
     if let Some(spec) = &e.initialize {
         let init = super::initializers::state_init(spec, source, &at, &attitude)?;
         check_state_init(world, source, &at, &init)?;
-        out.push(Action::Initialize(Box::new(init)));
+        out.push(Event::Initialize(Box::new(init)));
         return Ok(out);
     }
     if let Some(spec) = &e.set_mass {
         let body = located(source, &at, world.body_id(&spec.body))?;
         let properties = super::initializers::mass_properties(spec, source, &at, &attitude)?;
-        out.push(Action::SetMass {
+        out.push(Event::SetMass {
             body,
             properties: Box::new(properties),
         });
@@ -701,7 +703,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
             &at,
             probe_world.set_gravity_control(body, control.clone()),
         )?;
-        out.push(Action::SetGravity { body, control });
+        out.push(Event::SetGravity { body, control });
         return Ok(out);
     }
     if let Some(w) = &e.switch_frame {
@@ -709,7 +711,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
         let frame = located(source, &at, world.frame_id(&w.frame))?;
         // An integration frame is inertial and not a body frame (fixed properties of a frame).
         located(source, &at, world.check_integration_frame(&w.body, frame))?;
-        out.push(Action::SwitchFrame { body, frame });
+        out.push(Event::SwitchFrame { body, frame });
         return Ok(out);
     }
     if let Some(k) = &e.attach_to_frame {
@@ -754,7 +756,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
                 Pose::from_quaternion(position, &q, || at.clone()),
             )?)
         };
-        out.push(Action::AttachToFrame {
+        out.push(Event::AttachToFrame {
             body,
             reference,
             body_frame,
@@ -764,7 +766,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
     }
     if let Some(k) = &e.detach_from_frame {
         let body = located(source, &at, world.body_id(&k.body))?;
-        out.push(Action::DetachFromFrame(body));
+        out.push(Event::DetachFromFrame(body));
         return Ok(out);
     }
     if let Some(a) = &e.attach {
@@ -793,7 +795,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
             check_point(world, source, &at, child, child_point)?;
             check_point(world, source, &at, parent, parent_point)?;
         }
-        out.push(Action::Attach {
+        out.push(Event::Attach {
             child,
             parent,
             geometry,
@@ -820,7 +822,7 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
                 &format!("body '{}' cannot be detached from itself", d.child),
             ));
         }
-        out.push(Action::Detach { child, parent });
+        out.push(Event::Detach { child, parent });
         return Ok(out);
     }
     match (&e.set_load, &e.set_state) {
@@ -856,15 +858,15 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
             if let Some(load) = new {
                 load.check_finite(|| at.clone())
                     .map_err(|e| invalid(source, &at, &e.to_string()))?;
-                out.push(Action::SetLoad(id, load));
+                out.push(Event::SetLoad(id, load));
             }
             if let Some(active) = s.active {
-                out.push(Action::SetLoadActive(id, active));
+                out.push(Event::SetLoadActive(id, active));
             }
         }
         (None, Some(s)) => {
             let (body, frame, items, state) = state_action(world, source, &at, s)?;
-            out.push(Action::SetState {
+            out.push(Event::SetState {
                 body,
                 frame,
                 items,

@@ -18,7 +18,8 @@ use crate::env::{
 };
 use crate::error::{Error, Result};
 use crate::math::Vector3;
-use crate::sim::{FrameSwitchTrigger, SwitchSense, World};
+use crate::sim::{FrameSwitchTrigger, SwitchSense};
+use crate::world::World;
 
 fn scenario_error(source: &str, at: &str, message: String) -> Error {
     Error::Scenario {

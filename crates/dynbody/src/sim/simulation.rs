@@ -5,12 +5,13 @@ use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
 use crate::loads::{Load, LoadId};
-use crate::sim::World;
+use crate::body::OwnedGeometry;
+use crate::world::World;
 use crate::time::Duration;
 
 /// What an event does.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Action {
+pub enum Event {
     /// Set a load's value.
     SetLoad(LoadId, Load),
     /// Switch a load on or off.
@@ -81,36 +82,6 @@ pub enum Action {
     },
 }
 
-/// An attachment geometry that owns its point names (for events).
-#[derive(Debug, Clone, PartialEq)]
-pub enum OwnedGeometry {
-    /// Child structure in parent structure.
-    Pose(crate::math::Pose),
-    /// Mated points.
-    Points {
-        /// Child point.
-        child_point: String,
-        /// Parent point.
-        parent_point: String,
-    },
-}
-
-impl OwnedGeometry {
-    /// The borrowed form.
-    pub fn as_geometry(&self) -> crate::body::AttachGeometry<'_> {
-        match self {
-            OwnedGeometry::Pose(p) => crate::body::AttachGeometry::Pose(*p),
-            OwnedGeometry::Points {
-                child_point,
-                parent_point,
-            } => crate::body::AttachGeometry::Points {
-                child_point,
-                parent_point,
-            },
-        }
-    }
-}
-
 /// When a distance-triggered frame switch fires.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SwitchSense {
@@ -165,7 +136,7 @@ pub struct Trigger {
     /// When.
     pub condition: Condition,
     /// What.
-    pub action: Action,
+    pub action: Event,
     /// Elapsed time (s) at which it fired, once it has.
     pub fired_at: Option<f64>,
 }
@@ -386,7 +357,7 @@ pub struct Simulation {
     /// Run length (exact).
     pub duration: Duration,
     /// Events, sorted by time (stable for equal times: file order).
-    pub events: Vec<(Duration, Action)>,
+    pub events: Vec<(Duration, Event)>,
     /// Recording interval (exact); `None`: no recording.
     pub interval: Option<Duration>,
     /// Recorded variables and their column names.
@@ -415,7 +386,7 @@ impl Simulation {
         world: World,
         step: Duration,
         duration: Duration,
-        mut events: Vec<(Duration, Action)>,
+        mut events: Vec<(Duration, Event)>,
         interval: Option<Duration>,
         probes: Vec<(String, Probe)>,
     ) -> Self {
@@ -513,7 +484,7 @@ impl Simulation {
                 break;
             }
             let action = action.clone();
-            self.apply_action(action)
+            self.apply_event(action)
                 .map_err(|e| self.origins.wrap("events", self.next_event, now.to_seconds(), e))?;
             self.next_event += 1;
             applied = true;
@@ -525,11 +496,11 @@ impl Simulation {
     }
 
     /// Carries out one action.
-    fn apply_action(&mut self, action: Action) -> Result<()> {
+    fn apply_event(&mut self, action: Event) -> Result<()> {
         match action {
-            Action::SetLoad(id, load) => self.world.set_load(id, load)?,
-            Action::SetLoadActive(id, active) => self.world.set_load_active(id, active)?,
-            Action::SetState {
+            Event::SetLoad(id, load) => self.world.set_load(id, load)?,
+            Event::SetLoadActive(id, active) => self.world.set_load_active(id, active)?,
+            Event::SetState {
                 body,
                 frame,
                 items,
@@ -538,16 +509,16 @@ impl Simulation {
                 self.world.set_state(body, items, &state, frame)?;
                 self.world.propagate_state(body)?;
             }
-            Action::Attach {
+            Event::Attach {
                 child,
                 parent,
                 geometry,
             } => self.world.attach(child, parent, geometry.as_geometry())?,
-            Action::Detach { child, parent } => match parent {
+            Event::Detach { child, parent } => match parent {
                 Some(p) => self.world.detach_from(child, p)?,
                 None => self.world.detach(child)?,
             },
-            Action::AttachToFrame {
+            Event::AttachToFrame {
                 body,
                 reference,
                 body_frame,
@@ -556,11 +527,11 @@ impl Simulation {
                 Some(offset) => self.world.attach_to_frame(body, reference, body_frame, offset)?,
                 None => self.world.attach_to_frame_here(body, reference, body_frame)?,
             },
-            Action::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
-            Action::SwitchFrame { body, frame } => self.world.switch_integration_frame(body, frame)?,
-            Action::SetGravity { body, control } => self.world.set_gravity_control(body, control)?,
-            Action::Initialize(init) => self.world.initialize_now(&init)?,
-            Action::SetMass { body, properties } => self.world.set_core_properties(body, *properties)?,
+            Event::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
+            Event::SwitchFrame { body, frame } => self.world.switch_integration_frame(body, frame)?,
+            Event::SetGravity { body, control } => self.world.set_gravity_control(body, control)?,
+            Event::Initialize(init) => self.world.initialize_now(&init)?,
+            Event::SetMass { body, properties } => self.world.set_core_properties(body, *properties)?,
         }
         Ok(())
     }
@@ -589,7 +560,7 @@ impl Simulation {
             };
             if due {
                 let action = self.triggers[k].action.clone();
-                self.apply_action(action)
+                self.apply_event(action)
                     .map_err(|e| self.origins.wrap("triggers", k, now, e))?;
                 self.triggers[k].fired_at = Some(self.world.clock.elapsed_seconds());
                 fired = true;

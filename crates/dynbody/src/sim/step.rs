@@ -1,4 +1,4 @@
-//! One time step of the World (DESIGN.md §3; spec §3.1.1.13–3.1.1.15, §3.4.13).
+//! One time step of the World (spec §3.1.1.13–3.1.1.15, §3.4.13).
 //!
 //! For every root body: collect the loads of its tree (eqs. 3.7–3.12), build the
 //! [`RigidBodyModel`] of its integrated frame, integrate that frame's state with the
@@ -15,9 +15,10 @@ use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
 use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
-use crate::sim::environment::SlowTerms;
-use crate::sim::World;
+use crate::world::environment::SlowTerms;
+use crate::world::World;
 use crate::time::Duration;
+use std::ops::Range;
 
 /// The environment as one root body sees it during a step.
 struct BodyEnvironment<'a> {
@@ -51,7 +52,7 @@ impl BodyEnvironment<'_> {
             self.gravity.rotation_mask(),
             self.snapshot,
         )?;
-        super::environment::environment_terms(
+        crate::world::environment::environment_terms(
             self.environment,
             self.gravity,
             &self.origin,
@@ -68,7 +69,7 @@ impl BodyEnvironment<'_> {
 /// The user states of one body tree during a step: every body's values occupy a range of
 /// the tree's extra states (its segment, offset by the tree's start).
 struct TreeUserStates<'a> {
-    states: &'a slotmap::SecondaryMap<BodyId, super::UserStates>,
+    states: &'a slotmap::SecondaryMap<BodyId, crate::world::UserStates>,
     segments: &'a [(BodyId, std::ops::Range<usize>)],
     start: usize,
 }
@@ -118,8 +119,31 @@ impl Dynamics for BodyDynamics<'_> {
 }
 
 impl World {
-    /// Advances every root body by `step` (exact; see [`crate::time::SimClock`]).
+    /// Advances every root body by `step` (exact; see [`crate::time::SimClock`]), as the
+    /// stages below, in this order. Everything that can fail runs before the commit, which
+    /// changes nothing until every root has a finite new state and the planets are known at
+    /// the step's end; a failure leaves every state and the clock as they were.
     pub fn step(&mut self, step: Duration) -> Result<()> {
+        let h = self.begin_step(step)?;
+        let step_start = self.environment_at_step_start()?;
+        for k in 0..self.roots.len() {
+            self.integrate_root(self.roots[k], h, step_start)?;
+        }
+        self.planets_at_step_end(step_start, h)?;
+        // Commit: nothing below can fail.
+        self.commit_pending_states();
+        self.clock.advance_checked(step);
+        self.set_environment_frames_from_snapshot();
+        self.compute_pending_point_derivatives();
+        // Checked in begin_step; only a held state that overflows (a reference frame near
+        // 1e308 m) could still fail here, and it is reported, not hidden.
+        self.apply_kinematic_holds()
+    }
+
+    /// Stage 1: checks the step (positive, and the clock can take it), lists the integrated
+    /// roots, orders the kinematically held trees if the topology changed, checks that every
+    /// hold can be applied, and clears the scratch. Returns the step in seconds.
+    fn begin_step(&mut self, step: Duration) -> Result<f64> {
         let h = step.to_seconds();
         if h <= 0.0 || !h.is_finite() {
             return Err(Error::Time {
@@ -127,9 +151,8 @@ impl World {
                 reason: "a step must be positive".into(),
             });
         }
-        // Before anything changes: the clock must be able to take the step.
         self.clock.check_advance(step)?;
-        let t = self.clock.elapsed_seconds();
+        self.order_kinematic_holds()?;
         self.roots.clear();
         self.roots.extend(
             self.bodies
@@ -140,135 +163,156 @@ impl World {
         self.pending.clear();
         self.pending_user_states.clear();
         self.pending_user_segments.clear();
-        // The environment's time arguments (only with planets: the TDB conversion costs).
-        let step_start = match self.environment {
-            Some(_) => {
-                let time = EnvironmentTime::of(&self.clock.now());
-                self.refresh_slow_terms(&time)?;
-                Some(time)
-            }
-            None => None,
+        Ok(h)
+    }
+
+    /// Stage 2: the environment's time arguments at the step's start, and its slow terms
+    /// (only with planets: the TDB conversion costs).
+    fn environment_at_step_start(&mut self) -> Result<Option<EnvironmentTime>> {
+        if self.environment.is_none() {
+            return Ok(None);
+        }
+        let time = EnvironmentTime::of(&self.clock.now());
+        self.refresh_slow_terms(&time)?;
+        Ok(Some(time))
+    }
+
+    /// Stage 3, per integrated root: integrates the tree's integrated frame and its user
+    /// states over the step and keeps the result in the scratch (`pending`), checked finite.
+    fn integrate_root(&mut self, root: BodyId, h: f64, step_start: Option<EnvironmentTime>) -> Result<()> {
+        let t = self.clock.elapsed_seconds();
+        let model = self.rigid_body_model(root)?;
+        let origin = self.integration_origin(root)?;
+        let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
+        let s = *self.frames.get(frame)?.state();
+        let mut state = RigidState {
+            position: s.position,
+            velocity: s.velocity,
+            attitude: *s.attitude().as_unit_quaternion(),
+            ang_vel: s.ang_vel,
         };
-        for k in 0..self.roots.len() {
-            let root = self.roots[k];
-            let model = self.rigid_body_model(root)?;
-            let origin = self.integration_origin(root)?;
-            let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
-            let s = *self.frames.get(frame)?.state();
-            let mut state = RigidState {
-                position: s.position,
-                velocity: s.velocity,
-                attitude: *s.attitude().as_unit_quaternion(),
-                ang_vel: s.ang_vel,
-            };
-            let kind = self.integrator_kind;
-            // The user states of every body of the tree, integrated with it in lockstep
-            // (JEOD moves a child's integrable objects to its root on attach).
-            let start = self.pending_user_states.len();
-            let first_segment = self.pending_user_segments.len();
-            for &body in &self.bodies[root].tree {
-                let Some(u) = self.user_states.get(body) else {
-                    continue;
-                };
-                if u.derivative.is_none() {
-                    return Err(Error::InvalidValue {
-                        what: format!("user states of body '{}'", self.bodies[body].name),
-                        rule: "their derivative was not restored with the World: set it again with set_user_states"
-                            .into(),
-                    });
-                }
-                let at = self.pending_user_states.len();
-                self.pending_user_states.extend_from_slice(&u.values);
-                self.pending_user_segments
-                    .push((body, at..self.pending_user_states.len()));
+        let (range, segments) = self.gather_user_states(root)?;
+        let kind = self.integrator_kind;
+        let integrator = match self.integrators.get_mut(root) {
+            Some(i) if i.kind() == kind && i.extra_len() == range.len() => i,
+            _ => {
+                self.integrators.insert(root, Integrator::new(kind, range.len()));
+                self.integrators.get_mut(root).ok_or_else(|| Error::StaleHandle {
+                    kind: "integrator",
+                    handle: format!("{root:?}"),
+                })?
             }
-            let segments = first_segment..self.pending_user_segments.len();
-            let range = start..self.pending_user_states.len();
-            let integrator = match self.integrators.get_mut(root) {
-                Some(i) if i.kind() == kind && i.extra_len() == range.len() => i,
-                _ => {
-                    self.integrators.insert(root, Integrator::new(kind, range.len()));
-                    self.integrators.get_mut(root).ok_or_else(|| Error::StaleHandle {
-                        kind: "integrator",
-                        handle: format!("{root:?}"),
-                    })?
-                }
-            };
-            let environment = match (origin, &self.environment, self.body_gravity.get(root), step_start) {
-                (Some(origin), Some(environment), Some(gravity), Some(step_start)) => Some(BodyEnvironment {
+        };
+        let environment = match (origin, &self.environment, self.body_gravity.get(root), step_start) {
+            (Some(origin), Some(environment), Some(gravity), Some(step_start)) => Some(BodyEnvironment {
+                environment,
+                gravity,
+                origin,
+                positions: environment.position_mask(gravity.source_mask(), origin.node),
+                start: step_start,
+                start_elapsed: t,
+                slow: &self.environment_slow,
+                snapshot: &mut self.environment_snapshot,
+            }),
+            _ => None,
+        };
+        let user = TreeUserStates {
+            states: &self.user_states,
+            segments: &self.pending_user_segments[segments.clone()],
+            start: range.start,
+        };
+        integrator
+            .step(
+                t,
+                h,
+                &mut state,
+                &mut self.pending_user_states[range.clone()],
+                &mut BodyDynamics {
+                    model: &model,
+                    user,
                     environment,
-                    gravity,
-                    origin,
-                    positions: environment.position_mask(gravity.source_mask(), origin.node),
-                    start: step_start,
-                    start_elapsed: t,
-                    slow: &self.environment_slow,
-                    snapshot: &mut self.environment_snapshot,
-                }),
-                _ => None,
+                },
+            )
+            .map_err(|error| Error::InBody {
+                body: self.bodies[root].name.clone(),
+                time: t,
+                source: Box::new(error),
+            })?;
+        // A part whose dynamics is off is held, not integrated (JEOD DynBody): its loads
+        // are still collected, and its rates stay what they were.
+        if !model.translational {
+            state.position = s.position;
+            state.velocity = s.velocity;
+        }
+        if !model.rotational {
+            state.attitude = *s.attitude().as_unit_quaternion();
+            state.ang_vel = s.ang_vel;
+        }
+        self.check_integrated(root, t, &state, range)?;
+        self.pending.push((root, state, model, segments));
+        Ok(())
+    }
+
+    /// The user states of every body of `root`'s tree, copied in a row into the scratch
+    /// (integrated with the tree in lockstep: JEOD moves a child's integrable objects to its
+    /// root on attach). Returns their range in `pending_user_states` and the range of their
+    /// segments in `pending_user_segments`.
+    fn gather_user_states(&mut self, root: BodyId) -> Result<(Range<usize>, Range<usize>)> {
+        let start = self.pending_user_states.len();
+        let first_segment = self.pending_user_segments.len();
+        for &body in &self.bodies[root].tree {
+            let Some(u) = self.user_states.get(body) else {
+                continue;
             };
-            let user = TreeUserStates {
-                states: &self.user_states,
-                segments: &self.pending_user_segments[segments.clone()],
-                start,
-            };
-            integrator
-                .step(
-                    t,
-                    h,
-                    &mut state,
-                    &mut self.pending_user_states[range.clone()],
-                    &mut BodyDynamics {
-                        model: &model,
-                        user,
-                        environment,
-                    },
-                )
-                .map_err(|error| Error::InBody {
-                    body: self.bodies[root].name.clone(),
-                    time: t,
-                    source: Box::new(error),
-                })?;
-            // A part whose dynamics is off is held, not integrated (JEOD DynBody): its loads
-            // are still collected, and its rates stay what they were.
-            if !model.translational {
-                state.position = s.position;
-                state.velocity = s.velocity;
-            }
-            if !model.rotational {
-                state.attitude = *s.attitude().as_unit_quaternion();
-                state.ang_vel = s.ang_vel;
-            }
-            if !self.pending_user_states[range.clone()]
-                .iter()
-                .all(|x| x.is_finite())
-            {
+            if u.derivative.is_none() {
                 return Err(Error::InvalidValue {
-                    what: format!(
-                        "user states of body '{}' after the step from t = {t} s",
-                        self.bodies[root].name
-                    ),
-                    rule: "they are not finite; the run stops with the last good state kept".into(),
-                });
-            }
-            let finite = [state.position, state.velocity, state.ang_vel]
-                .iter()
-                .all(|v| v.iter().all(|x| x.is_finite()))
-                && state.attitude.coords.iter().all(|x| x.is_finite());
-            if !finite {
-                return Err(Error::InvalidValue {
-                    what: format!(
-                        "state of body '{}' after the step from t = {t} s",
-                        self.bodies[root].name
-                    ),
-                    rule: "the integrated state is not finite; the run stops with the last good state kept"
+                    what: format!("user states of body '{}'", self.bodies[body].name),
+                    rule: "their derivative was not restored with the World: set it again with set_user_states"
                         .into(),
                 });
             }
-            self.pending.push((root, state, model, segments));
+            let at = self.pending_user_states.len();
+            self.pending_user_states.extend_from_slice(&u.values);
+            self.pending_user_segments
+                .push((body, at..self.pending_user_states.len()));
         }
-        // The planets at the step's end (before anything is committed: an ephemeris error
-        // leaves the World as it was).
+        Ok((
+            start..self.pending_user_states.len(),
+            first_segment..self.pending_user_segments.len(),
+        ))
+    }
+
+    /// An error unless the new state of `root` and its user states (`range` of the scratch)
+    /// are finite: the run then stops with the last good state kept.
+    fn check_integrated(&self, root: BodyId, t: f64, state: &RigidState, range: Range<usize>) -> Result<()> {
+        if !self.pending_user_states[range].iter().all(|x| x.is_finite()) {
+            return Err(Error::InvalidValue {
+                what: format!(
+                    "user states of body '{}' after the step from t = {t} s",
+                    self.bodies[root].name
+                ),
+                rule: "they are not finite; the run stops with the last good state kept".into(),
+            });
+        }
+        let finite = [state.position, state.velocity, state.ang_vel]
+            .iter()
+            .all(|v| v.iter().all(|x| x.is_finite()))
+            && state.attitude.coords.iter().all(|x| x.is_finite());
+        if !finite {
+            return Err(Error::InvalidValue {
+                what: format!(
+                    "state of body '{}' after the step from t = {t} s",
+                    self.bodies[root].name
+                ),
+                rule: "the integrated state is not finite; the run stops with the last good state kept".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Stage 4: the planets at the step's end, into the snapshot (before anything is
+    /// committed: an ephemeris error leaves the World as it was).
+    fn planets_at_step_end(&mut self, step_start: Option<EnvironmentTime>, h: f64) -> Result<()> {
         if let (Some(environment), Some(step_start)) = (&self.environment, step_start) {
             environment.snapshot(
                 &step_start.plus_seconds(h),
@@ -278,7 +322,12 @@ impl World {
                 &mut self.environment_snapshot,
             )?;
         }
-        // Commit.
+        Ok(())
+    }
+
+    /// Stage 5 (the commit): writes every root's new state to its integrated frame and its
+    /// user states, and propagates the state to every body frame of its tree.
+    fn commit_pending_states(&mut self) {
         for k in 0..self.pending.len() {
             let (root, state, _, segments) = self.pending[k].clone();
             for (body, range) in &self.pending_user_segments[segments] {
@@ -295,28 +344,14 @@ impl World {
             }
             self.propagate_items_from_integrated(root, StateItems::ALL);
         }
-        self.clock.advance(step)?;
-        self.set_environment_frames_from_snapshot();
+    }
+
+    /// Stage 6: the vehicle-point derivatives of every committed root.
+    fn compute_pending_point_derivatives(&mut self) {
         for k in 0..self.pending.len() {
             let (root, _, model, _) = self.pending[k].clone();
             self.compute_point_derivatives(root, &model);
         }
-        // Kinematically held trees follow their frames (in a few passes, so that a tree held
-        // to another held tree's frame sees that tree's new state).
-        self.roots.clear();
-        self.roots.extend(
-            self.bodies
-                .iter()
-                .filter(|(_, b)| b.kinematic.is_some())
-                .map(|(id, _)| id),
-        );
-        for _ in 0..self.roots.len() {
-            for k in 0..self.roots.len() {
-                let root = self.roots[k];
-                self.apply_kinematic(root)?;
-            }
-        }
-        Ok(())
     }
 
     /// The model of `root`'s integrated frame from its composite mass properties and its

@@ -57,6 +57,12 @@ impl SimClock {
         Ok(())
     }
 
+    /// Advances by a step that [`Self::check_advance`] accepted (the step's commit, which
+    /// cannot fail).
+    pub(crate) fn advance_checked(&mut self, step: Duration) {
+        self.elapsed += step;
+    }
+
     /// The error [`Self::advance`] would return for `step` (not positive, or past the end of
     /// the supported span of epochs), without advancing: callers that change other state
     /// with the clock check first.

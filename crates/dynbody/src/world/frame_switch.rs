@@ -1,10 +1,10 @@
 //! The integration frame and its switch (spec §3.1.1.4, §3.4.4; DynBody_3).
 
-use super::StateItems;
+use crate::body::StateItems;
 use crate::error::{Error, Result};
 use crate::frame::Reparent;
 use crate::handles::{BodyId, FrameId};
-use crate::sim::World;
+use super::World;
 
 impl World {
     /// Switches the integration frame of `body`'s whole tree to `new_frame` (inertial),
@@ -85,7 +85,7 @@ impl World {
     /// The items a propagation would leave known at the integrated frame, without doing it.
     fn peek_propagation(&self, root: BodyId) -> Result<StateItems> {
         let mut known = self.bodies[root].frames[self.integrated_index(root)].items;
-        for item in super::StateItem::PROPAGATION_ORDER {
+        for item in crate::body::StateItem::PROPAGATION_ORDER {
             if self.bodies[root].sources[item.index()].is_some() && known.contains(item.prerequisites()) {
                 known = known.with(item.as_set());
             }

@@ -2,26 +2,11 @@
 //! state has been initialized ... Only the MassBody properties are updated in this case").
 //! Momentum-conserving attachment of bodies in flight is a later layer.
 
-use super::StateItems;
+use super::World;
+use crate::body::{AttachGeometry, StateItems};
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
-use crate::math::Pose;
-use crate::sim::world::BODY;
-use crate::sim::World;
-
-/// Where a child attaches.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum AttachGeometry<'a> {
-    /// The child's structural frame at this pose in the parent's structural frame.
-    Pose(Pose),
-    /// The child's point mated to the parent's point (180° about the point z axis).
-    Points {
-        /// The child's mass point.
-        child_point: &'a str,
-        /// The parent's mass point.
-        parent_point: &'a str,
-    },
-}
+use super::BODY;
 
 impl World {
     /// Attaches `child` (a root body) under `parent` before either tree has any state: the

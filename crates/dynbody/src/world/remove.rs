@@ -3,7 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
-use crate::sim::World;
+use super::World;
 
 impl World {
     /// Removes `body`: a kinematic hold is released (its own, and those of trees held to

@@ -1,21 +1,12 @@
 //! Applying body actions: the staged loop, the state compositions, and the errors of actions
 //! that never become ready.
 
-use super::readiness::Requirement;
-use super::{ActionKind, BodyAction, Reference, StateInit, StateValues};
-use crate::derived::{lvlh_frame_state, ned_frame_state, PlanetShape};
+use super::action_readiness::Requirement;
+use super::World;
+use crate::actions::{ActionKind, ActionReport, BodyAction, Reference, StateInit, StateValues};
+use crate::derived::{lvlh_frame_state, ned_frame_state};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
-use crate::sim::World;
-
-/// What [`World::apply_actions`] did: the names of the actions in the order they applied.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct ActionReport {
-    /// Action names in application order.
-    pub applied: Vec<String>,
-    /// Number of passes the state initializations took.
-    pub passes: usize,
-}
 
 impl World {
     /// Applies `actions` in JEOD's staged order (see the module doc of [`crate::actions`]).
@@ -242,7 +233,7 @@ impl World {
                 })?;
                 let shape = match shape {
                     Some(s) => *s,
-                    None => default_shape(env, planet)?,
+                    None => crate::actions::default_shape(env, planet)?,
                 };
                 let ned = ned_frame_state(&shape, site)?;
                 Ok(FrameState::compose(
@@ -340,14 +331,4 @@ impl World {
         self.propagate_state_in_place(body)?;
         Ok(())
     }
-}
-
-/// The default shape of a planet: WGS-84 for the Earth, else a sphere of its radius.
-pub fn default_shape(env: &crate::env::Environment, planet: &str) -> Result<PlanetShape> {
-    if crate::env::naif_id(planet) == Some(399) {
-        return Ok(PlanetShape::wgs84());
-    }
-    Ok(PlanetShape::Spherical {
-        radius: env.radius(planet)?,
-    })
 }

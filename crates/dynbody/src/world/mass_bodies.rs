@@ -8,7 +8,7 @@ use crate::error::{Error, Result};
 use crate::handles::{BodyId, MassId};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::Pose;
-use crate::sim::World;
+use super::World;
 
 impl World {
     /// Adds a pure mass body (a payload, a tank, equipment: mass without a state of its

@@ -1,4 +1,36 @@
-//! The World: registry of frames, mass bodies and DynBodies.
+//! The World (JEOD's dynamics manager): the one owner of every frame, mass body and
+//! DynBody, addressed by handles and, at the edge, by names. It keeps the frame tree, the
+//! mass tree and the bodies consistent: a body frame's state changes only through the
+//! operations here.
+//!
+//! The operations are method groups, one file each: `create.rs` (bodies, vehicle points,
+//! mass changes), `set_state.rs` (staged setters), `propagate.rs` (propagation),
+//! `frame_switch.rs` (integration frame), `attach_init.rs` (attachment before any state),
+//! `attach.rs` (attachment in flight, momentum conserved), `detach.rs`, `kinematic.rs`
+//! (holding a body to a frame), `mass_bodies.rs` (pure mass bodies), `remove.rs`,
+//! `loads.rs` (loads and their collection), `user_states.rs`, `environment.rs` (planets and
+//! gravity), `actions.rs` with `action_readiness.rs` (body actions), and `transaction.rs`
+//! (all-or-nothing operations). Running a World (its step, events, recording) is
+//! [`crate::sim`]'s.
+
+mod action_readiness;
+mod actions;
+mod attach;
+mod attach_init;
+mod create;
+mod detach;
+pub(crate) mod environment;
+mod frame_switch;
+mod kinematic;
+mod loads;
+mod mass_bodies;
+mod propagate;
+mod remove;
+mod set_state;
+mod transaction;
+mod user_states;
+
+pub use user_states::{UserStateDerivative, UserStates};
 
 use std::collections::HashMap;
 
@@ -14,7 +46,7 @@ use crate::integ::{Integrator, IntegratorKind, RigidState};
 use crate::mass::MassTree;
 use crate::time::{Epoch, SimClock};
 
-/// Owns every frame, mass body and DynBody of a simulation (DESIGN.md §2). Operations
+/// Owns every frame, mass body and DynBody of a simulation. Operations
 /// validate first and change nothing when they fail. `Clone` (Monte Carlo forks) and
 /// serializable (checkpoints).
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -50,14 +82,14 @@ pub struct World {
     #[serde(skip)]
     pub(crate) pending_user_segments: Vec<(BodyId, std::ops::Range<usize>)>,
     /// User states of root bodies.
-    pub(crate) user_states: SecondaryMap<BodyId, super::UserStates>,
+    pub(crate) user_states: SecondaryMap<BodyId, UserStates>,
     /// The planets, if installed ([`World::set_environment`]).
     pub(crate) environment: Option<crate::env::Environment>,
     /// Gravity controls per body.
     pub(crate) body_gravity: SecondaryMap<BodyId, crate::env::BodyGravity>,
     /// Environment scratch: slow Earth-orientation terms of the current step.
     #[serde(skip)]
-    pub(crate) environment_slow: Vec<super::environment::SlowTerms>,
+    pub(crate) environment_slow: Vec<environment::SlowTerms>,
     /// Environment scratch: where the planets are (at the clock's time between steps, at
     /// the stage time inside a step).
     #[serde(skip)]
@@ -65,6 +97,16 @@ pub struct World {
     /// When the slow Earth-orientation terms were last computed.
     #[serde(skip)]
     pub(crate) environment_slow_time: Option<crate::env::EnvironmentTime>,
+    /// Counts the changes of the set of kinematic holds (with the frame tree's shape, the
+    /// key of `kinematic_order`).
+    #[serde(skip)]
+    pub(crate) kinematic_generation: u64,
+    /// The held trees in the order their holds apply (see `order_kinematic_holds`).
+    #[serde(skip)]
+    pub(crate) kinematic_order: Vec<BodyId>,
+    /// The (frame-tree shape, hold set) counts `kinematic_order` was computed for.
+    #[serde(skip)]
+    pub(crate) kinematic_order_key: Option<(u64, u64)>,
 }
 
 impl Default for World {
@@ -98,6 +140,9 @@ impl Default for World {
             environment_slow: Vec::new(),
             environment_snapshot: Vec::new(),
             environment_slow_time: None,
+            kinematic_generation: 0,
+            kinematic_order: Vec::new(),
+            kinematic_order_key: None,
         }
     }
 }

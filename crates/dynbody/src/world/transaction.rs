@@ -10,17 +10,17 @@
 //! operations are rare (events, set-up), never in the step.
 
 use crate::error::{Error, Result};
-use crate::sim::World;
+use super::World;
 
 /// The parts of a World that a structural operation changes.
 struct Saved {
     frames: crate::frame::FrameTree,
     mass: crate::mass::MassTree,
-    bodies: slotmap::SlotMap<crate::handles::BodyId, super::DynBody>,
+    bodies: slotmap::SlotMap<crate::handles::BodyId, crate::body::DynBody>,
     body_frame_owner: slotmap::SecondaryMap<crate::handles::FrameId, (crate::handles::BodyId, usize)>,
     integrators: slotmap::SecondaryMap<crate::handles::BodyId, crate::integ::Integrator>,
     derivatives: slotmap::SecondaryMap<crate::handles::FrameId, crate::dynamics::FrameDerivatives>,
-    user_states: slotmap::SecondaryMap<crate::handles::BodyId, crate::sim::UserStates>,
+    user_states: slotmap::SecondaryMap<crate::handles::BodyId, crate::world::UserStates>,
 }
 
 impl World {

@@ -8,7 +8,7 @@ use crate::env::{
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::math::{Matrix3, Vector3};
-use crate::sim::World;
+use super::World;
 
 impl World {
     /// Installs the planets of `spec`: creates `SSB.inertial`, the planets' (and shared
