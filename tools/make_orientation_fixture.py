@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reference numbers for the tests of crates/dynbody/src/env/{earth,moon}_orientation.rs.
+"""Reference numbers for the tests of crates/dynbody/src/env/earth_orientation/ and moon_orientation.rs.
 
 Run with the project's virtual environment (pyerfa, numpy):
 
@@ -249,7 +249,7 @@ def moon_cases():
 def main():
     path = sys.argv[1] if len(sys.argv) > 1 else DEFAULT_FINALS
     rows = read_finals(path)
-    print("// ---- earth_orientation.rs ----")
+    print("// ---- earth_orientation/rotation/tests.rs ----")
     earth_cases(rows)
     eop_rows(rows)
     print("// ---- moon_orientation.rs ----")
