@@ -162,7 +162,7 @@ def self_looping_spk(path, segments=25, records=625, coefficients=10):
     """A little-endian DAF/SPK file (written here from NAIF's DAF Required Reading): the
     file record, one summary record (record 2) whose NEXT names itself, its name record,
     then `segments` type 2 segments of `records` records each (4 MB with the defaults).
-    Before issue 13 item 7 the reader reread the summary record once per record of the file
+    Before the fix, the reader reread the summary record once per record of the file
     (3,911 times), copying every segment each time: 16 GB, the reported abort."""
     record_size = 2 + 3 * coefficients
     words_per_segment = records * record_size + 4

@@ -1,4 +1,4 @@
-"""Issue 13: errors found when a scenario is built or when its events fire (item 8), the
+"""errors found when a scenario is built or when its events fire (item 8), the
 integrator names, numbers too large for a float, scenario files that are not UTF-8 and
 removing a body a simulation still refers to (item 10), and accepted nonsense (item 11):
 each raises the right DynbodyError subclass with a message naming the object, the rule and,

@@ -6,7 +6,7 @@ composites here are sums over at most ten bodies of a few dozen products each (r
 parallel-axis terms), so the accumulated round-off is a few 1e-15 of the largest magnitude
 involved. Comparisons are therefore relative to the scale of the quantity (the largest
 element of a tensor, the length scale of a tree for a position): 1e-13 where the test
-evaluates the same formula another way on O(1)–O(100) numbers, 1e-12 where the brief asks for
+evaluates the same formula another way on O(1)–O(100) numbers, 1e-12 where the requirement asks for
 it (force/torque pair, random tree). A wrong sign, a missing parallel-axis term or a
 transposed rotation changes the result by O(1) of the scale, 1e12 times the tolerance.
 Exact equality (==) is asserted where the engine's operations are deterministic functions of

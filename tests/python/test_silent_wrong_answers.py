@@ -1,4 +1,4 @@
-"""Answers that were wrong without an error (issue 13, items 1, 2, 4, 6, 9), each checked
+"""Answers that were wrong without an error , each checked
 against what the physics or JEOD's semantics says, with a test that failed before the fix."""
 
 import math

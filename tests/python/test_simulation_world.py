@@ -4,7 +4,7 @@ frames' accelerations after a step — each against a hand computation.
 
 Tolerances. The uniform-acceleration runs are integrated exactly by every Runge–Kutta
 method of order ≥ 2 (the solution is a quadratic in t), so x = ½at² holds to round-off:
-≈ 1e-16 relative per step, a few 1e-14 after 100 steps; the brief's 1e-9 leaves a large
+≈ 1e-16 relative per step, a few 1e-14 after 100 steps; the required 1e-9 leaves a large
 margin while catching any wrong factor (a ½ missing is O(1)). The collected loads are at
 most a rotation, a cross product and a few sums of O(1..10) numbers: each within a few ulps
 (1e-15 absolute) of the hand sums, compared at 1e-12 absolute. The accelerations after one

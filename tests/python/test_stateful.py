@@ -1,4 +1,4 @@
-"""Stateful (hypothesis) tests of FrameTree, MassTree and World (issue 13): random call
+"""Stateful (hypothesis) tests of FrameTree, MassTree and World: random call
 sequences with valid, invalid and wrongly typed arguments.
 
 Every call goes through ``stateful_support.check_call``: a call that raises must raise a

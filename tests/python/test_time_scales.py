@@ -1,8 +1,8 @@
-"""Issue 13 item 5: dynbody's time scales against ERFA (pyerfa, the C library; independent of
+"""dynbody's time scales against ERFA (pyerfa, the C library; independent of
 the Rust `sofars` port that dynbody calls) over 1960–2100, every parse form, the leap second,
 and the rejections; item 10: short messages for durations that cannot be represented.
 
-Tolerance: 1 ns for every pair of scales (the brief). Its budget: dynbody rounds an instant to
+Tolerance: 1 ns for every pair of scales (the requirement). Its budget: dynbody rounds an instant to
 the nanosecond once (≤ 0.5 ns); ERFA's two-part Julian dates with a day fraction below 1
 resolve 1.1e-16 day = 1e-11 s per step of a chain; TDB − TT evaluated at TT instead of TDB
 (ERFA's tttdb with dtdb(TT), dynbody's fixed point) differs by < 1e-12 s. Everything else is

@@ -11,9 +11,9 @@ use pyo3::types::{PyDict, PyList, PyString};
 
 use dynbody::actions::{ActionKind, ActionReport, BodyAction, Reference, StateInit, StateValues};
 use dynbody::body::AttachGeometry;
+use dynbody::body::OwnedGeometry;
 use dynbody::derived::Geodetic;
 use dynbody::math::{LeftQuaternion, Vector3};
-use dynbody::body::OwnedGeometry;
 
 use crate::convert::{array4, matrix3, vector3};
 use crate::derived::shape_arg;

@@ -311,7 +311,11 @@ impl PySimulation {
 /// What `sim` still refers to: its recording variables, its pending events (after the
 /// current time, or at it unless `applied_now`), its unfired triggers and frame switches.
 /// `world` (the simulation's World) resolves the names of state initializations.
-fn references(sim: &Simulation, world: &dynbody::world::World, applied_now: bool) -> Vec<SimulationReference> {
+fn references(
+    sim: &Simulation,
+    world: &dynbody::world::World,
+    applied_now: bool,
+) -> Vec<SimulationReference> {
     let now = world.clock().elapsed();
     let mut out = Vec::new();
     for (name, probe) in &sim.probes {

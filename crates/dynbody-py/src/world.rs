@@ -15,8 +15,8 @@ use dynbody::handles::BodyId;
 use dynbody::integ::IntegratorKind;
 use dynbody::loads::{Load, LoadCategory, LoadId};
 use dynbody::math::{LeftQuaternion, Vector3};
-use dynbody::world::World;
 use dynbody::time::{duration_from_seconds, Duration};
+use dynbody::world::World;
 
 use crate::convert::{arg, array4, matrix3, matrix_to_py, vector3, vector_to_py};
 use crate::environment::{

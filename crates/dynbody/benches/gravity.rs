@@ -1,4 +1,4 @@
-//! Gravity costs (issue 7), each beside a hand-written baseline measured in the same run
+//! Gravity costs, each beside a hand-written baseline measured in the same run
 //! (`make bench` prints the ratios):
 //!
 //! - `gravity_field`: one EGM2008 acceleration evaluation at degree and order 8 and 36 by
@@ -29,8 +29,8 @@ use dynbody::env::{
 use dynbody::frame::FrameState;
 use dynbody::mass::MassProperties;
 use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
-use dynbody::world::World;
 use dynbody::time::{duration_from_seconds, parse_epoch};
+use dynbody::world::World;
 
 /// The textbook evaluation: U = μ/r Σ (R/r)^n P̄nm(sin φ)(C̄ cos mλ + S̄ sin mλ); the
 /// acceleration from ∂U/∂r, ∂U/∂φ, ∂U/∂λ (Vallado, *Fundamentals of Astrodynamics*, 4th ed.,

@@ -11,8 +11,8 @@ use dynbody::frame::FrameState;
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::MassProperties;
 use dynbody::math::{LeftQuaternion, Matrix3, Pose, Vector3};
-use dynbody::world::World;
 use dynbody::time::duration_from_seconds;
+use dynbody::world::World;
 use std::hint::black_box;
 
 const H: f64 = 0.01;

@@ -4,7 +4,7 @@
 //! offending object (a frame name, a field such as `"frame 'iss.structure' position"`) and
 //! the rule that was broken, so that a message read in a Python traceback or on the command
 //! line says what to fix. Operations validate before they change anything: when an `Err` is
-//! returned, the object it was called on is unchanged (DESIGN.md §5).
+//! returned, the object it was called on is unchanged.
 
 use thiserror::Error;
 

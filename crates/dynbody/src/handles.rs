@@ -1,6 +1,6 @@
 //! Typed handles of the engine's arenas.
 //!
-//! Objects refer to each other by these handles, never by references (DESIGN.md §2). Each is
+//! Objects refer to each other by these handles, never by references. Each is
 //! a generational `slotmap` key: cheap to copy, and a handle of a removed object is detected
 //! ([`crate::Error::StaleHandle`]) rather than aliasing a newer object.
 

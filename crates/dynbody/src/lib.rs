@@ -47,6 +47,7 @@
 
 pub mod actions;
 pub mod body;
+pub mod data_file;
 pub mod derived;
 pub mod dynamics;
 pub mod env;

@@ -1,4 +1,4 @@
-//! Body actions and staged initialization (spec §3.1.1.6–3.1.1.7, §3.4.6–3.4.7; issue 8):
+//! Body actions and staged initialization (spec §3.1.1.6–3.1.1.7, §3.4.6–3.4.7):
 //! order independence, readiness, cycles, states relative to rotating frames, LVLH,
 //! orbital elements in a planet-fixed frame, and the rules of bad input.
 

@@ -1,4 +1,4 @@
-//! DynBody states (issue 4, "Done when"): propagation from any source frame against an
+//! DynBody states: propagation from any source frame against an
 //! independent geometric computation, staged initialization in the order of spec
 //! Table 3.1, the integration-frame switch, and bad input.
 

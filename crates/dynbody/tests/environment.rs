@@ -1,4 +1,4 @@
-//! The environment in the World (spec §3.1.1.3, §3.1.1.11, §4.1.1, §4.2.1; issue 7):
+//! The environment in the World (spec §3.1.1.3, §3.1.1.11, §4.1.1, §4.2.1):
 //! planetary frames, apparent gravity in moving integration frames, per-body gravity
 //! controls, harmonics in the planet-fixed frame, gravity-gradient torque, the
 //! distance-triggered frame switch, and the rules of bad input.
@@ -12,8 +12,8 @@ use dynbody::handles::BodyId;
 use dynbody::mass::MassProperties;
 use dynbody::math::{InertiaTensor, LeftQuaternion, Matrix3, Vector3};
 use dynbody::sim::{FrameSwitchTrigger, Simulation, SwitchSense};
-use dynbody::world::World;
 use dynbody::time::Duration;
+use dynbody::world::World;
 use dynbody::Error;
 
 const MU_EARTH: f64 = 3.986004418e14;

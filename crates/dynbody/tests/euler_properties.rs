@@ -1,5 +1,5 @@
 //! Quaternion ↔ matrix ↔ Euler round trips for all twelve sequences, including at and near
-//! gimbal lock (issue 2, "Done when").
+//! gimbal lock.
 
 mod common;
 

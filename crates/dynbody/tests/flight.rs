@@ -1,4 +1,4 @@
-//! Flight through the World's step loop (issue 5, "Done when"): conservation for a
+//! Flight through the World's step loop: conservation for a
 //! torque-free rigid body, structure- vs composite-integrated agreement under body-fixed
 //! loads, vehicle-point accelerations against finite differences (DynBody_6, _7, _8.2).
 
@@ -9,8 +9,8 @@ use dynbody::handles::{BodyId, FrameId};
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::{MassPoint, MassProperties};
 use dynbody::math::{EulerSequence, LeftQuaternion, Matrix3, Vector3};
-use dynbody::world::World;
 use dynbody::time::duration_from_seconds;
+use dynbody::world::World;
 
 fn world_with_body(
     integrated: IntegratedFrame,

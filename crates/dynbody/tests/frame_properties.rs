@@ -1,4 +1,4 @@
-//! Property tests of relative states on random frame trees (issue 2, "Done when"):
+//! Property tests of relative states on random frame trees:
 //! composition, inversion, agreement with an independent root-based computation, and
 //! velocity / angular velocity against finite differences along analytic motions.
 

@@ -1,4 +1,4 @@
-//! Frame-tree conventions (DESIGN.md §4) and bad input (issue 2): every rule broken gives a
+//! Frame-tree conventions (docs/conventions.md) and bad input: every rule broken gives a
 //! typed error naming the offender, and the tree is unchanged.
 
 use dynbody::frame::{FrameState, FrameTree, Reparent};

@@ -39,7 +39,10 @@ fn layer_table() -> BTreeMap<String, u32> {
             );
         }
     }
-    assert!(!table.is_empty(), "the layer table of ARCHITECTURE.md has no rows");
+    assert!(
+        !table.is_empty(),
+        "the layer table of ARCHITECTURE.md has no rows"
+    );
     table
 }
 
@@ -71,9 +74,13 @@ fn referenced_modules(line: &str) -> Vec<String> {
     while let Some(at) = rest.find("crate::") {
         let before = rest[..at].chars().next_back();
         let tail = &rest[at + "crate::".len()..];
-        let name: String = tail.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '_').collect();
+        let name: String = tail
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
         // `$crate::` and `dynbody_crate::` are not this crate's paths.
-        if !matches!(before, Some(c) if c.is_ascii_alphanumeric() || c == '_' || c == '$') && !name.is_empty() {
+        if !matches!(before, Some(c) if c.is_ascii_alphanumeric() || c == '_' || c == '$') && !name.is_empty()
+        {
             found.push(name);
         }
         rest = tail;
@@ -91,9 +98,14 @@ fn no_module_refers_to_its_own_or_a_higher_layer() {
     let mut seen = std::collections::BTreeSet::new();
     let mut violations = Vec::new();
     for file in &files {
-        let Some(module) = module_of(&src, file) else { continue };
+        let Some(module) = module_of(&src, file) else {
+            continue;
+        };
         let Some(&layer) = table.get(&module) else {
-            violations.push(format!("{}: module '{module}' is not in the layer table", file.display()));
+            violations.push(format!(
+                "{}: module '{module}' is not in the layer table",
+                file.display()
+            ));
             continue;
         };
         seen.insert(module.clone());
@@ -128,20 +140,32 @@ fn no_module_refers_to_its_own_or_a_higher_layer() {
     }
     for module in table.keys() {
         if !seen.contains(module) {
-            violations.push(format!("the layer table lists '{module}', which has no source file"));
+            violations.push(format!(
+                "the layer table lists '{module}', which has no source file"
+            ));
         }
     }
-    assert!(violations.is_empty(), "layering violations:\n{}", violations.join("\n"));
+    assert!(
+        violations.is_empty(),
+        "layering violations:\n{}",
+        violations.join("\n")
+    );
 }
 
 /// The checker itself: paths are found in `use` lines and inline, comments are not read.
 #[test]
 fn references_are_read_from_code_only() {
-    assert_eq!(referenced_modules("use crate::frame::{FrameState, FrameTree};"), ["frame"]);
+    assert_eq!(
+        referenced_modules("use crate::frame::{FrameState, FrameTree};"),
+        ["frame"]
+    );
     assert_eq!(
         referenced_modules("    let t = crate::time::now(); // see crate::sim"),
         ["time"]
     );
-    assert_eq!(referenced_modules("macro_rules! m { () => { $crate::math::x } }"), Vec::<String>::new());
-    assert!(referenced_modules("/// [`crate::sim::World`]").len() == 1); // doc lines are skipped by the caller
+    assert_eq!(
+        referenced_modules("macro_rules! m { () => { $crate::math::x } }"),
+        Vec::<String>::new()
+    );
+    assert!(referenced_modules("/// [`crate::sim::World`]").is_empty());
 }

@@ -1,4 +1,4 @@
-//! Load collection (issue 5, "Done when"): per category and per transmission rule against
+//! Load collection: per category and per transmission rule against
 //! hand-computed sums for a two- and a three-body tree; wrench sums against the explicit
 //! r × F computation (spec eqs. 3.7–3.12).
 

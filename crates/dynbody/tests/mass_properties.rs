@@ -1,4 +1,4 @@
-//! Mass trees (issue 3, "Done when"): analytic composites, random trees against an
+//! Mass trees: analytic composites, random trees against an
 //! independent direct sum, attach/detach round trips, order independence.
 
 mod common;

@@ -1,4 +1,4 @@
-//! A run split into pieces ends bit-identical to one run (issue 13 item 3: "the progress bar
+//! A run split into pieces ends bit-identical to one run ("the progress bar
 //! changes the result"). `Simulation::run_until` never shortens a step, so any sequence of
 //! `run_until` calls followed by `run` takes exactly the steps of one `run`, with the events
 //! at the same step ends and the multistep histories restarted at the same places.
@@ -191,23 +191,43 @@ fn recording_bits(sim: &Simulation) -> (Vec<u64>, Vec<u64>) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 120, failure_persistence: None, ..ProptestConfig::default() })]
+    // A fixed seed: the same 120 cases in every run (CI must not depend on luck).
+    #![proptest_config(ProptestConfig {
+        cases: 120,
+        failure_persistence: None,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x0d15_b0d7),
+        ..ProptestConfig::default()
+    })]
 
     /// Item 3: random scenarios split into random `run_until` pieces (times on and off the
     /// step grid, repeated and decreasing ones included) end bit-identical to one `run()`,
-    /// with the same number of steps and the same samples.
+    /// with the same number of steps and the same samples. A random case whose run diverges
+    /// (a multistep method at a large step can) must fail the same way split, at the same
+    /// step, keeping the same samples.
     #[test]
     fn item3_split_runs_are_bit_identical(c in case(), cuts in prop::collection::vec(0.0..1.2f64, 1..8)) {
         let text = scenario_text(&c);
         let mut whole = scenario::load(&text, "split.toml").expect("scenario builds");
-        whole.run().expect("whole run");
+        let whole_result = whole.run();
         let mut pieces = scenario::load(&text, "split.toml").expect("scenario builds");
         let duration = whole.duration.to_seconds();
+        let mut pieces_result = Ok(());
         for cut in &cuts {
             let until = duration_from_seconds(cut * duration, "until").expect("finite");
-            pieces.run_until(until).expect("piece");
+            pieces_result = pieces.run_until(until);
+            if pieces_result.is_err() {
+                break;
+            }
         }
-        pieces.run().expect("rest");
+        if pieces_result.is_ok() {
+            pieces_result = pieces.run();
+        }
+        prop_assert_eq!(
+            whole_result.as_ref().map_err(ToString::to_string),
+            pieces_result.as_ref().map_err(ToString::to_string),
+            "{}",
+            text
+        );
         prop_assert_eq!(pieces.steps_taken, whole.steps_taken, "{}", text);
         prop_assert_eq!(recording_bits(&pieces), recording_bits(&whole), "{}", text);
         prop_assert_eq!(frame_bits(&pieces), frame_bits(&whole), "{}", text);

@@ -1,4 +1,4 @@
-//! Scenario files (issue 5): a scenario with timed load events runs; bad files give
+//! Scenario files: a scenario with timed load events runs; bad files give
 //! located errors.
 
 use dynbody::math::Vector3;
@@ -512,7 +512,7 @@ then = { attach = { child = "chaser", parent = "target", child_point = "probe", 
     }
 }
 
-/// Issue 13 item 10: a data file that cannot be found says what to do about it: a mistyped
+/// a data file that cannot be found says what to do about it: a mistyped
 /// gravity table lists the tables shipped in the library (and the closest), a missing DE or
 /// EOP file names the Python package that ships it.
 #[test]

@@ -1,4 +1,4 @@
-//! Issue 13: scenario entries checked when the scenario is built (items 8, 10, 11), errors
+//! scenario entries checked when the scenario is built (items 8, 10, 11), errors
 //! located at the entry's line, and the errors of events and triggers that can only be
 //! found when they fire naming the entry, its line and the simulation time.
 

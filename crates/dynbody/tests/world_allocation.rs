@@ -1,4 +1,4 @@
-//! The World's step loop allocates nothing after its first step (the brief's performance
+//! The World's step loop allocates nothing after its first step (the required performance
 //! rule): a body in empty space, and a body in the full environment (Earth EGM2008 8×8 in
 //! the rotating frame with its gradient, a fixed Moon, gravity-gradient torque, a vehicle
 //! point whose accelerations are computed every step).
@@ -15,8 +15,8 @@ use dynbody::frame::FrameState;
 use dynbody::loads::{Load, LoadCategory};
 use dynbody::mass::{MassPoint, MassProperties};
 use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
-use dynbody::world::World;
 use dynbody::time::Duration;
+use dynbody::world::World;
 
 fn add_body(w: &mut World, frame: &str) -> dynbody::handles::BodyId {
     let f = w.frame_id(frame).unwrap();

@@ -18,7 +18,7 @@ Three vehicles in empty space. Expected values are derived here:
 - 50 s, veh1 released, then held by node12 at the inertial origin: node12 is at the origin
   at rest.
 
-Limits: 1e-12 relative for the conservation laws (DESIGN.md §6), 1e-12 m, m/s, rad/s for
+Limits: 1e-12 relative for the conservation laws, 1e-12 m, m/s, rad/s for
 held and static states (they are set from the frames, not integrated).
 """
 

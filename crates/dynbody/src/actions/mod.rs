@@ -28,16 +28,14 @@
 //! position and velocity of the subject relative to a planet's inertial or planet-fixed frame
 //! (in that frame's axes at the initialization time).
 
-
-
 use serde::{Deserialize, Serialize};
 
+use crate::body::OwnedGeometry;
 use crate::derived::{Geodetic, PlanetShape};
+use crate::error::Result;
 use crate::mass::MassProperties;
 use crate::math::{LeftQuaternion, Vector3};
 use crate::orbit::ElementSet;
-use crate::body::OwnedGeometry;
-use crate::error::Result;
 
 /// One body action (JEOD's `BodyAction`): a named initialization step.
 #[derive(Debug, Clone, PartialEq)]

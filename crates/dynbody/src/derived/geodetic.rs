@@ -532,7 +532,7 @@ mod tests {
         }
     }
 
-    /// Angle tolerance of the round trips (the brief's 1e-14 rad): the inverse recovers
+    /// Angle tolerance of the round trips (1e-14 rad, the requirement): the inverse recovers
     /// latitude and longitude to a few ulps of π/2 (≈ 2.2e-16 rad each), from a position
     /// rounded to ½ ulp per component (≈ 1e-16 relative, i.e. ≈ 1e-16 rad of direction).
     const ANGLE_TOLERANCE: f64 = 1e-14;
@@ -621,7 +621,7 @@ mod tests {
         }
     }
 
-    /// Deterministic sweep of the brief's range that reports the largest errors.
+    /// Deterministic sweep of the required range that reports the largest errors.
     #[test]
     fn round_trip_errors_measured() {
         let mut sweep = Sweep(1);
@@ -656,7 +656,7 @@ mod tests {
         }
     }
 
-    /// Near the surface (|h| ≤ 10 km) the errors in metres, against the brief's 1e-9 m.
+    /// Near the surface (|h| ≤ 10 km) the errors in metres, against the required 1e-9 m.
     #[test]
     fn near_surface_errors_measured() {
         let mut sweep = Sweep(7);

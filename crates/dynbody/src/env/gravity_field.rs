@@ -228,7 +228,7 @@ impl SphericalHarmonicField {
             path: shown.clone(),
             reason: format!("not a valid gravity table: {reason}"),
         };
-        let text = super::data_file::utf8(bytes, &shown)?;
+        let text = crate::data_file::utf8(bytes, &shown)?;
         let table = parse_table(text).map_err(|fault| {
             data_file(match (fault.line, fault.subject) {
                 (Some(line), _) => format!("line {line}: {}", fault.rule),
@@ -254,7 +254,7 @@ impl SphericalHarmonicField {
     /// file stem. A missing, unreadable or malformed file is [`Error::DataFile`] naming the
     /// path (and, for a malformed one, the line and the rule it breaks).
     pub fn load(path: &Path) -> Result<Self> {
-        let bytes = super::data_file::read(path)?;
+        let bytes = crate::data_file::read(path)?;
         Self::from_file_bytes(&bytes, path)
     }
 
@@ -591,7 +591,7 @@ const ICGEM_KEYS: [&str; 11] = [
 /// Parses the text of a coefficient table (the rules of
 /// [`SphericalHarmonicField::from_table`]).
 fn parse_table(text: &str) -> std::result::Result<ParsedTable, TableFault> {
-    use super::data_file::quoted;
+    use crate::data_file::quoted;
     let mut mu: Option<f64> = None;
     let mut radius: Option<f64> = None;
     // (max_degree, line) of an ICGEM header.

@@ -10,7 +10,6 @@
 //! - [`GravityControl`]: how one source acts on one body; the apparent acceleration in a
 //!   moving integration frame and gravity-gradient torque.
 
-pub(crate) mod data_file;
 pub mod earth_orientation;
 mod environment;
 mod gravity_controls;
@@ -18,7 +17,8 @@ mod gravity_field;
 pub mod moon_orientation;
 pub mod spk;
 
-pub use earth_orientation::{EarthOrientation, EarthRotationModel, EarthSlowTerms, EopTable};
+pub use crate::time::{EopTable, EopValues};
+pub use earth_orientation::{EarthOrientation, EarthRotationModel, EarthSlowTerms};
 pub use environment::{
     default_mu, default_radius, Environment, EnvironmentSpec, EphemerisSource, PlanetRotation, PlanetSpec,
     SharedSpk, ROOT_FRAME,

@@ -1,6 +1,6 @@
 //! The state of one frame relative to another, and the algebra of relative states.
 //!
-//! Fields follow JEOD's `RefFrameState` (DESIGN.md §4). For "the state of frame B relative
+//! Fields follow JEOD's `RefFrameState` (`docs/conventions.md`). For "the state of frame B relative
 //! to frame A":
 //! - `position`: m, B's origin relative to A's origin, in A's axes;
 //! - `velocity`: m/s, time derivative of `position` as seen in A, in A's axes;

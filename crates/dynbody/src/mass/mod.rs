@@ -29,7 +29,7 @@ pub use tree::{MassNode, MassTree};
 #[cfg(test)]
 mod tests {
     //! Validation rules of the mass tree: each rule broken gives its typed error and changes
-    //! nothing (issue 3). Physics and property tests are in `tests/mass_properties.rs`.
+    //! nothing. Physics and property tests are in `tests/mass_properties.rs`.
 
     use super::*;
     use crate::error::Error;

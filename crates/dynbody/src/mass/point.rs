@@ -62,7 +62,7 @@ fn check_point_name(name: &str) -> Result<()> {
 /// point frame turned 180° about the point z axis (x axes opposed, y axes opposed, z axes
 /// aligned). The spec's prose (§3.4.5) says "opposing in X and aligned in Y", but JEOD's own
 /// verification runs (force_torque, attach_detach) are consistent only with this rule
-/// (DESIGN.md §4).
+/// (`docs/conventions.md`).
 pub fn mated_point_turn() -> Matrix3 {
     Matrix3::new(-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0)
 }

@@ -247,7 +247,7 @@ mod tests {
             * elementary_transformation(1, -0.2)
             * elementary_transformation(2, 0.3);
         assert!((t - expected).abs().max() < 1e-15);
-        // A pure 90° yaw maps parent x onto this frame's −y (DESIGN.md §4).
+        // A pure 90° yaw maps parent x onto this frame's −y (`docs/conventions.md`).
         let t = EulerSequence::YawPitchRoll.to_matrix([std::f64::consts::FRAC_PI_2, 0.0, 0.0]);
         assert!((t * Vector3::x() + Vector3::y()).norm() < 1e-15);
     }

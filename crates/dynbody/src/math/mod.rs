@@ -1,5 +1,5 @@
 //! Vectors, transformation matrices, quaternions, Euler sequences and inertia tensors with
-//! JEOD's conventions (DESIGN.md §4, `docs/conventions.md`).
+//! JEOD's conventions (`docs/conventions.md`).
 //!
 //! The arithmetic is nalgebra's; this module adds only what nalgebra does not say: which way
 //! a transformation goes (JEOD's *left transformation quaternion*, scalar first,

@@ -7,7 +7,7 @@
 //! JEOD represents the same attitude by the *left transformation quaternion* `Q = [s, v]`
 //! (scalar first) whose standard Hamilton rotation matrix equals `T_parent_this`. A frame
 //! rotated by +θ about the unit axis `u` relative to its parent has
-//! `Q = [cos(θ/2), −sin(θ/2)·u]` (JEOD Mathematical Functions, quaternion chapter; DESIGN.md
+//! `Q = [cos(θ/2), −sin(θ/2)·u]` (JEOD Mathematical Functions, quaternion chapter;
 //! §4). The *right* quaternion some other tools use is the conjugate of `Q`, whose matrix is
 //! `T_parent_thisᵀ`.
 //!
@@ -157,7 +157,7 @@ impl LeftQuaternion {
 
     /// Time derivative of the quaternion components for angular velocity `omega_this`
     /// (rad/s, of this frame relative to the parent, in this frame's axes):
-    /// `Q̇ = [0, −½ω] ⊗ Q` (JEOD left-quaternion kinematics, DESIGN.md §4).
+    /// `Q̇ = [0, −½ω] ⊗ Q` (JEOD left-quaternion kinematics, `docs/conventions.md`).
     pub fn derivative(&self, omega_this: &Vector3) -> [f64; 4] {
         let half_omega = Quaternion::new(0.0, -0.5 * omega_this.x, -0.5 * omega_this.y, -0.5 * omega_this.z);
         let d = half_omega * self.0.quaternion();
@@ -202,7 +202,7 @@ mod tests {
         "test quaternion".into()
     }
 
-    /// DESIGN.md §4: a frame turned +90° about its parent's z axis has
+    /// `docs/conventions.md`: a frame turned +90° about its parent's z axis has
     /// Q = [cos 45°, 0, 0, −sin 45°] and maps the parent's x axis onto its own −y axis.
     #[test]
     fn plus_90_about_z_has_negative_vector_part_and_maps_x_to_minus_y() {

@@ -576,7 +576,7 @@ mod tests {
     /// Elements → state → elements and state → elements → state for every regime, μ of the
     /// Earth and the Moon, periapsis radii 6.6e6–5e7 m (testing.rs).
     ///
-    /// Tolerances (the brief's): 1e-10 relative on a, p and the periapsis radius and 1e-10 rad
+    /// Tolerances (the requirement): 1e-10 relative on a, p and the periapsis radius and 1e-10 rad
     /// on the angles where they are defined; in the singular regimes the defined combinations
     /// (u = ω + ν for near-circular orbits; Ω ± ω, the longitude of periapsis, for
     /// near-equatorial ones with + prograde and − retrograde; Ω ± (ω + ν) when both) and the

@@ -5,6 +5,7 @@
 use super::locate::Locator;
 use super::schema::*;
 use crate::actions::{Reference, StateInit, StateValues};
+use crate::body::OwnedGeometry;
 use crate::body::{BodyOptions, IntegratedFrame, StateItems};
 use crate::dynamics::GravityField;
 use crate::error::{Error, Result};
@@ -14,10 +15,9 @@ use crate::integ::IntegratorKind;
 use crate::loads::{Load, LoadCategory};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
-use crate::body::OwnedGeometry;
 use crate::sim::{Event, Origins, Probe, Simulation};
-use crate::world::World;
 use crate::time::{duration_from_seconds, parse_epoch};
+use crate::world::World;
 
 fn v3(a: [f64; 3]) -> Vector3 {
     Vector3::from(a)

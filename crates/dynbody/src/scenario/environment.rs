@@ -45,7 +45,7 @@ pub fn resolve_data_file(name: &str, source: &str, what: &str) -> Result<PathBuf
         name,
         source,
         what,
-        &crate::env::data_file::install_hint(Path::new(name)),
+        &crate::data_file::install_hint(Path::new(name)),
     )
 }
 

@@ -5,5 +5,5 @@ mod simulation;
 mod step;
 
 pub use simulation::{
-    Event, Condition, FrameSwitchTrigger, Origins, Probe, Recording, Simulation, SwitchSense, Trigger,
+    Condition, Event, FrameSwitchTrigger, Origins, Probe, Recording, Simulation, SwitchSense, Trigger,
 };

@@ -1,13 +1,13 @@
 //! A run: a World plus its schedule (timed events), step, end time and recording.
 
+use crate::body::OwnedGeometry;
 use crate::body::StateItems;
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
 use crate::loads::{Load, LoadId};
-use crate::body::OwnedGeometry;
-use crate::world::World;
 use crate::time::Duration;
+use crate::world::World;
 
 /// What an event does.
 #[derive(Debug, Clone, PartialEq)]

@@ -15,9 +15,9 @@ use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
 use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
+use crate::time::Duration;
 use crate::world::environment::SlowTerms;
 use crate::world::World;
-use crate::time::Duration;
 use std::ops::Range;
 
 /// The environment as one root body sees it during a step.
@@ -267,8 +267,9 @@ impl World {
             if u.derivative.is_none() {
                 return Err(Error::InvalidValue {
                     what: format!("user states of body '{}'", self.bodies[body].name),
-                    rule: "their derivative was not restored with the World: set it again with set_user_states"
-                        .into(),
+                    rule:
+                        "their derivative was not restored with the World: set it again with set_user_states"
+                            .into(),
                 });
             }
             let at = self.pending_user_states.len();
@@ -304,7 +305,8 @@ impl World {
                     "state of body '{}' after the step from t = {t} s",
                     self.bodies[root].name
                 ),
-                rule: "the integrated state is not finite; the run stops with the last good state kept".into(),
+                rule: "the integrated state is not finite; the run stops with the last good state kept"
+                    .into(),
             });
         }
         Ok(())

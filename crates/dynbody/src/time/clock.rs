@@ -198,7 +198,7 @@ mod tests {
         assert_eq!(clock.elapsed(), Duration::ZERO, "a rejected step changes nothing");
     }
 
-    /// Item 10 of issue 13: `World.step(1e300)` printed a 300-digit number.
+    /// `World.step(1e300)` used to print a 300-digit number.
     #[test]
     fn unrepresentable_durations_have_short_messages() {
         for (seconds, shown) in [(1e300, "1e300 s"), (-1e300, "-1e300 s"), (2.5e10, "2.5e10 s")] {

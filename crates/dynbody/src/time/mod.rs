@@ -11,7 +11,7 @@
 //! only in some scales and through one `f64`). [`scales`] does them instead: UTC from ERFA's
 //! ΔAT table (`sofars::ts::dat`, with the 1960–1972 drift formulas and the leap seconds), TT,
 //! TCG, TDB (ERFA's `dtdb` series) and TCB by the IAU 2000/2006 definitions, UT1 from an
-//! [`EopTable`](crate::env::EopTable). A reading of a scale is a [`ScaleTime`] (the day and the
+//! [`EopTable`]. A reading of a scale is a [`ScaleTime`] (the day and the
 //! time of day in integer nanoseconds plus a sub-nanosecond fraction), so that a conversion
 //! rounds once, to the instant's nanosecond: every pair of scales agrees with ERFA to 1 ns over
 //! 1960–2100 (tests/python/test_time_scales.py, against pyerfa).
@@ -28,6 +28,7 @@
 //! has no round-off drift.
 
 mod clock;
+pub(crate) mod eop;
 mod parse;
 pub mod scales;
 
@@ -38,8 +39,8 @@ pub use scales::{
     tai_ns, Scale, ScaleTime,
 };
 
-use crate::env::EopTable;
 use crate::error::{Error, Result};
+pub use eop::{EopTable, EopValues};
 
 /// Parses an epoch (see [`parse_epoch_with_eop`] for every form); `UT1` needs an EOP table and
 /// is rejected here.

@@ -6,7 +6,7 @@ use super::scales::{
     self, days_in_month, epoch_from_reading, is_leap_year, mjd_from_civil, reading_from_day_fraction, Scale,
     ScaleTime, MJD_OF_J2000_DAY, NS_PER_DAY, NS_PER_SECOND,
 };
-use crate::env::EopTable;
+use super::EopTable;
 use crate::error::{Error, Result};
 
 /// 10²⁰: the denominator of the fractions of decimal numbers (days or seconds).

@@ -44,7 +44,7 @@
 
 use hifitime::{Duration, Epoch, TimeScale};
 
-use crate::env::EopTable;
+use super::EopTable;
 use crate::error::{Error, Result};
 
 /// Nanoseconds per second.
@@ -949,7 +949,7 @@ mod tests {
             assert_eq!(r.mjd, mjd_from_civil(2024, 1, 1));
             (r.nanoseconds as f64 + r.fraction) * 1e-9
         };
-        // ERFA's values to 1e-11 s; tolerance 1 ns (the brief), far above the f64 resolution
+        // ERFA's values to 1e-11 s; tolerance 1 ns (the requirement), far above the f64 resolution
         // of the references (1e-12 s at 100 s) and ERFA's own (1e-11 s).
         for (scale, erfa) in [
             (Scale::Tt, 69.184),

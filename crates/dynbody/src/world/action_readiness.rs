@@ -1,10 +1,10 @@
 //! When a state initialization is ready: what state of which body its reference needs.
 
+use super::World;
 use crate::actions::{Reference, StateInit};
 use crate::body::StateItems;
 use crate::error::{Error, Result};
 use crate::handles::{BodyId, FrameId};
-use super::World;
 
 /// What a state initialization waits for: `items` of body frame `frame` of the tree of
 /// `root` (another vehicle's).

@@ -1,12 +1,12 @@
 //! Attaching DynBodies in flight, conserving momentum (spec §3.1.1.5, §3.3.1 eqs. 3.1–3.6,
 //! §3.4.5; requirement DynBody_9.1).
 
+use super::World;
 use crate::body::{AttachGeometry, StateItems};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::BodyId;
 use crate::math::Pose;
-use super::World;
 
 impl World {
     /// Attaches `child` to `parent` at `geometry` (the child's structure in the parent's

@@ -3,10 +3,10 @@
 //! Momentum-conserving attachment of bodies in flight is a later layer.
 
 use super::World;
+use super::BODY;
 use crate::body::{AttachGeometry, StateItems};
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
-use super::BODY;
 
 impl World {
     /// Attaches `child` (a root body) under `parent` before either tree has any state: the

@@ -1,11 +1,11 @@
 //! Creating DynBodies and registering vehicle points (spec §3.4.2, §3.4.4; DynBody_4.2, _8.1).
 
+use super::World;
 use crate::body::{BodyFrame, BodyFrameKind, BodyOptions, DynBody, StateItems};
 use crate::error::{Error, Result};
 use crate::handles::{BodyId, FrameId};
 use crate::mass::{MassPoint, MassProperties};
 use crate::world::BODY;
-use super::World;
 
 impl World {
     /// Adds a DynBody named `name` with core mass properties `core`, integrating in

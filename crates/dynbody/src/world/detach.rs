@@ -1,9 +1,9 @@
 //! Detaching DynBodies (spec §3.3.1 last paragraph, §3.4.5, §4.2.2; DynBody_9.1).
 
+use super::World;
 use crate::body::CORE_BODY;
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
-use super::World;
 
 impl World {
     /// Detaches `child` (with its subtree) from its parent body. No body's core state

@@ -1,6 +1,7 @@
 //! The World's environment: installing planets, per-body gravity controls, keeping the
 //! planetary frames at the clock's time, and the gravity seen by a body at an instant.
 
+use super::World;
 use crate::env::{
     ApparentGravity, BodyGravity, EarthSlowTerms, Environment, EnvironmentSpec, EnvironmentTime,
     GravityControl, IntegrationOrigin, NodeSnapshot,
@@ -8,7 +9,6 @@ use crate::env::{
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::math::{Matrix3, Vector3};
-use super::World;
 
 impl World {
     /// Installs the planets of `spec`: creates `SSB.inertial`, the planets' (and shared

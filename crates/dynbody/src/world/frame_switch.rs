@@ -1,10 +1,10 @@
 //! The integration frame and its switch (spec §3.1.1.4, §3.4.4; DynBody_3).
 
+use super::World;
 use crate::body::StateItems;
 use crate::error::{Error, Result};
 use crate::frame::Reparent;
 use crate::handles::{BodyId, FrameId};
-use super::World;
 
 impl World {
     /// Switches the integration frame of `body`'s whole tree to `new_frame` (inertial),

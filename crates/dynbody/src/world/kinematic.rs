@@ -3,13 +3,13 @@
 //! mass tree is unchanged, and no conservation law is applied. Detaching releases it with
 //! the frame's motion at that instant.
 
+use super::World;
+use crate::body::KinematicLink;
 use crate::body::StateItems;
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
 use crate::math::Pose;
-use super::World;
-use crate::body::KinematicLink;
 
 impl World {
     /// Holds `body`'s tree rigidly to `reference`: its body frame `body_frame` sits at

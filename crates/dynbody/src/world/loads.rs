@@ -2,10 +2,10 @@
 //! Rust, Python or scenario events), and their collection over a body tree (spec §3.3.3
 //! eqs. 3.7–3.12, §3.4.8).
 
-use crate::loads::{BodyLoads, CollectedLoads, Load, LoadCategory, LoadId, NamedLoad};
+use super::World;
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
-use super::World;
+use crate::loads::{BodyLoads, CollectedLoads, Load, LoadCategory, LoadId, NamedLoad};
 
 impl World {
     /// Adds a named load (active) to `body`, in its structural frame.

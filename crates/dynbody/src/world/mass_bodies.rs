@@ -4,11 +4,11 @@
 //! propagated from the parent body's structural frame"; `add_mass_body`,
 //! `remove_mass_body`).
 
+use super::World;
 use crate::error::{Error, Result};
 use crate::handles::{BodyId, MassId};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::Pose;
-use super::World;
 
 impl World {
     /// Adds a pure mass body (a payload, a tank, equipment: mass without a state of its

@@ -9,12 +9,14 @@
 //! ([`FrameState::offset_by`], eqs. 3.20–3.23; going the other way, from a source frame to
 //! I, is the same with the inverted pose, eqs. 3.24–3.27).
 
-use crate::body::{BodyFrameKind, FrameOffset, IntegratedFrame, StateItem, StateItems, COMPOSITE_BODY, STRUCTURE};
+use super::World;
+use crate::body::{
+    BodyFrameKind, FrameOffset, IntegratedFrame, StateItem, StateItems, COMPOSITE_BODY, STRUCTURE,
+};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::BodyId;
 use crate::math::{LeftQuaternion, Pose};
-use super::World;
 
 impl World {
     /// Propagates the set state items of `body`'s tree from their source frames to the

@@ -1,9 +1,9 @@
 //! Removing a DynBody from the World (attached or not; JEOD's SIM_verif_shutdown concern:
 //! teardown with attached bodies must be clean).
 
+use super::World;
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
-use super::World;
 
 impl World {
     /// Removes `body`: a kinematic hold is released (its own, and those of trees held to

@@ -6,12 +6,12 @@
 //! there and makes that frame the definitive source of those items for the whole rigid tree;
 //! [`World::propagate_state`] then carries them everywhere.
 
+use super::World;
 use crate::body::StateItems;
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
 use crate::math::{LeftQuaternion, Matrix3, Vector3};
-use super::World;
 
 impl World {
     /// Sets the position (m, integration-frame axes) of body frame `frame` relative to the

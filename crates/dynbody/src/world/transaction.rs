@@ -9,8 +9,8 @@
 //! a failed call leaves the World bit-identical. The copy costs one clone of the trees; these
 //! operations are rare (events, set-up), never in the step.
 
-use crate::error::{Error, Result};
 use super::World;
+use crate::error::{Error, Result};
 
 /// The parts of a World that a structural operation changes.
 struct Saved {

@@ -10,10 +10,10 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+use super::World;
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::integ::RigidState;
-use super::World;
 
 /// `derivative(t, body_state, values, derivative_out)`: the time derivative of the user's
 /// values at a stage, given the stage time (s from the start), the integrated frame state of

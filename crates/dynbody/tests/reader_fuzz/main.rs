@@ -1,4 +1,4 @@
-//! Issue 13 item 7: the data-file readers under damaged input.
+//! the data-file readers under damaged input.
 //!
 //! Each fuzz test mutates valid seed files (built here, or committed excerpts of the real
 //! files, or the real files when their environment variables are set) with a deterministic

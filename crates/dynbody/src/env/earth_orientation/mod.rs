@@ -70,24 +70,20 @@
 //!   precession–nutation and polar-motion matrices, the Earth rotation angle and GMST, and the
 //!   assembled ICRF → ITRF rotation with its angular velocity.
 
-mod eop;
 mod rotation;
 
-pub use eop::{EopTable, EopValues};
+pub use crate::time::{EopTable, EopValues};
 pub use rotation::{
     earth_rotation_angle, gmst_2006, EarthOrientation, EarthRotationModel, EarthSlowTerms,
     EARTH_ROTATION_RATE,
 };
 
-/// Radians per arcsecond.
-const RADIANS_PER_ARCSECOND: f64 = std::f64::consts::PI / (180.0 * 3600.0);
-/// Radians per milliarcsecond.
-const RADIANS_PER_MILLIARCSECOND: f64 = RADIANS_PER_ARCSECOND / 1000.0;
 /// Seconds per day.
 const SECONDS_PER_DAY: f64 = 86_400.0;
 
 /// TAI − UTC (s) at a UTC instant given as MJD: ERFA's table (`sofars::ts::dat`, through
 /// [`crate::time::scales`]); 0 before 1960, when UTC did not exist.
+#[cfg(test)]
 fn tai_minus_utc_at_mjd_utc(mjd_utc: f64) -> f64 {
     crate::time::scales::tai_minus_utc_at_mjd_utc(mjd_utc)
 }

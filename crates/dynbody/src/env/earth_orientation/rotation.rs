@@ -6,10 +6,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::eop::{EopTable, EopValues};
 use super::{tai_minus_utc_at_mjd_tt, SECONDS_PER_DAY};
 use crate::error::{Error, Result};
 use crate::math::{Matrix3, Vector3};
+use crate::time::{EopTable, EopValues};
 
 /// Julian date of MJD 0.
 const MJD_ZERO_JULIAN_DATE: f64 = 2_400_000.5;

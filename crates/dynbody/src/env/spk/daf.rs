@@ -9,8 +9,8 @@ use std::path::Path;
 
 use super::chain::{Link, SpkFile};
 use super::segment::{ChebyshevLayout, Directory, SegmentInfo, CHEBYSHEV_DIRECTORY_WORDS};
-use crate::env::data_file;
-use crate::env::data_file::number as shown;
+use crate::data_file;
+use crate::data_file::number as shown;
 use crate::error::{Error, Result};
 
 /// Bytes in one DAF record.

@@ -6,7 +6,7 @@
 use super::chain::{describe_body, Chain, SpkFile};
 use super::daf::{decode_f64, DafBytes, DataBlock, Descriptor, WORD_BYTES};
 use super::epoch::TdbSeconds;
-use crate::env::data_file::number as shown;
+use crate::data_file::number as shown;
 use crate::error::Result;
 use crate::math::Vector3;
 

@@ -3,7 +3,8 @@
 //! the model without EOP, the rotation angle alone, and the matrix through an EOP table.
 
 use super::*;
-use crate::env::earth_orientation::RADIANS_PER_ARCSECOND;
+/// Radians per arcsecond.
+const RADIANS_PER_ARCSECOND: f64 = std::f64::consts::PI / (180.0 * 3600.0);
 
 /// One ERFA reference case: inputs and ERFA's outputs (tools/make_orientation_fixture.py).
 struct ErfaCase {
@@ -507,4 +508,19 @@ fn matrix_through_the_table_matches_erfa() {
     let held = orientation.transform(&slow, tt_jd1, tt_jd2 + minute).0;
     let exact = orientation.transform(&fresh, tt_jd1, tt_jd2 + minute).0;
     assert!(angle_between(&held, &exact) < 1e-9);
+}
+
+/// The orientation of an EOP table refuses an epoch outside the table's span (an
+/// `Ephemeris` error) and answers inside it (2016-12-31 12:00 UTC).
+#[test]
+fn an_eop_table_outside_its_span_is_an_error() {
+    let table = crate::time::eop::tests::sample_table();
+    let orientation = EarthOrientation::new(EarthRotationModel::Iau2006, Some(table));
+    assert!(matches!(
+        orientation.slow_terms(2_451_545.0, 0.0),
+        Err(crate::Error::Ephemeris { .. })
+    ));
+    assert!(orientation
+        .slow_terms(2_457_753.5, 0.5 + 69.184 / super::super::SECONDS_PER_DAY)
+        .is_ok());
 }

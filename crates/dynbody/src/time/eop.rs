@@ -8,9 +8,14 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use super::{tai_minus_utc_at_mjd_utc, RADIANS_PER_ARCSECOND, RADIANS_PER_MILLIARCSECOND};
-use crate::env::data_file;
-use crate::env::data_file::number as shown;
+use super::scales::tai_minus_utc_at_mjd_utc;
+
+/// Radians per arcsecond.
+const RADIANS_PER_ARCSECOND: f64 = std::f64::consts::PI / (180.0 * 3600.0);
+/// Radians per milliarcsecond.
+const RADIANS_PER_MILLIARCSECOND: f64 = RADIANS_PER_ARCSECOND / 1000.0;
+use crate::data_file;
+use crate::data_file::number as shown;
 use crate::error::{Error, Result};
 
 /// Largest change of UT1 − TAI accepted between consecutive rows, seconds, plus
@@ -72,7 +77,7 @@ pub struct EopValues {
 
 impl EopValues {
     /// All parameters zero (UT1 = UTC, no polar motion, no pole offsets).
-    pub(super) const ZERO: EopValues = EopValues {
+    pub(crate) const ZERO: EopValues = EopValues {
         x_pole: 0.0,
         y_pole: 0.0,
         ut1_minus_utc: 0.0,
@@ -397,7 +402,7 @@ impl EopTable {
     }
 
     /// [`EopTable::at_mjd_utc`] plus the interpolated UT1 − TAI (s).
-    pub(super) fn interpolate(&self, mjd_utc: f64) -> Result<(EopValues, f64)> {
+    pub(crate) fn interpolate(&self, mjd_utc: f64) -> Result<(EopValues, f64)> {
         if !mjd_utc.is_finite() {
             return Err(Error::NonFinite {
                 what: format!("Earth-orientation query date (MJD UTC) for '{}'", self.name),
@@ -451,4 +456,4 @@ impl EopTable {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

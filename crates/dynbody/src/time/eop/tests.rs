@@ -2,7 +2,6 @@
 //! interpolation, the leap second, predictions), corrupt input, and the real file.
 
 use super::*;
-use crate::env::earth_orientation::{EarthOrientation, EarthRotationModel, SECONDS_PER_DAY};
 
 /// Rows of finals2000A.all around the 2016-12-31 leap second, as in the file (187 columns,
 /// with the Bulletin B columns), and prediction rows as some copies have them (trailing
@@ -22,7 +21,7 @@ const SAMPLE_PREDICTIONS: &str = "\
 271114 61723.00
 ";
 
-fn sample_table() -> EopTable {
+pub(crate) fn sample_table() -> EopTable {
     match EopTable::parse(SAMPLE_LINES, "sample") {
         Ok(table) => table,
         Err(error) => panic!("sample lines do not parse: {error}"),
@@ -193,15 +192,6 @@ fn errors() {
         "{outside:?}"
     );
     assert!(matches!(table.at_mjd_utc(f64::NAN), Err(Error::NonFinite { .. })));
-    let orientation = EarthOrientation::new(EarthRotationModel::Iau2006, Some(table));
-    assert!(matches!(
-        orientation.slow_terms(2_451_545.0, 0.0),
-        Err(Error::Ephemeris { .. })
-    ));
-    // Inside: 2016-12-31 12:00 UTC.
-    assert!(orientation
-        .slow_terms(2_457_753.5, 0.5 + 69.184 / SECONDS_PER_DAY)
-        .is_ok());
 }
 
 /// The real finals2000A.all (path in `DYNBODY_FINALS2000A`), whatever its release: the
