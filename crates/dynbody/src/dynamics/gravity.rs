@@ -1,7 +1,7 @@
-//! The gravity hook of the equations of motion. The Gravity Model (ephemerides, spherical
-//! harmonics, apparent acceleration of moving integration frames) comes in a later layer;
-//! this gives the equations of motion empty space, a uniform field, or a point mass at the
-//! integration frame's origin, each with its gradient (for eq. 3.35).
+//! The World-wide gravity hook of the equations of motion: empty space, a uniform field, or
+//! a point mass at the integration frame's origin, each with its gradient (for eq. 3.35).
+//! The planets' gravity (ephemerides, spherical harmonics, the apparent acceleration of
+//! moving integration frames) is `env`'s, added per body through its gravity controls.
 
 use serde::{Deserialize, Serialize};
 

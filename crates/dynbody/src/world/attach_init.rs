@@ -1,6 +1,6 @@
 //! Initialization-time attachment of DynBodies (spec §3.4.5: "Neither the parent nor child
 //! state has been initialized ... Only the MassBody properties are updated in this case").
-//! Momentum-conserving attachment of bodies in flight is a later layer.
+//! Attachment of bodies in flight, conserving momentum, is `attach.rs`.
 
 use super::World;
 use super::BODY;

@@ -63,7 +63,8 @@ pub struct World {
     pub(crate) integrator_kind: IntegratorKind,
     /// One integrator (with its history) per root body; rebuilt when missing.
     pub(crate) integrators: SecondaryMap<BodyId, Integrator>,
-    /// The gravity hook (a full Gravity Model comes later).
+    /// The World-wide gravity hook (none, uniform, point mass); the planets' gravity is the
+    /// environment's, per body.
     pub(crate) gravity: GravityField,
     /// Second derivatives of body frames from the last step.
     pub(crate) derivatives: SecondaryMap<FrameId, FrameDerivatives>,
