@@ -831,3 +831,67 @@ fn removing_a_reference_body_releases_holds_on_it() {
         "b keeps the motion it had: {v:?}"
     );
 }
+
+/// Kinematic holds in a chain (c held to b's port, b to a's port, a to a free-flying
+/// carrier's port), made in the order that a single naive pass over the bodies would get
+/// wrong: after every step each held structure sits exactly at its offset on its reference
+/// (1e-12 m: a few compositions of O(10) m numbers), so every hold was applied after the
+/// hold it depends on. Holding the reference's tree back to the held tree is a cycle: the
+/// step refuses it and changes nothing.
+#[test]
+fn kinematic_holds_in_a_chain_apply_in_dependency_order() {
+    let s = Spec {
+        mass: 10.0,
+        com: Vector3::zeros(),
+        t_sb: LeftQuaternion::identity(),
+        moments: [6.0, 7.0, 8.0],
+        point: (Vector3::new(1.0, 0.0, 0.0), LeftQuaternion::identity()),
+        state: (
+            Vector3::new(1.0, 2.0, 3.0),
+            Vector3::new(0.5, -0.25, 0.0),
+            LeftQuaternion::identity(),
+            Vector3::new(0.0, 0.0, 0.2),
+        ),
+    };
+    let mut w = World::new();
+    w.add_frame("inertial", None, true).unwrap();
+    // Created last-to-first, so the bodies' own order is the reverse of the holds' order.
+    let c = add(&mut w, "c", &s);
+    let b = add(&mut w, "b", &s);
+    let a = add(&mut w, "a", &s);
+    let carrier = add(&mut w, "carrier", &s);
+    for body in [c, b, a, carrier] {
+        set_full_state(&mut w, body, &s);
+        w.register_vehicle_point(body, "port").unwrap();
+    }
+    let offset = Pose::new(Vector3::new(0.5, 0.0, 0.0), Matrix3::identity(), || {
+        "offset".into()
+    })
+    .unwrap();
+    let structure = |w: &World, body: BodyId| w.body(body).unwrap().structure();
+    let port = |w: &World, name: &str| w.frame_id(&format!("{name}.port")).unwrap();
+    let holds = [(c, "b"), (b, "a"), (a, "carrier")];
+    for &(held, on) in &holds {
+        let (reference, frame) = (port(&w, on), structure(&w, held));
+        w.attach_to_frame(held, reference, frame, offset).unwrap();
+    }
+    let step = dynbody::time::duration_from_seconds(0.5, "step").unwrap();
+    for _ in 0..4 {
+        w.step(step).unwrap();
+        for &(held, on) in &holds {
+            let here = w.relative_state(structure(&w, held), port(&w, on)).unwrap();
+            assert!(
+                (here.position - offset.position()).norm() < 1e-12 && here.velocity.norm() < 1e-12,
+                "{held:?} on {on}: {here:?}"
+            );
+        }
+    }
+    // The carrier held to c's port: a cycle of holds.
+    let (reference, frame) = (port(&w, "c"), structure(&w, carrier));
+    w.attach_to_frame(carrier, reference, frame, offset).unwrap();
+    let time = w.clock().elapsed();
+    let before = w.relative_state(structure(&w, c), port(&w, "b")).unwrap();
+    assert!(matches!(w.step(step), Err(Error::Cycle { .. })));
+    assert_eq!(w.clock().elapsed(), time);
+    assert_eq!(w.relative_state(structure(&w, c), port(&w, "b")).unwrap(), before);
+}
