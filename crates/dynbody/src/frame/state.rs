@@ -65,6 +65,17 @@ impl FrameState {
         Ok(s)
     }
 
+    /// True when every element (position, velocity, angular velocity, the attitude matrix)
+    /// is finite: a state derived from finite states can still overflow.
+    pub fn is_finite(&self) -> bool {
+        self.position
+            .iter()
+            .chain(self.velocity.iter())
+            .chain(self.ang_vel.iter())
+            .chain(self.t_parent_this.iter())
+            .all(|v| v.is_finite())
+    }
+
     /// The attitude `T_reference_this` as a left quaternion.
     pub fn attitude(&self) -> &LeftQuaternion {
         &self.attitude

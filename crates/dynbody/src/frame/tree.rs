@@ -199,13 +199,7 @@ impl FrameTree {
                 match mode {
                     Reparent::PreserveWorldState => {
                         let state = self.relative_state(id, p)?;
-                        let finite = state
-                            .position
-                            .iter()
-                            .chain(state.velocity.iter())
-                            .chain(state.ang_vel.iter())
-                            .all(|v| v.is_finite());
-                        if !finite {
+                        if !state.is_finite() {
                             return Err(Error::NonFinite {
                                 what: format!(
                                     "state of frame '{}' relative to its new parent '{}' (it overflows)",

@@ -68,15 +68,7 @@ impl World {
         for body in self.bodies.values() {
             for body_frame in &body.frames {
                 let frame = self.frames.get(body_frame.frame)?;
-                let state = frame.state();
-                let finite = state
-                    .position
-                    .iter()
-                    .chain(state.velocity.iter())
-                    .chain(state.ang_vel.iter())
-                    .chain(state.matrix().iter())
-                    .all(|v| v.is_finite());
-                if !finite {
+                if !frame.state().is_finite() {
                     return Err(Error::NonFinite {
                         what: format!("{}: the state of frame '{}' overflows", what(), frame.name()),
                     });
