@@ -832,15 +832,9 @@ fn removing_a_reference_body_releases_holds_on_it() {
     );
 }
 
-/// Kinematic holds in a chain (c held to b's port, b to a's port, a to a free-flying
-/// carrier's port), made in the order that a single naive pass over the bodies would get
-/// wrong: after every step each held structure sits exactly at its offset on its reference
-/// (1e-12 m: a few compositions of O(10) m numbers), so every hold was applied after the
-/// hold it depends on. Holding the reference's tree back to the held tree is a cycle: the
-/// step refuses it and changes nothing.
-#[test]
-fn kinematic_holds_in_a_chain_apply_in_dependency_order() {
-    let s = Spec {
+/// A body moving and turning in the inertial frame (the kinematic-hold tests).
+fn moving_spec() -> Spec {
+    Spec {
         mass: 10.0,
         com: Vector3::zeros(),
         t_sb: LeftQuaternion::identity(),
@@ -852,7 +846,18 @@ fn kinematic_holds_in_a_chain_apply_in_dependency_order() {
             LeftQuaternion::identity(),
             Vector3::new(0.0, 0.0, 0.2),
         ),
-    };
+    }
+}
+
+/// Kinematic holds in a chain (c held to b's port, b to a's port, a to a free-flying
+/// carrier's port), made in the order that a single naive pass over the bodies would get
+/// wrong: after every step each held structure sits exactly at its offset on its reference
+/// (1e-12 m: a few compositions of O(10) m numbers), so every hold was applied after the
+/// hold it depends on. Holding the reference's tree back to the held tree is a cycle: the
+/// step refuses it and changes nothing.
+#[test]
+fn kinematic_holds_in_a_chain_apply_in_dependency_order() {
+    let s = moving_spec();
     let mut w = World::new();
     w.add_frame("inertial", None, true).unwrap();
     // Created last-to-first, so the bodies' own order is the reverse of the holds' order.
@@ -894,4 +899,56 @@ fn kinematic_holds_in_a_chain_apply_in_dependency_order() {
     assert!(matches!(w.step(step), Err(Error::Cycle { .. })));
     assert_eq!(w.clock().elapsed(), time);
     assert_eq!(w.relative_state(structure(&w, c), port(&w, "b")).unwrap(), before);
+}
+
+/// A kinematic attachment whose held state overflows (an offset of 1.7e308 m along x and y
+/// in a frame turned 45° about z: 1.41 × f64::MAX along y) is refused and keeps nothing: no hold, the same states, and
+/// the next steps are bit-identical to those of a World that was never asked (the stateful
+/// test found a refused hold that stayed in place and stopped the body's integration).
+#[test]
+fn a_refused_kinematic_attachment_keeps_nothing() {
+    let s = moving_spec();
+    let build = || {
+        let mut w = World::new();
+        let root = w.add_frame("inertial", None, true).unwrap();
+        let far = w.add_frame("far", Some(root), true).unwrap();
+        let (c, s45) = (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2);
+        let turned = Matrix3::new(c, s45, 0.0, -s45, c, 0.0, 0.0, 0.0, 1.0);
+        let q = LeftQuaternion::from_matrix(&turned, || "far".into()).unwrap();
+        let at = FrameState::new(
+            Vector3::new(100.0, 0.0, 0.0),
+            Vector3::zeros(),
+            q,
+            Vector3::zeros(),
+            || "far".into(),
+        )
+        .unwrap();
+        w.set_frame_state(far, at).unwrap();
+        let body = add(&mut w, "b", &s);
+        set_full_state(&mut w, body, &s);
+        (w, body, far)
+    };
+    let (mut w, body, far) = build();
+    let (mut twin, _, _) = build();
+    let structure = w.body(body).unwrap().structure();
+    let huge = Pose::new(
+        Vector3::new(f64::MAX, f64::MAX, 1e200),
+        Matrix3::identity(),
+        || "offset".into(),
+    )
+    .unwrap();
+    let before = *w.frames().get(structure).unwrap().state();
+    let refused = w.attach_to_frame(body, far, structure, huge);
+    assert!(matches!(refused, Err(Error::NonFinite { .. })), "{refused:?}");
+    assert!(w.kinematic_link(body).unwrap().is_none());
+    assert_eq!(*w.frames().get(structure).unwrap().state(), before);
+    let step = dynbody::time::duration_from_seconds(0.375, "step").unwrap();
+    for _ in 0..3 {
+        w.step(step).unwrap();
+        twin.step(step).unwrap();
+    }
+    assert_eq!(
+        w.frames().get(structure).unwrap().state(),
+        twin.frames().get(structure).unwrap().state()
+    );
 }

@@ -66,8 +66,11 @@ impl World {
         self.link_bodies(child, parent, pose)
     }
 
-    /// Recomputes the pre-order member list of a root's tree.
+    /// Recomputes the pre-order member list of a root's tree. The trees' membership decides
+    /// which held tree a reference frame belongs to, so the order of the kinematic holds is
+    /// recomputed at the next step.
     pub(crate) fn rebuild_tree(&mut self, root: BodyId) {
+        self.kinematic_generation += 1;
         let mut order = Vec::with_capacity(self.bodies[root].tree.len() + 1);
         let mut stack = vec![root];
         while let Some(b) = stack.pop() {

@@ -18,8 +18,31 @@ impl World {
     /// the frame's motion) and after every step; the tree is not integrated meanwhile.
     ///
     /// Rules: `body`'s tree is a root tree with full state; `body_frame` belongs to it;
-    /// `reference` is not a frame of the same tree (nor below one of its frames).
+    /// `reference` is not a frame of the same tree (nor below one of its frames); the held
+    /// states are finite (an offset of 1e308 m overflows). On any error nothing changes: the
+    /// hold is not kept (it runs as a [`World::transaction`]).
     pub fn attach_to_frame(
+        &mut self,
+        body: BodyId,
+        reference: FrameId,
+        body_frame: FrameId,
+        offset: Pose,
+    ) -> Result<()> {
+        let what = || {
+            format!(
+                "kinematic attachment of body '{}'",
+                self.body_name_or_handle(body)
+            )
+        };
+        let what = what();
+        self.transaction(
+            || what.clone(),
+            |world| world.attach_to_frame_in_transaction(body, reference, body_frame, offset),
+        )
+    }
+
+    /// [`Self::attach_to_frame`] without the transaction.
+    fn attach_to_frame_in_transaction(
         &mut self,
         body: BodyId,
         reference: FrameId,

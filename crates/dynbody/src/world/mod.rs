@@ -98,8 +98,8 @@ pub struct World {
     /// When the slow Earth-orientation terms were last computed.
     #[serde(skip)]
     pub(crate) environment_slow_time: Option<crate::env::EnvironmentTime>,
-    /// Counts the changes of the set of kinematic holds (with the frame tree's shape, the
-    /// key of `kinematic_order`).
+    /// Counts the changes of the set of kinematic holds and of the bodies' trees (with the
+    /// frame tree's shape, the key of `kinematic_order`).
     #[serde(skip)]
     pub(crate) kinematic_generation: u64,
     /// The held trees in the order their holds apply (see `order_kinematic_holds`).

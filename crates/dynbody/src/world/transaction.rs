@@ -52,6 +52,9 @@ impl World {
             self.integrators = saved.integrators;
             self.derivatives = saved.derivatives;
             self.user_states = saved.user_states;
+            // The frame tree's shape counter went back with it: the cached order of the
+            // kinematic holds may have been computed for a shape that no longer exists.
+            self.kinematic_order_key = None;
         }
         result
     }
