@@ -41,7 +41,9 @@ Conventions (the same as JEOD's; ``dynbody docs conventions`` prints them all):
   state, whatever the order of the list; :meth:`World.initialize` applies one state
   initialization now (also between steps). A state is given relative to any frame (the
   reference's motion included), a vehicle's LVLH frame, the NED frame of a geodetic site, or
-  by orbital elements.
+  by orbital elements. These dicts — and those of :meth:`World.add_load`,
+  :meth:`Simulation.add_event`, :meth:`Simulation.add_trigger` and
+  :meth:`Simulation.set_recording` — are spelled exactly as the entries of a scenario file.
 - Orbits: :func:`orbital_elements` (every Keplerian element of a state, Vallado's RV2COE with
   the singular cases resolved), JEOD's numbered element sets 1–6, 10, 11
   (:func:`state_from_elements`, :func:`elements_from_state`, :func:`element_set_fields`) and

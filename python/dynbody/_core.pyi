@@ -42,8 +42,14 @@ _CollectedLoads = dict[str, dict[str, _Vec] | _Vec]
 _FrameDerivatives = dict[str, _Vec]
 # ``World.apply_actions`` / ``World.initialize`` dicts (keys in the docstrings; any values,
 # checked by the extension) and the report: {"applied": [action names], "passes": n}.
+# Specs spelled as the entries of a scenario file (docs/scenarios.md): a body action
+# ({"initialize" | "attach" | "set_mass": ...}), an [[initializers]] entry, an [[events]]
+# entry, a [[triggers]] entry, a [[loads]] entry.
 _BodyActionSpec = dict[str, Any]
 _StateInitSpec = dict[str, Any]
+_EventSpec = dict[str, Any]
+_TriggerSpec = dict[str, Any]
+_LoadSpec = dict[str, Any]
 _ActionReport = dict[str, list[str] | int]
 # A planet shape: "wgs84", a sphere radius (m) or {"equatorial_radius": m, "flattening": f}.
 _PlanetShape = str | float | dict[str, float]
@@ -490,6 +496,7 @@ class World:
     def set_user_states(self, body: str, initial: _FloatSequence, derivative: _UserStateDerivative) -> None: ...
     def user_states(self, body: str) -> list[float] | None: ...
     # loads
+    def add_load(self, spec: _LoadSpec | None = None, **fields: Any) -> None: ...
     def add_force(self, body: str, name: str, value: _ArrayLike, category: _LoadCategory = "effector") -> None: ...
     def add_torque(self, body: str, name: str, value: _ArrayLike, category: _LoadCategory = "effector") -> None: ...
     def add_wrench(
@@ -533,11 +540,11 @@ class World:
         body: str,
         source: str,
         *,
-        active: bool = True,
-        spherical: bool = False,
+        active: bool | None = None,
+        spherical: bool | None = None,
         degree: int | None = None,
         order: int | None = None,
-        gradient: bool = False,
+        gradient: bool | None = None,
     ) -> None: ...
     def set_gravity_controls(
         self, body: str, controls: Iterable[_GravityControlSpec], gradient_torque: bool = False
@@ -606,8 +613,11 @@ class Simulation:
         distance: float,
         *,
         reference: str | None = None,
-        when: Literal["approach", "departure"] = "approach",
+        when: Literal["approach", "departure"] | None = None,
     ) -> None: ...
+    def add_event(self, spec: _EventSpec | None = None, **fields: Any) -> None: ...
+    def add_trigger(self, spec: _TriggerSpec | None = None, **fields: Any) -> None: ...
+    def set_recording(self, spec: dict[str, Any] | None = None, **fields: Any) -> None: ...
     def clear_frame_switches(self) -> None: ...
     @property
     def frame_switches(self) -> list[_FrameSwitchInfo]: ...

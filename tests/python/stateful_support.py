@@ -662,6 +662,55 @@ def assert_identity(label, s):
     assert np.array_equal(s.matrix, np.eye(3)), f"{label}: matrix {s.matrix}"
 
 
+# --- the scenario spelling of specs -------------------------------------------------------------
+# The keyword forms of the Python methods (an attitude as matrix= / quaternion= / euler=(seq,
+# rad); mass axes as t_struct_body= / body_euler=) moved into the spelling of a scenario file,
+# which the dicts of World.apply_actions and World.initialize use. Each form given stays one
+# key (two forms stay two: still a broken rule); a malformed value stays malformed.
+
+ATTITUDE_FORMS = ("matrix", "quaternion", "right_quaternion", "euler")
+
+
+def euler_table(pair):
+    """{"euler_sequence", "euler_angles_deg"} of a (sequence, radians) pair."""
+    try:
+        sequence, angles = pair
+        return {"euler_sequence": sequence, "euler_angles_deg": np.degrees(np.asarray(angles, dtype=float))}
+    except (TypeError, ValueError):
+        return {"euler_sequence": pair}
+
+
+def attitude_table(kw):
+    table = {form: kw[form] for form in ATTITUDE_FORMS[:3] if form in kw}
+    if "euler" in kw:
+        table.update(euler_table(kw["euler"]))
+    return table
+
+
+def spec_attitude(kw, key="attitude"):
+    """`kw` with its attitude keywords moved into the table `key`."""
+    out = {k: v for k, v in kw.items() if k not in ATTITUDE_FORMS}
+    table = attitude_table(kw)
+    if table:
+        out[key] = table
+    return out
+
+
+def spec_mass(kw):
+    """Mass-property keywords in the spelling of [[bodies]] / set_mass."""
+    out = {k: v for k, v in kw.items() if k not in ("t_struct_body", "body_euler", "principal_axes")}
+    axes = {}
+    if "t_struct_body" in kw:
+        axes["matrix"] = kw["t_struct_body"]
+    if "body_euler" in kw:
+        axes.update(euler_table(kw["body_euler"]))
+    if axes:
+        out["body_axes"] = axes
+    if "principal_axes" in kw:
+        out["principal_axes"] = {"matrix": kw["principal_axes"]}
+    return out
+
+
 # The strategies, built once.
 VECTOR = vectors()
 QUATERNION = quaternions()

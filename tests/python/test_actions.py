@@ -10,8 +10,19 @@ import numpy as np
 import pytest
 from dynbody import ActionError, DuplicateNameError, InvalidValueError
 
+# The dicts are spelled as the entries of a scenario file (docs/scenarios.md): an action is
+# {"initialize": <an [[initializers]] entry>}, {"attach": ...} or {"set_mass": ...}.
 ELEMENTS = {
     "set": 2,
+    "semi_major_axis": 6778137.0,
+    "eccentricity": 0.0005,
+    "inclination_deg": 51.64,
+    "raan_deg": 45.0,
+    "arg_periapsis_deg": 30.0,
+    "mean_anomaly_deg": 10.0,
+}
+# The same set in radians, as dynbody.state_from_elements takes it.
+ELEMENTS_RAD = {
     "semi_major_axis": 6778137.0,
     "eccentricity": 0.0005,
     "inclination": math.radians(51.64),
@@ -21,28 +32,29 @@ ELEMENTS = {
 }
 TARGET_ORBIT = {
     "name": "target_orbit",
-    "state": {"body": "target", "reference": "Earth.inertial", "elements": ELEMENTS},
+    "initialize": {"body": "target", "reference": "Earth.inertial", "elements": ELEMENTS},
 }
 TARGET_ATTITUDE = {
     "name": "target_attitude",
-    "state": {
+    "initialize": {
         "body": "target",
         "reference": "Earth.inertial",
-        "euler": ("yaw_pitch_roll", [0.1, 0.2, -0.05]),
+        "attitude": {"euler_sequence": "yaw_pitch_roll", "euler_angles_deg": np.degrees([0.1, 0.2, -0.05])},
         "ang_vel": [0.0, -0.0011, 0.0],
     },
 }
-LVLH = {"lvlh": {"vehicle": "target", "planet": "Earth"}}
+LVLH = {"vehicle": "target", "planet": "Earth"}
+CHASER_QUATERNION = dynbody.left_quaternion_from_axis_angle([0.0, 0.0, 1.0], 0.3)
 CHASER_STATE = {
     "body": "chaser",
     "frame": "composite_body",
-    "reference": LVLH,
+    "lvlh": LVLH,
     "position": [-150.0, 2.0, 10.0],
     "velocity": [0.05, 0.0, -0.01],
-    "quaternion": dynbody.left_quaternion_from_axis_angle([0.0, 0.0, 1.0], 0.3),
+    "attitude": {"quaternion": CHASER_QUATERNION},
     "ang_vel": [0.0, 0.001, 0.0],
 }
-CHASER = {"name": "chaser_lvlh", "state": CHASER_STATE}
+CHASER = {"name": "chaser_lvlh", "initialize": CHASER_STATE}
 
 
 def make_world():
@@ -100,7 +112,7 @@ def check_chaser(w, state=CHASER_STATE):
     150 m: 1e-10 m/s; the attitude a product of two rotations (4ε per element: 1e-15); the
     rate differences of ≈ 1e-3 rad/s (ulp 2e-19): 1e-17 rad/s."""
     position, velocity, matrix, ang_vel = lvlh_relative(w, "chaser.composite_body", "target")
-    expected = dynbody.matrix_from_left_quaternion(state["quaternion"])
+    expected = dynbody.matrix_from_left_quaternion(state["attitude"]["quaternion"])
     assert np.max(np.abs(position - state["position"])) <= 1e-8
     assert np.max(np.abs(velocity - state["velocity"])) <= 1e-10
     assert np.max(np.abs(matrix - expected)) <= 1e-15
@@ -118,8 +130,10 @@ def test_order_does_not_matter():
     for body in ["target", "chaser"]:
         assert w1.propagate_state(body) == ["position", "velocity", "attitude", "rate"]
     # The target is where its elements put it: the engine's own conversion (the reference is
-    # the integration frame, so the composition is with the identity: exact).
-    r, v = dynbody.state_from_elements(2, {k: x for k, x in ELEMENTS.items() if k != "set"}, w1.planet_mu("Earth"))
+    # the integration frame, so the composition is with the identity). The degrees of the
+    # action and the radians here are both converted by f64 to_radians / math.radians (the
+    # same correctly rounded product): exact.
+    r, v = dynbody.state_from_elements(2, ELEMENTS_RAD, w1.planet_mu("Earth"))
     s = w1.relative_state("target.composite_body", "Earth.inertial")
     assert np.array_equal(s.position, r) and np.array_equal(s.velocity, v)
 
@@ -140,7 +154,7 @@ def test_mass_and_attach_actions_come_first():
             TARGET_ORBIT,
             {
                 "name": "chaser_mass",
-                "mass": {
+                "set_mass": {
                     "body": "chaser",
                     "mass": 1500.0,
                     "center_of_mass": [0.1, 0.0, 0.0],
@@ -164,16 +178,16 @@ def test_cycle_raises_action_error_and_changes_nothing():
     before = snapshot(w)
     a = {
         "name": "chaser_from_target",
-        "state": {"body": "chaser", "reference": LVLH, "position": [-100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]},
+        "initialize": {"body": "chaser", "lvlh": LVLH, "position": [-100.0, 0.0, 0.0], "velocity": [0.0, 0.0, 0.0]},
     }
     b = {
         "name": "target_from_chaser",
-        "state": {
+        "initialize": {
             "body": "target",
             "reference": "chaser.composite_body",
             "position": [100.0, 0.0, 0.0],
             "velocity": [0.0, 0.0, 0.0],
-            "matrix": np.eye(3),
+            "attitude": {"matrix": np.eye(3)},
             "ang_vel": [0.0, 0.0, 0.0],
         },
     }
@@ -231,52 +245,60 @@ def test_ned_and_element_references():
     ned_transform, the elements by state_from_elements (same engine conversion; the
     reference Earth.inertial is the integration frame: exact)."""
     w = make_world()
-    site = {"planet": "Earth", "latitude": 0.5, "longitude": -1.4, "altitude": 400e3, "shape": 6371e3}
+    site = {
+        "planet": "Earth",
+        "latitude_deg": math.degrees(0.5),
+        "longitude_deg": math.degrees(-1.4),
+        "altitude": 400e3,
+        "shape": 6371e3,
+    }
+    # The site in radians again, as dynbody.position_from_geodetic takes it.
+    latitude, longitude = math.radians(site["latitude_deg"]), math.radians(site["longitude_deg"])
     w.apply_actions(
         [
             {
                 "name": "target_ned",
-                "state": {
+                "initialize": {
                     "body": "target",
-                    "reference": {"ned": site},
+                    "ned": site,
                     "position": [10.0, 20.0, -5.0],
                     "velocity": [0.0, 0.0, 0.0],
                 },
             },
             {
                 "name": "chaser_set4",
-                "state": {
+                "initialize": {
                     "body": "chaser",
                     "reference": "Earth.inertial",
-                    "planet_radius": 6.0e6,
                     "elements": {
                         "set": 4,
-                        "inclination": 0.5,
-                        "raan": 1.0,
+                        "planet_radius": 6.0e6,
+                        "inclination_deg": math.degrees(0.5),
+                        "raan_deg": math.degrees(1.0),
                         "periapsis_altitude": 800e3,
                         "apoapsis_altitude": 2000e3,
-                        "arg_periapsis": 2.0,
-                        "true_anomaly": 0.3,
+                        "arg_periapsis_deg": math.degrees(2.0),
+                        "true_anomaly_deg": math.degrees(0.3),
                     },
                 },
             },
         ]
     )
     pfix = w.relative_state("target.composite_body", "Earth.pfix")
-    expected = dynbody.position_from_geodetic(0.5, -1.4, 400e3, shape=6371e3) + dynbody.ned_transform(
-        0.5, -1.4
+    expected = dynbody.position_from_geodetic(latitude, longitude, 400e3, shape=6371e3) + dynbody.ned_transform(
+        latitude, longitude
     ).T @ np.array([10.0, 20.0, -5.0])
     # Differences of 6.8e6 m vectors through the Earth's rotation and back: 1e-8 m (ulp 9.3e-10 m).
     assert np.max(np.abs(pfix.position - expected)) <= 1e-8
     r, v = dynbody.state_from_elements(
         4,
         {
-            "inclination": 0.5,
-            "raan": 1.0,
+            "inclination": math.radians(math.degrees(0.5)),
+            "raan": math.radians(math.degrees(1.0)),
             "periapsis_altitude": 800e3,
             "apoapsis_altitude": 2000e3,
-            "arg_periapsis": 2.0,
-            "true_anomaly": 0.3,
+            "arg_periapsis": math.radians(math.degrees(2.0)),
+            "true_anomaly": math.radians(math.degrees(0.3)),
         },
         w.planet_mu("Earth"),
         planet_radius=6.0e6,
@@ -286,93 +308,104 @@ def test_ned_and_element_references():
 
 
 def test_malformed_actions_are_rejected_before_anything_changes():
+    """The dicts are read by the scenario's own serde types: an unknown or missing key is
+    named with its path, as in a scenario file."""
     w = make_world()
     before = snapshot(w)
     bad = [
-        ([{**TARGET_ORBIT, "colour": "red"}], InvalidValueError, "unknown key 'colour'"),
-        ([{"name": "x", "state": {**CHASER_STATE, "speed": 1.0}}], InvalidValueError, "unknown key 'speed'"),
+        ([{**TARGET_ORBIT, "colour": "red"}], InvalidValueError, r"actions\[0\]\.colour .*unknown field `colour`"),
+        ([{"name": "x", "initialize": {**CHASER_STATE, "speed": 1.0}}], InvalidValueError, "unknown field `speed`"),
         (
-            [
-                {
-                    "name": "x",
-                    "state": {
-                        **CHASER_STATE,
-                        "reference": {"lvlh": {"vehicle": "target", "planet": "Earth", "axes": "jeod"}},
-                    },
-                }
-            ],
+            [{"name": "x", "initialize": {**CHASER_STATE, "lvlh": {**LVLH, "axes": "jeod"}}}],
             InvalidValueError,
-            "unknown key 'axes'",
+            r"initialize\.lvlh\.axes .*unknown field `axes`",
         ),
         (
             [
                 {
                     "name": "x",
-                    "state": {
+                    "initialize": {
                         "body": "target",
                         "reference": "Earth.inertial",
-                        "elements": {**ELEMENTS, "true_anomaly": 0.1},
+                        "elements": {**ELEMENTS, "true_anomaly_deg": 0.1},
                     },
                 }
             ],
             InvalidValueError,
-            "unknown key 'true_anomaly'",
+            "true_anomaly_deg",
         ),
         (
             [
                 {
                     "name": "x",
-                    "state": {
+                    "initialize": {
                         "body": "target",
                         "reference": "Earth.inertial",
-                        "elements": {k: x for k, x in ELEMENTS.items() if k != "raan"},
+                        "elements": {k: x for k, x in ELEMENTS.items() if k != "raan_deg"},
                     },
                 }
             ],
             InvalidValueError,
-            "missing key 'raan'",
+            "raan_deg",
         ),
         (
             [
                 {
                     "name": "x",
-                    "state": {"body": "target", "reference": "Earth.inertial", "elements": {**ELEMENTS, "set": 7}},
+                    "initialize": {"body": "target", "reference": "Earth.inertial", "elements": {**ELEMENTS, "set": 7}},
                 }
             ],
             InvalidValueError,
-            "got 7",
+            "7",
         ),
         (
-            [{"name": "x", "state": {"body": "target", "reference": "Earth.inertial", "position": [1.0, 2.0, 3.0]}}],
+            [
+                {
+                    "name": "x",
+                    "initialize": {"body": "target", "reference": "Earth.inertial", "position": [1.0, 2.0, 3.0]},
+                }
+            ],
             InvalidValueError,
-            "got position",
+            "give position and velocity",
         ),
-        ([{"name": "x", "state": {**CHASER_STATE, "matrix": np.eye(3)}}], InvalidValueError, "at most one"),
-        ([{"name": "x"}], InvalidValueError, "exactly one of 'state', 'attach', 'mass'"),
-        ([{"state": CHASER_STATE}], InvalidValueError, "needs a 'name'"),
+        (
+            [
+                {
+                    "name": "x",
+                    "initialize": {**CHASER_STATE, "attitude": {"quaternion": [1, 0, 0, 0], "matrix": np.eye(3)}},
+                }
+            ],
+            InvalidValueError,
+            "exactly one of quaternion",
+        ),
+        ([{"name": "x"}], InvalidValueError, "exactly one of initialize, attach, set_mass"),
+        ([{"name": "x", "initialize": CHASER_STATE, "set_mass": {}}], InvalidValueError, "set_mass"),
         ([TARGET_ORBIT, {**TARGET_ATTITUDE, "name": "target_orbit"}], DuplicateNameError, "target_orbit"),
         (
-            [{"name": "x", "state": {**CHASER_STATE, "quaternion": [1.0, 0.1, 0.0, 0.0]}}],
+            [{"name": "x", "initialize": {**CHASER_STATE, "attitude": {"quaternion": [1.0, 0.1, 0.0, 0.0]}}}],
             dynbody.InvalidQuaternionError,
             "quaternion",
         ),
         # An error inside an action keeps its class; the message names the action.
         (
-            [{"name": "x", "state": {**CHASER_STATE, "position": [math.nan, 0.0, 0.0]}}, TARGET_ORBIT],
+            [{"name": "x", "initialize": {**CHASER_STATE, "position": [math.nan, 0.0, 0.0]}}, TARGET_ORBIT],
             dynbody.NonFiniteError,
             "body action 'x'",
         ),
         (
-            [{"name": "ghost", "state": {**CHASER_STATE, "body": "nobody"}}],
+            [{"name": "ghost", "initialize": {**CHASER_STATE, "body": "nobody"}}],
             dynbody.UnknownNameError,
             "body action 'ghost'",
         ),
-        ([{"name": "x", "attach": {"child": "chaser", "parent": "target"}}], InvalidValueError, "geometry"),
+        ([{"name": "x", "attach": {"child": "chaser", "parent": "target"}}], InvalidValueError, "child_point"),
         (
-            [{"name": "x", "mass": {"body": "chaser", "mass": 1.0, "center_of_mass": [0, 0, 0]}}],
+            [{"name": "x", "set_mass": {"body": "chaser", "mass": 1.0, "center_of_mass": [0, 0, 0]}}],
             InvalidValueError,
             "exactly one of inertia",
         ),
+        # Types are those of a scenario file: a bool is only a bool, three numbers are three.
+        ([{"name": "x", "initialize": {**CHASER_STATE, "position": [1.0, 2.0]}}], InvalidValueError, "length 2"),
+        ([{"name": "x", "initialize": {**CHASER_STATE, "position": "far"}}], TypeError, "invalid type"),
     ]
     for actions, error, text in bad:
         with pytest.raises(error, match=text):
@@ -380,10 +413,10 @@ def test_malformed_actions_are_rejected_before_anything_changes():
         assert snapshot(w) == before, actions
     with pytest.raises(TypeError, match="list of action dicts"):
         w.apply_actions(TARGET_ORBIT)
-    with pytest.raises(TypeError, match="must be a str"):
+    with pytest.raises(TypeError, match="invalid type"):
         w.initialize({**CHASER_STATE, "body": 3})
-    with pytest.raises(InvalidValueError, match="reference"):
-        w.initialize({k: x for k, x in CHASER_STATE.items() if k != "reference"})
+    with pytest.raises(InvalidValueError, match="exactly one of reference, lvlh, ned"):
+        w.initialize({k: x for k, x in CHASER_STATE.items() if k != "lvlh"})
     assert snapshot(w) == before
 
 

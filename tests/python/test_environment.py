@@ -382,7 +382,7 @@ def test_gravity_control_errors(earth_world):
         lambda: w.set_gravity_controls("craft", [{"source": "Earth"}, {"source": "Earth"}]),
     )
     raises_unchanged(
-        w, InvalidValueError, "'degre'", lambda: w.set_gravity_controls("craft", [{"source": "Earth", "degre": 2}])
+        w, InvalidValueError, "`degre`", lambda: w.set_gravity_controls("craft", [{"source": "Earth", "degre": 2}])
     )
     raises_unchanged(w, InvalidValueError, "source", lambda: w.set_gravity_controls("craft", [{"degree": 2}]))
     raises_unchanged(

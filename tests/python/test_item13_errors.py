@@ -259,7 +259,7 @@ def test_item10_a_simulation_time_too_large_is_an_invalid_value_error():
     sim = dynbody.Simulation.from_toml(BASE, "s.toml")
     with pytest.raises(InvalidValueError, match="argument 'seconds'"):
         sim.run_until(HUGE)
-    with pytest.raises(InvalidValueError, match="argument 'distance'"):
+    with pytest.raises(InvalidValueError, match="frame switch distance .*too large for a float"):
         sim.add_frame_switch("a", "space", HUGE)
     assert sim.time == 0.0 and sim.frame_switches == []
 

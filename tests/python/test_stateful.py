@@ -74,6 +74,8 @@ from stateful_support import (
     name_tag_for_new,
     resolve_name,
     snapshot_diff,
+    spec_attitude,
+    spec_mass,
     world_snapshot,
     worst,
 )
@@ -1242,7 +1244,9 @@ class WorldMachine(RuleBasedStateMachine):
         outside = [f for f in [*self.inertial_frames(), "R"] if f in self.frame_names()]
         reference = outside[data.draw(INDEX, label="reference") % len(outside)]
         frame = data.draw(SHORT_BODY_FRAMES, label="frame")
-        spec = {"body": body, "frame": frame, "reference": reference, **data.draw(FULL_STATES, label="state")}
+        spec = spec_attitude(
+            {"body": body, "frame": frame, "reference": reference, **data.draw(FULL_STATES, label="state")}
+        )
         self.mut(f"initialize({spec!r})", lambda w: w.initialize(spec), GOOD)
 
     @rule(data=st.data())
@@ -1740,8 +1744,9 @@ class WorldMachine(RuleBasedStateMachine):
             tags.append(BAD)
         if kind == "no values":
             tags.append(BAD)
+        spec = spec_attitude(spec)
         if data.draw(BOOLEANS, label="as an action"):
-            actions = [{"name": "init", "state": spec}]
+            actions = [{"name": "init", "initialize": spec}]
             self.mut(f"apply_actions({actions!r})", lambda w: w.apply_actions(actions), worst(*tags))
         else:
             self.mut(f"initialize({spec!r})", lambda w: w.initialize(spec), worst(*tags))
@@ -1756,14 +1761,15 @@ class WorldMachine(RuleBasedStateMachine):
                 t, props = data.draw(MASS_PROPERTIES, label="properties")
                 body = self.pick_body(data)
                 tags += [t, name_tag_for_lookup(body, self.bodies)]
-                actions.append({"name": f"m{i}", "mass": {"body": body, **props}})
+                actions.append({"name": f"m{i}", "set_mass": {"body": body, **spec_mass(props)}})
             else:
                 child, parent = self.pick_body(data, "child"), self.pick_body(data, "parent")
                 tags += self.attach_tags(child, parent)
                 if worst(*tags) == GOOD and self.w.parent_body(child) is not None:
                     tags.append(BAD)
                 geometry = self.draw_geometry(data, child, parent, tags)
-                actions.append({"name": f"a{i}", "attach": {"child": child, "parent": parent, **geometry}})
+                attach = {"child": child, "parent": parent, **spec_attitude(geometry, key="orientation")}
+                actions.append({"name": f"a{i}", "attach": attach})
         fault = 9 - data.draw(COUNTS[9], label="fault")
         if fault == 0:
             actions.append(dict(actions[0]))  # a duplicate name

@@ -174,7 +174,6 @@ pub mod float_arg {
     extractors!(
         altitude,
         angle,
-        distance,
         duration,
         eccentricity,
         latitude,

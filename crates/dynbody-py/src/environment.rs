@@ -13,7 +13,7 @@ use std::sync::Arc;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyString};
 
 use dynbody::env::{
     naif_id, naif_name, EarthOrientation, EarthRotationModel, EnvironmentSpec, EopTable, EphemerisSource,
@@ -720,9 +720,6 @@ impl PyGravityField {
 
 /// The keys of a planet dict of `World.set_environment`.
 const PLANET_KEYS: &str = "name, mu, gravity_field, rotation, eop, position";
-/// The keys of a gravity-control dict.
-const CONTROL_KEYS: &str = "source, active, spherical, degree, order, gradient";
-
 /// The `(key, value)` pairs of `obj`, a dict with str keys (each one of `allowed`, a
 /// comma-separated list); `what` names the dict in errors. None values count as absent.
 fn dict_entries<'py>(
@@ -768,12 +765,6 @@ fn str_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<String
     }
 }
 
-fn bool_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<bool> {
-    value
-        .extract::<bool>()
-        .map_err(|_| type_error(what, key, "a bool", value))
-}
-
 fn float_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
     if value.is_instance_of::<PyString>() || value.is_instance_of::<PyBool>() {
         return Err(type_error(what, key, "a number", value));
@@ -781,25 +772,6 @@ fn float_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<f64>
     crate::convert::float_or(value, &format!("{what} '{key}'"), || {
         type_error(what, key, "a number", value)
     })
-}
-
-/// A degree or order: a non-negative int.
-pub(crate) fn count_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<usize> {
-    // Any integer (Python's or numpy's, through __index__), but not a bool or a float.
-    if value.is_instance_of::<PyBool>() || value.is_instance_of::<PyFloat>() {
-        return Err(type_error(what, key, "an int", value));
-    }
-    let n: i64 = match value.extract() {
-        Ok(n) => n,
-        Err(_) if value.is_instance_of::<PyInt>() => {
-            return Err(invalid_value(
-                format!("{what} '{key}'"),
-                format!("{value} is out of range"),
-            ))
-        }
-        Err(_) => return Err(type_error(what, key, "an int", value)),
-    };
-    usize::try_from(n).map_err(|_| invalid_value(format!("{what} '{key}'"), format!("must be ≥ 0, got {n}")))
 }
 
 /// The rotation names of a planet dict.
@@ -909,32 +881,7 @@ pub(crate) fn environment_spec(
     })
 }
 
-/// One gravity-control dict (`index` in the list of body `body`).
-pub(crate) fn gravity_control_arg(
-    obj: &Bound<'_, PyAny>,
-    body: &str,
-    index: usize,
-) -> PyResult<GravityControl> {
-    let what = format!("gravity control {index} of body '{body}'");
-    let entries = dict_entries(obj, &what, CONTROL_KEYS)?;
-    let Some((_, source)) = entries.iter().find(|(k, _)| k == "source") else {
-        return Err(invalid_value(what, "needs a 'source' (a planet's name)"));
-    };
-    let mut control = GravityControl::new(&str_value(&what, "source", source)?);
-    for (key, value) in &entries {
-        match key.as_str() {
-            "active" => control.active = bool_value(&what, key, value)?,
-            "spherical" => control.spherical = bool_value(&what, key, value)?,
-            "gradient" => control.gradient = bool_value(&what, key, value)?,
-            "degree" => control.degree = Some(count_value(&what, key, value)?),
-            "order" => control.order = Some(count_value(&what, key, value)?),
-            _ => {}
-        }
-    }
-    Ok(control)
-}
-
-/// A gravity control as a dict (the keys of [`CONTROL_KEYS`]; degree and order None when
+/// A gravity control as a dict (the keys of a `gravity` entry of `[[bodies]]`; degree and order None when
 /// left to their defaults).
 pub(crate) fn gravity_control_to_py<'py>(
     py: Python<'py>,

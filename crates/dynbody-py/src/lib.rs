@@ -37,6 +37,7 @@ mod mass;
 mod math;
 mod orbit;
 mod simulation;
+mod spec;
 mod time;
 mod world;
 

@@ -28,9 +28,12 @@ use pyo3::types::{PyDict, PyList};
 
 use dynbody::frame::FrameId;
 use dynbody::handles::BodyId;
-use dynbody::sim::{Event, FrameSwitchTrigger, Probe, Simulation, SwitchSense};
+use dynbody::scenario::call;
+use dynbody::scenario::{EventSpec, FrameSwitchSpec, RecordingSpec, TriggerSpec};
+use dynbody::sim::{Event, Probe, Simulation, SwitchSense};
 
 use crate::errors::{invalid_value, to_py, IntoPyResult};
+use crate::spec::{dict_or_kwargs, from_py};
 use crate::world::{PyWorld, SimulationReference};
 
 /// Recorded samples of a run (a snapshot: later steps do not change it).
@@ -547,64 +550,127 @@ impl PySimulation {
         self.finished
     }
 
-    /// Adds a distance-triggered frame switch (JEOD's frame-switch body action): at the end
-    /// of the first step after which the composite centre of mass of ``body``'s tree is
-    /// within (``when="approach"``) or beyond (``"departure"``) ``distance`` (m) of the origin
-    /// of ``reference`` (a frame name; default ``frame``), the tree switches to the
-    /// integration frame ``frame`` (inertial), keeping its state relative to the rest of the
-    /// world, and the multistep integrators restart. Each trigger fires once; see
-    /// ``frame_switches``.
+    /// Adds a distance-triggered frame switch (JEOD's frame-switch body action; a
+    /// ``[[frame_switches]]`` entry of a scenario file): at the end of the first step after
+    /// which the composite centre of mass of ``body``'s tree is within (``when="approach"``)
+    /// or beyond (``"departure"``) ``distance`` (m) of the origin of ``reference`` (a frame
+    /// name; default ``frame``), the tree switches to the integration frame ``frame``
+    /// (inertial), keeping its state relative to the rest of the world, and the multistep
+    /// integrators restart. Each trigger fires once; see ``frame_switches``.
     ///
     /// Raises UnknownNameError (body, frame, reference), TopologyError (``frame`` not
-    /// inertial), InvalidValueError (``distance`` not > 0, ``when``), NonFiniteError.
-    #[pyo3(signature = (body, frame, distance, *, reference=None, when="approach"))]
+    /// inertial), InvalidValueError (``distance`` not > 0, ``when``), NonFiniteError,
+    /// TypeError.
+    #[pyo3(signature = (body, frame, distance, *, reference=None, when=None))]
     fn add_frame_switch(
         &mut self,
         py: Python<'_>,
-        body: &str,
-        frame: &str,
-        #[pyo3(from_py_with = crate::convert::float_arg::distance)] distance: f64,
-        reference: Option<&str>,
-        when: &str,
+        body: &Bound<'_, PyAny>,
+        frame: &Bound<'_, PyAny>,
+        distance: &Bound<'_, PyAny>,
+        reference: Option<&Bound<'_, PyAny>>,
+        when: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
+        let fields = PyDict::new(py);
+        fields.set_item("body", body)?;
+        fields.set_item("frame", frame)?;
+        fields.set_item("distance", distance)?;
+        fields.set_item("reference", reference)?;
+        fields.set_item("when", when)?;
+        let spec: FrameSwitchSpec = from_py(fields.as_any(), "frame switch")?;
         let world = self.world.bind(py).try_borrow()?;
-        let w = &world.world;
-        let body_id = w.body_id(body).py()?;
-        let frame_id = w.frame_id(frame).py()?;
-        if !w.frames().get(frame_id).py()?.is_inertial() {
-            return Err(to_py(dynbody::Error::NotInertial {
-                frame: frame.to_owned(),
-                purpose: format!("the integration frame of a frame switch of body '{body}'"),
-            }));
-        }
-        let reference_id = match reference {
-            Some(r) => w.frame_id(r).py()?,
-            None => frame_id,
-        };
-        let what = || format!("distance of the frame switch of body '{body}' to '{frame}'");
-        dynbody::Error::check_finite(what, &[distance]).py()?;
-        if distance <= 0.0 {
-            return Err(invalid_value(what(), format!("must be > 0 m, got {distance:?}")));
-        }
-        let sense = match when {
-            "approach" => SwitchSense::Approach,
-            "departure" => SwitchSense::Departure,
-            _ => {
-                return Err(invalid_value(
-                    "argument 'when'".into(),
-                    format!("must be \"approach\" or \"departure\", got '{when}'"),
-                ))
-            }
-        };
+        let trigger = call::frame_switch(&world.world, &spec, "frame switch").py()?;
         drop(world);
-        self.sim.frame_switches.push(FrameSwitchTrigger {
-            body: body_id,
-            frame: frame_id,
-            reference: reference_id,
-            distance,
-            sense,
-            fired_at: None,
-        });
+        self.sim.frame_switches.push(trigger);
+        self.refresh_references(py)
+    }
+
+    /// Schedules an event, spelled as an ``[[events]]`` entry of a scenario file
+    /// (docs/scenarios.md): a dict (or keyword arguments) with ``time`` (s from the start;
+    /// a step ends exactly there) and exactly one action — ``set_load``, ``set_state``,
+    /// ``attach``, ``detach``, ``attach_to_frame``, ``detach_from_frame``, ``set_gravity``,
+    /// ``switch_frame``, ``initialize``, ``set_mass`` — e.g.
+    /// ``sim.add_event(time=30.0, detach={"child": "pod"})``. It is checked against the
+    /// World as it is now. Events at one time apply in the order they were scheduled (the
+    /// scenario's first). Errors it raises when it fires name it ``events[k]``.
+    ///
+    /// Raises InvalidValueError (an unknown or missing key, with its path; a time already
+    /// past or after the end; the rules of the action), UnknownNameError, TopologyError,
+    /// NonFiniteError, TypeError. Nothing changes on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn add_event(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: EventSpec = dict_or_kwargs(py, spec, fields, "event")?;
+        let world = self.world.bind(py).try_borrow()?;
+        let scheduled = call::event(&world.world, &spec, self.sim.duration, "event").py()?;
+        // The schedule's clock is the World's (the simulation's own World is a placeholder
+        // between runs).
+        let now = world.world.clock().elapsed();
+        drop(world);
+        if let Some((time, _)) = scheduled.iter().find(|(time, _)| *time < now) {
+            return Err(invalid_value(
+                format!("event at t = {} s", time.to_seconds()),
+                format!(
+                    "the run is at t = {} s already: it would never happen",
+                    now.to_seconds()
+                ),
+            ));
+        }
+        self.sim.add_events(scheduled).py()?;
+        self.finished = false;
+        self.refresh_references(py)
+    }
+
+    /// Adds a trigger, spelled as a ``[[triggers]]`` entry of a scenario file: a dict (or
+    /// keyword arguments) with an optional ``name``, ``when = {"frame", "reference", "below"
+    /// | "above"}`` (the distance between the two frames' origins, m) and ``then`` (an event's
+    /// action without ``time``), which fires once, after the first step at whose end the
+    /// condition holds. Checked against the World as it is now.
+    ///
+    /// Raises InvalidValueError, UnknownNameError, TopologyError, NonFiniteError,
+    /// TypeError. Nothing changes on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn add_trigger(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: TriggerSpec = dict_or_kwargs(py, spec, fields, "trigger")?;
+        let world = self.world.bind(py).try_borrow()?;
+        let what = format!("triggers[{}]", self.sim.triggers.len());
+        let triggers = call::triggers(&world.world, &spec, &what).py()?;
+        drop(world);
+        self.sim.add_triggers(triggers);
+        self.refresh_references(py)
+    }
+
+    /// Sets what is recorded, spelled as the ``[recording]`` table of a scenario file: a dict
+    /// (or keyword arguments) with ``interval`` (s, a whole multiple of the step),
+    /// ``variables`` (``"<frame>.<item>"``, ``"<frame>@<reference>.<item>"``, …; see
+    /// docs/scenarios.md) and an optional ``file`` (the CLI's CSV). It replaces the
+    /// scenario's recording; allowed only before the run has begun.
+    ///
+    /// Raises InvalidValueError (an unknown key, an interval that is not a multiple of the
+    /// step, a variable the World cannot record, the run has begun), UnknownNameError,
+    /// TypeError. Nothing changes on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn set_recording(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: RecordingSpec = dict_or_kwargs(py, spec, fields, "recording")?;
+        let world = self.world.bind(py).try_borrow()?;
+        let (interval, probes) = call::recording(&world.world, &spec, self.sim.step).py()?;
+        drop(world);
+        self.sim.set_recording(Some(interval), probes).py()?;
+        self.sim.recording_file = spec.file;
         self.refresh_references(py)
     }
 

@@ -9,20 +9,18 @@ use pyo3::types::{PyBytes, PyDict, PyList, PyString};
 
 use dynbody::body::{AttachGeometry, BodyOptions, DynBody, IntegratedFrame, StateItems};
 use dynbody::dynamics::GravityField;
-use dynbody::env::{Environment, GravityControl};
+use dynbody::env::Environment;
 use dynbody::frame::{FrameId, FrameState};
 use dynbody::handles::BodyId;
 use dynbody::integ::IntegratorKind;
 use dynbody::loads::{Load, LoadCategory, LoadId};
 use dynbody::math::{LeftQuaternion, Vector3};
+use dynbody::scenario::{GravityControlSpec, LoadSpec};
 use dynbody::time::{duration_from_seconds, Duration};
 use dynbody::world::World;
 
 use crate::convert::{arg, array4, matrix3, matrix_to_py, vector3, vector_to_py};
-use crate::environment::{
-    count_value, environment_spec, gravity_control_arg, gravity_control_to_py, PyGravityField,
-    VectorAndMatrix,
-};
+use crate::environment::{environment_spec, gravity_control_to_py, PyGravityField, VectorAndMatrix};
 use crate::errors::{invalid_value, unknown_name, IntoPyResult};
 use crate::forms::{self, AttitudeArgs, PropertiesArgs};
 use crate::frames::{depth_first_names, PyFrameState};
@@ -261,7 +259,7 @@ impl PyWorld {
         }
     }
 
-    fn add_load(&mut self, body: &str, name: &str, category: &str, load: Load) -> PyResult<()> {
+    fn insert_load(&mut self, body: &str, name: &str, category: &str, load: Load) -> PyResult<()> {
         let id = self.body_id(body)?;
         let category = category_arg(category)?;
         self.world.add_load(id, name, category, load).py()?;
@@ -935,26 +933,27 @@ impl PyWorld {
     /// passes over the list — each pass applies every one whose reference has the state it
     /// needs — until all are applied. The result does not depend on the order of the list.
     ///
-    /// ``actions``: a list of dicts, each with a ``name`` (unique; used in errors and the
-    /// report) and exactly one of
+    /// ``actions``: a list of dicts spelled as in a scenario file (docs/scenarios.md), each
+    /// with an optional ``name`` (unique; default the initializer's name, else
+    /// ``actions[k]``) and exactly one of
     ///
-    /// - ``"state"``: a state dict, as :meth:`initialize` takes it;
-    /// - ``"attach"``: ``{"child", "parent"}`` and the geometry keywords of
-    ///   :meth:`attach_at_initialization` (``position`` with at most one of ``matrix``,
-    ///   ``quaternion``; or ``child_point`` and ``parent_point``);
-    /// - ``"mass"``: ``{"body", "mass", "center_of_mass"}`` and the inertia and body-axes
-    ///   forms of :meth:`add_body` (``inertia`` / ``principal_moments`` [+
-    ///   ``principal_axes``] / ``inertia_about_structure_origin``, ``t_struct_body`` /
-    ///   ``body_euler``).
+    /// - ``"initialize"``: an ``[[initializers]]`` entry, as :meth:`initialize` takes it;
+    /// - ``"attach"``: an ``[[attachments]]`` entry (``child``, ``parent``, and
+    ///   ``child_point`` with ``parent_point``, or ``position`` with an optional
+    ///   ``orientation``);
+    /// - ``"set_mass"``: the ``set_mass`` event's table (``body``, ``mass``,
+    ///   ``center_of_mass``, one of ``inertia`` / ``principal_moments`` [+
+    ///   ``principal_axes``] / ``inertia_about_structure_origin``, optional ``body_axes``).
     ///
     /// Raises ActionError when the state initializations left never become ready: they wait
     /// for each other in a cycle (the message names the actions of the cycle), or for a state
     /// no action sets (the message names each action, the frame and the items it waits for).
-    /// Raises InvalidValueError (an unknown key — named —, a missing key, a wrong combination
-    /// of values; an action that fails when applied, its message naming the action and the
-    /// engine's reason), DuplicateNameError (two actions of one name), NonFiniteError,
-    /// InvalidQuaternionError, InvalidMatrixError, InvalidInertiaError, UnknownNameError
-    /// (an Euler sequence), TypeError. On any error nothing changes.
+    /// Raises InvalidValueError (an unknown key, a missing key — each with its path —, a
+    /// wrong combination of values; an action that fails when applied, its message naming the
+    /// action and the engine's reason), DuplicateNameError (two actions of one name),
+    /// NonFiniteError, InvalidQuaternionError, InvalidMatrixError, InvalidInertiaError,
+    /// UnknownNameError (an Euler sequence), TypeError (a value of the wrong type). On any
+    /// error nothing changes.
     fn apply_actions<'py>(
         &mut self,
         py: Python<'py>,
@@ -967,40 +966,41 @@ impl PyWorld {
 
     /// Initializes state items of a body frame now — before a run or between steps (a state
     /// override) — relative to any reference, and propagates the body's tree. ``state`` is a
-    /// dict:
+    /// dict spelled as an ``[[initializers]]`` entry of a scenario file (docs/scenarios.md;
+    /// angles in degrees in the keys named ``*_deg``):
     ///
     /// - ``body`` (required) and ``frame``: the subject body frame, by its short name
     ///   (``"composite_body"`` — the default —, ``"structure"``, ``"core_body"``, a vehicle
     ///   point) or its full name (a body frame of the body's tree);
-    /// - ``reference`` (required): a frame name (inertial, planet-fixed, another vehicle's
-    ///   body frame, any frame); ``{"lvlh": {"vehicle": v, "planet": p}}``, the LVLH frame of
-    ///   ``v``'s composite body relative to ``p``'s inertial frame (z to the planet centre,
-    ///   y along −h); or ``{"ned": {"planet": p, "latitude": rad, "longitude": rad,
-    ///   "altitude": m (default 0), "shape": ...}}``, the NED frame of a site fixed in ``p``'s
-    ///   planet-fixed frame (``shape`` as :func:`geodetic_from_position`; default WGS-84 for
-    ///   the Earth, else a sphere of the planet's radius);
+    /// - exactly one reference: ``reference`` (a frame name: inertial, planet-fixed, another
+    ///   vehicle's body frame, any frame); ``lvlh = {"vehicle": v, "planet": p}``, the LVLH
+    ///   frame of ``v``'s composite body relative to ``p``'s inertial frame (z to the planet
+    ///   centre, y along −h); or ``ned = {"planet": p, "latitude_deg", "longitude_deg",
+    ///   "altitude": m, "shape": "wgs84" | "spherical" | radius | {"equatorial_radius",
+    ///   "flattening"}}``, the NED frame of a site fixed in ``p``'s planet-fixed frame
+    ///   (default shape WGS-84 for the Earth, else a sphere of the planet's radius);
     /// - the values, one of: ``position`` (m, reference axes) and ``velocity`` (m/s, the
-    ///   derivative seen in the reference frame) — translational; an attitude
-    ///   T_reference_subject as ``quaternion`` (left, [s, x, y, z]), ``right_quaternion``,
-    ///   ``matrix`` (3, 3) or ``euler`` (``(sequence_name, angles_rad)``) and ``ang_vel``
-    ///   (rad/s, relative to the reference, subject axes) — rotational; all four — full; or
-    ///   ``elements``: ``{"set": n, ...}`` with the values of JEOD's element set n as
-    ///   :func:`state_from_elements` takes them, relative to a planet's inertial or
-    ///   planet-fixed frame (the reference), with ``planet_radius`` (m; default the planet's
-    ///   equatorial radius) for the altitudes of sets 4, 5 and 11.
+    ///   derivative seen in the reference frame) — translational; ``attitude`` (T_reference_subject
+    ///   as ``{"quaternion": [s, x, y, z]}`` (left), ``{"right_quaternion": ...}``,
+    ///   ``{"matrix": rows}`` or ``{"euler_sequence": name, "euler_angles_deg": [..]}``) and
+    ///   ``ang_vel`` (rad/s, relative to the reference, subject axes) — rotational; all four
+    ///   — full; or ``elements``: ``{"set": n, ...}`` with JEOD's element set n
+    ///   (``semi_major_axis``, ``inclination_deg``, …; ``planet_radius`` for the altitudes of
+    ///   sets 4, 5 and 11), relative to a planet's inertial or planet-fixed frame (the
+    ///   ``reference``).
     ///
     /// The state relative to the integration frame follows by composition with the
     /// reference's state (its motion included: ω × r for rotating frames).
     ///
     /// Raises ActionError (the reference needs a state that is not initialized yet, e.g. a
     /// vehicle's LVLH frame before the vehicle has a position and velocity),
-    /// InvalidValueError (an unknown key — named —, a missing key, a wrong combination of
-    /// values, a reference in the body's own tree, elements relative to a frame that is not a
-    /// planet's, no environment for LVLH / NED / elements), UnknownNameError, TopologyError,
-    /// NonFiniteError, InvalidQuaternionError, InvalidMatrixError, TypeError. On any error
-    /// nothing changes.
+    /// InvalidValueError (an unknown key, a missing key — each with its path —, a wrong
+    /// combination of values, a reference in the body's own tree, elements relative to a
+    /// frame that is not a planet's, no environment for LVLH / NED / elements),
+    /// UnknownNameError, TopologyError, NonFiniteError, InvalidQuaternionError,
+    /// InvalidMatrixError, TypeError. On any error nothing changes.
     fn initialize(&mut self, state: &Bound<'_, PyAny>) -> PyResult<()> {
-        let init = crate::actions::state_init(state, "argument 'state'".to_owned())?;
+        let init = crate::actions::state_init(state, "argument 'state'")?;
         self.world.initialize_now(&init).py()
     }
 
@@ -1484,38 +1484,47 @@ impl PyWorld {
     /// Raises UnknownNameError (body, source), InvalidValueError (no environment; degree
     /// above the field's maximum — naming the field —, order above the degree, harmonics of
     /// a planet without a field), TypeError. Nothing changes on error.
-    #[pyo3(signature = (body, source, *, active=true, spherical=false, degree=None, order=None, gradient=false))]
+    #[pyo3(signature = (body, source, *, active=None, spherical=None, degree=None, order=None, gradient=None))]
     #[allow(clippy::too_many_arguments)]
     fn set_gravity_control(
         &mut self,
+        py: Python<'_>,
         body: &str,
-        source: &str,
-        active: bool,
-        spherical: bool,
+        source: &Bound<'_, PyAny>,
+        active: Option<&Bound<'_, PyAny>>,
+        spherical: Option<&Bound<'_, PyAny>>,
         degree: Option<&Bound<'_, PyAny>>,
         order: Option<&Bound<'_, PyAny>>,
-        gradient: bool,
+        gradient: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<()> {
         let id = self.body_id(body)?;
-        let what = format!("gravity control of body '{body}' for source '{source}'");
-        let control = GravityControl {
-            source: source.to_owned(),
-            active,
-            spherical,
-            degree: degree.map(|d| count_value(&what, "degree", d)).transpose()?,
-            order: order.map(|o| count_value(&what, "order", o)).transpose()?,
-            gradient,
-        };
-        self.world.set_gravity_control(id, control).py()
+        // The keywords are the fields of a `gravity` entry of `[[bodies]]`, read as one.
+        let fields = PyDict::new(py);
+        fields.set_item("source", source)?;
+        for (key, value) in [
+            ("active", active),
+            ("spherical", spherical),
+            ("degree", degree),
+            ("order", order),
+            ("gradient", gradient),
+        ] {
+            fields.set_item(key, value)?;
+        }
+        let spec: GravityControlSpec =
+            crate::spec::from_py(fields.as_any(), &format!("gravity control of body '{body}'"))?;
+        self.world
+            .set_gravity_control(id, dynbody::scenario::call::gravity_control(&spec))
+            .py()
     }
 
     /// Sets all of ``body``'s gravity controls (replacing any it had) and whether it feels
-    /// gravity-gradient torque: ``controls`` is a list of dicts with ``source`` (required) and
-    /// optionally ``active``, ``spherical``, ``degree``, ``order``, ``gradient`` (as
+    /// gravity-gradient torque: ``controls`` is a list of dicts spelled as the ``gravity``
+    /// entries of ``[[bodies]]`` in a scenario file: ``source`` (required) and optionally
+    /// ``active``, ``spherical``, ``degree``, ``order``, ``gradient`` (as
     /// ``set_gravity_control``). Gravity-gradient torque needs a control with
-    /// ``gradient=True``. Raises UnknownNameError, InvalidValueError (an unknown key — named
-    /// —, a source twice, the rules of ``set_gravity_control``), TypeError. Nothing changes on
-    /// error.
+    /// ``gradient=True``. Raises UnknownNameError, InvalidValueError (an unknown key, with its
+    /// path; a source twice; the rules of ``set_gravity_control``), TypeError. Nothing
+    /// changes on error.
     #[pyo3(signature = (body, controls, gradient_torque=false))]
     fn set_gravity_controls(
         &mut self,
@@ -1529,13 +1538,11 @@ impl PyWorld {
                 "argument 'controls' must be a list of gravity-control dicts, not a single dict or str",
             ));
         }
-        let iter = controls.try_iter().map_err(|_| {
-            PyTypeError::new_err("argument 'controls' must be a list of gravity-control dicts")
-        })?;
-        let mut list = Vec::new();
-        for (index, c) in iter.enumerate() {
-            list.push(gravity_control_arg(&c?, body, index)?);
-        }
+        let specs: Vec<GravityControlSpec> = crate::spec::from_py(controls, "argument 'controls'")?;
+        let list = specs
+            .iter()
+            .map(dynbody::scenario::call::gravity_control)
+            .collect();
         self.world.set_gravity_controls(id, list, gradient_torque).py()
     }
 
@@ -1588,6 +1595,27 @@ impl PyWorld {
 
     // --- loads -------------------------------------------------------------------------
 
+    /// Adds a load spelled as a ``[[loads]]`` entry of a scenario file: a dict (or keyword
+    /// arguments) with ``body``, ``name``, ``category`` (``"effector"``, ``"environmental"``,
+    /// ``"non_transmitted"``; see ``add_force``) and ``force`` (N), ``torque`` (N·m), or
+    /// ``force`` with ``point`` (m) and an optional ``torque`` (a wrench), all in the body's
+    /// structural frame, and ``active`` (default true). ``add_force``, ``add_torque`` and
+    /// ``add_wrench`` are the same with positional arguments.
+    ///
+    /// Raises UnknownNameError, DuplicateNameError, InvalidValueError (an unknown or missing
+    /// key, with its path; a wrong combination), NonFiniteError, TypeError. Nothing changes
+    /// on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn add_load(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: LoadSpec = crate::spec::dict_or_kwargs(py, spec, fields, "load")?;
+        dynbody::scenario::call::add_load(&mut self.world, &spec, "load").py()
+    }
+
     /// Adds the force ``name`` (N, ``body``'s structural frame, acting through the body's
     /// composite centre of mass; shape (3,)) to ``body``, active. ``category``:
     /// ``"effector"`` (default) or ``"environmental"`` (both transmitted to the body this
@@ -1606,7 +1634,7 @@ impl PyWorld {
         category: &str,
     ) -> PyResult<()> {
         let force = vector3(value, &|| format!("force '{body}.{name}'"))?;
-        self.add_load(body, name, category, Load::Force(force))
+        self.insert_load(body, name, category, Load::Force(force))
     }
 
     /// Adds the torque ``name`` (N·m, structural frame, a free vector; shape (3,)) to
@@ -1620,7 +1648,7 @@ impl PyWorld {
         category: &str,
     ) -> PyResult<()> {
         let torque = vector3(value, &|| format!("torque '{body}.{name}'"))?;
-        self.add_load(body, name, category, Load::Torque(torque))
+        self.insert_load(body, name, category, Load::Torque(torque))
     }
 
     /// Adds the wrench ``name`` to ``body``: a ``force`` (N) applied at ``point`` (m), plus
@@ -1645,7 +1673,7 @@ impl PyWorld {
             },
             point: vector3(point, &|| format!("wrench '{body}.{name}' point"))?,
         };
-        self.add_load(body, name, category, load)
+        self.insert_load(body, name, category, load)
     }
 
     /// Sets the value of ``body``'s force ``name`` (N, structural frame). Raises

@@ -2,7 +2,9 @@
 //! [`Error::Scenario`] naming the table entry (e.g. `bodies[2] 'tug'`) and wrapping the
 //! engine's own error; the World is new, so nothing is left half-built.
 
+use super::convert::{attitude, invalid, located, owned_geometry, v3, MassFields};
 use super::locate::Locator;
+use super::origin::Origin;
 use super::schema::*;
 use crate::actions::{Reference, StateInit, StateValues};
 use crate::body::OwnedGeometry;
@@ -13,82 +15,16 @@ use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
 use crate::integ::IntegratorKind;
 use crate::loads::{Load, LoadCategory};
-use crate::mass::{MassPoint, MassProperties};
-use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
+use crate::mass::MassPoint;
+use crate::math::{EulerSequence, LeftQuaternion, Pose};
 use crate::sim::{Event, Origins, Probe, Simulation};
-use crate::time::{duration_from_seconds, parse_epoch};
+use crate::time::{duration_from_seconds, parse_epoch, Duration};
 use crate::world::World;
-
-fn v3(a: [f64; 3]) -> Vector3 {
-    Vector3::from(a)
-}
-
-fn m3(rows: [[f64; 3]; 3]) -> Matrix3 {
-    Matrix3::from_row_slice(&rows.concat())
-}
-
-/// Wraps an engine error with the scenario location `at`.
-pub(super) fn located<T>(source: &str, at: &str, r: Result<T>) -> Result<T> {
-    r.map_err(|e| in_entry(source, at, e))
-}
-
-/// An engine error as a scenario error of the entry `at` (not yet located in the text).
-fn in_entry(source: &str, at: &str, e: Error) -> Error {
-    Error::Scenario {
-        file: source.into(),
-        line: 0,
-        column: 0,
-        message: format!("{at}: {e}"),
-    }
-}
-
-pub(super) fn invalid(source: &str, at: &str, rule: &str) -> Error {
-    Error::Scenario {
-        file: source.into(),
-        line: 0,
-        column: 0,
-        message: format!("{at}: {rule}"),
-    }
-}
-
-/// The attitude of an [`AttitudeSpec`]: exactly one form.
-fn attitude(source: &str, at: &str, a: &AttitudeSpec) -> Result<LeftQuaternion> {
-    let euler = a.euler_sequence.is_some() || a.euler_angles_deg.is_some();
-    let forms = [
-        a.quaternion.is_some(),
-        a.right_quaternion.is_some(),
-        a.matrix.is_some(),
-        euler,
-    ];
-    if forms.iter().filter(|f| **f).count() != 1 {
-        return Err(invalid(source, at, "give exactly one of quaternion, right_quaternion, matrix, or euler_sequence with euler_angles_deg"));
-    }
-    let what = || at.to_string();
-    if let Some(q) = a.quaternion {
-        return located(source, at, LeftQuaternion::from_scalar_first(q, what));
-    }
-    if let Some(q) = a.right_quaternion {
-        return located(source, at, LeftQuaternion::from_right_scalar_first(q, what));
-    }
-    if let Some(m) = a.matrix {
-        return located(source, at, LeftQuaternion::from_matrix(&m3(m), what));
-    }
-    let (Some(seq), Some(angles)) = (&a.euler_sequence, a.euler_angles_deg) else {
-        return Err(invalid(
-            source,
-            at,
-            "euler_sequence and euler_angles_deg go together",
-        ));
-    };
-    let seq: EulerSequence = located(source, at, seq.parse())?;
-    let t = located(source, at, seq.try_to_matrix(angles.map(f64::to_radians), what))?;
-    Ok(LeftQuaternion::from_matrix_unchecked(&t))
-}
 
 /// A body frame of `body` by its short name (`composite_body`, `structure`, `core_body`, a
 /// vehicle point) or the full name of a body frame (of `body` or, when it fires, of a body
 /// attached to it: that is checked then).
-fn body_frame(world: &World, source: &str, at: &str, body: BodyId, frame: &str) -> Result<FrameId> {
+fn body_frame(world: &World, source: Origin<'_>, at: &str, body: BodyId, frame: &str) -> Result<FrameId> {
     let name = located(source, at, world.body(body))?.name().to_string();
     let id = world
         .frame_id(&format!("{name}.{frame}"))
@@ -113,7 +49,7 @@ fn body_frame(world: &World, source: &str, at: &str, body: BodyId, frame: &str) 
 }
 
 /// `point` is a mass point of `body`.
-fn check_point(world: &World, source: &str, at: &str, body: BodyId, point: &str) -> Result<()> {
+fn check_point(world: &World, source: Origin<'_>, at: &str, body: BodyId, point: &str) -> Result<()> {
     let mass = located(source, at, world.body(body))?.mass();
     let node = located(source, at, world.mass().get(mass))?;
     located(source, at, node.point(point).map(|_| ()))
@@ -124,7 +60,7 @@ fn check_point(world: &World, source: &str, at: &str, body: BodyId, point: &str)
 /// body's own; an LVLH frame of another vehicle; a planet of the environment) and, for
 /// orbital elements, that the reference is a planet's frame and the elements give a state.
 /// Whether the reference has its state then is checked when it fires.
-fn check_state_init(world: &World, source: &str, at: &str, init: &StateInit) -> Result<()> {
+fn check_state_init(world: &World, source: Origin<'_>, at: &str, init: &StateInit) -> Result<()> {
     let body = located(source, at, world.body_id(&init.body))?;
     body_frame(world, source, at, body, &init.subject)?;
     let environment = || {
@@ -216,7 +152,7 @@ fn check_state_init(world: &World, source: &str, at: &str, init: &StateInit) -> 
 
 fn state_action(
     world: &World,
-    source: &str,
+    source: Origin<'_>,
     at: &str,
     s: &StateSpec,
 ) -> Result<(BodyId, FrameId, StateItems, FrameState)> {
@@ -251,7 +187,8 @@ fn state_action(
     Ok((body, frame, items, state))
 }
 
-pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) -> Result<Simulation> {
+pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>) -> Result<Simulation> {
+    let source = Origin::File(file_name);
     let mut world = World::new();
     let sim = &file.simulation;
     // A setting's error is located at its value.
@@ -291,7 +228,7 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     }
 
     if let Some(environment) = &file.environment {
-        super::environment::build_environment(&mut world, environment, source)?;
+        super::environment::build_environment(&mut world, environment, file_name)?;
     }
 
     for (i, f) in file.frames.iter().enumerate() {
@@ -338,7 +275,7 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     }
 
     // Body actions: staged, order-independent.
-    let actions = super::initializers::initializer_actions(&file.initializers, source, &attitude, locator)?;
+    let actions = super::convert::initializer_actions(&file.initializers, source, locator)?;
     if !actions.is_empty() {
         if let Err(e) = world.apply_actions(&actions) {
             // An error of one action is located at its entry.
@@ -346,7 +283,7 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
                 Error::InAction { action, .. } => actions.iter().position(|a| &a.name == action),
                 _ => None,
             };
-            let e = in_entry(source, "initializers", e);
+            let e = source.wrap("initializers", e);
             return Err(match entry {
                 Some(k) => locator.locate(e, &format!("initializers[{k}]")),
                 None => e,
@@ -355,15 +292,16 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     }
 
     for (i, l) in file.loads.iter().enumerate() {
-        add_load(&mut world, source, i, l).map_err(|e| locator.locate(e, &format!("loads[{i}]")))?;
+        add_load(&mut world, source, &format!("loads[{i}]"), l)
+            .map_err(|e| locator.locate(e, &format!("loads[{i}]")))?;
     }
 
     // Events, with their entry and line, in time order (stable: file order at equal times).
     let mut scheduled = Vec::new();
     for (i, e) in file.events.iter().enumerate() {
         let line = locator.line(&format!("events[{i}]"));
-        for (time, action) in
-            event(&world, source, i, e, duration).map_err(|e| locator.locate(e, &format!("events[{i}]")))?
+        for (time, action) in event(&world, source, &format!("events[{i}]"), e, duration)
+            .map_err(|e| locator.locate(e, &format!("events[{i}]")))?
         {
             scheduled.push((time, action, (i, line)));
         }
@@ -377,38 +315,17 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     let (interval, probes) = match &file.recording {
         None => (None, Vec::new()),
         Some(r) => {
-            let interval = located(
-                source,
-                "recording.interval",
-                duration_from_seconds(r.interval, "recording.interval"),
-            )
-            .map_err(|e| setting("recording.interval", e))?;
-            if interval.total_nanoseconds() % step.total_nanoseconds() != 0 {
-                return Err(setting(
-                    "recording.interval",
-                    invalid(
-                        source,
-                        "recording.interval",
-                        "must be a whole multiple of simulation.step",
-                    ),
-                ));
-            }
-            let mut probes = Vec::new();
-            for (k, v) in r.variables.iter().enumerate() {
-                let p = probe(&world, source, v)
-                    .map_err(|e| locator.locate(e, &format!("recording.variables[{k}]")))?;
-                probes.push((v.clone(), p));
-            }
+            let (interval, probes) = recording(&world, source, r, step, &|e, path| locator.locate(e, path))?;
             (Some(interval), probes)
         }
     };
-    let frame_switches = super::environment::frame_switches(&world, &file.frame_switches, source)?;
+    let frame_switches = super::environment::frame_switches(&world, &file.frame_switches, file_name)?;
     let mut triggers = Vec::new();
     let mut trigger_origins = Vec::new();
     for (i, t) in file.triggers.iter().enumerate() {
         let line = locator.line(&format!("triggers[{i}]"));
-        for trigger in
-            trigger(&world, source, i, t).map_err(|e| locator.locate(e, &format!("triggers[{i}]")))?
+        for trigger in trigger(&world, source, &format!("triggers[{i}]"), t)
+            .map_err(|e| locator.locate(e, &format!("triggers[{i}]")))?
         {
             triggers.push(trigger);
             trigger_origins.push((i, line));
@@ -419,7 +336,7 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     simulation.surface_check = file.simulation.surface_check.unwrap_or(true);
     simulation.triggers = triggers;
     simulation.origins = Origins {
-        file: source.into(),
+        file: file_name.into(),
         events: event_origins,
         triggers: trigger_origins,
     };
@@ -427,8 +344,41 @@ pub(super) fn build(file: &ScenarioFile, source: &str, locator: &Locator<'_>) ->
     Ok(simulation)
 }
 
+/// The interval and probes of a `[recording]` table for a run of step `step`; `locate`
+/// places an error at the path of its entry (`recording.interval`, `recording.variables[k]`).
+pub(super) fn recording(
+    world: &World,
+    source: Origin<'_>,
+    r: &RecordingSpec,
+    step: Duration,
+    locate: &dyn Fn(Error, &str) -> Error,
+) -> Result<(Duration, Vec<(String, Probe)>)> {
+    let interval = located(
+        source,
+        "recording.interval",
+        duration_from_seconds(r.interval, "recording.interval"),
+    )
+    .map_err(|e| locate(e, "recording.interval"))?;
+    if interval.total_nanoseconds() % step.total_nanoseconds() != 0 {
+        return Err(locate(
+            invalid(
+                source,
+                "recording.interval",
+                "must be a whole multiple of simulation.step",
+            ),
+            "recording.interval",
+        ));
+    }
+    let mut probes = Vec::new();
+    for (k, v) in r.variables.iter().enumerate() {
+        let p = probe(world, source, v).map_err(|e| locate(e, &format!("recording.variables[{k}]")))?;
+        probes.push((v.clone(), p));
+    }
+    Ok((interval, probes))
+}
+
 /// `frames[i]`.
-fn add_frame(world: &mut World, source: &str, i: usize, f: &FrameSpec) -> Result<()> {
+fn add_frame(world: &mut World, source: Origin<'_>, i: usize, f: &FrameSpec) -> Result<()> {
     let at = format!("frames[{i}] '{}'", f.name);
     let parent = match &f.parent {
         Some(p) => Some(located(source, &at, world.frame_id(p))?),
@@ -462,33 +412,9 @@ fn add_frame(world: &mut World, source: &str, i: usize, f: &FrameSpec) -> Result
 }
 
 /// `bodies[i]` without its points.
-fn add_body(world: &mut World, source: &str, i: usize, b: &BodySpec) -> Result<BodyId> {
+fn add_body(world: &mut World, source: Origin<'_>, i: usize, b: &BodySpec) -> Result<BodyId> {
     let at = format!("bodies[{i}] '{}'", b.name);
-    let what = || at.clone();
-    let inertia = match (b.inertia, b.principal_moments) {
-        (Some(m), None) => located(source, &at, InertiaTensor::new(m3(m), what))?,
-        (None, Some(p)) => located(
-            source,
-            &at,
-            InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what),
-        )?,
-        _ => {
-            return Err(invalid(
-                source,
-                &at,
-                "give exactly one of inertia or principal_moments",
-            ))
-        }
-    };
-    let t_sb = match &b.body_axes {
-        Some(a) => attitude(source, &at, a)?.matrix(),
-        None => Matrix3::identity(),
-    };
-    let core = located(
-        source,
-        &at,
-        MassProperties::new(b.mass, v3(b.center_of_mass), t_sb, inertia, what),
-    )?;
+    let core = super::convert::core_properties(source, &at, &MassFields::of_body(b))?;
     let integrated = match b.integrated.as_deref() {
         None | Some("composite_body") => IntegratedFrame::CompositeBody,
         Some("structure") => IntegratedFrame::Structure,
@@ -521,7 +447,7 @@ fn add_body(world: &mut World, source: &str, i: usize, b: &BodySpec) -> Result<B
 }
 
 /// A point of the body `id` (`at`: `bodies[i] '...' points[k] '...'`).
-fn add_point(world: &mut World, source: &str, at: &str, id: BodyId, p: &PointSpec) -> Result<()> {
+fn add_point(world: &mut World, source: Origin<'_>, at: &str, id: BodyId, p: &PointSpec) -> Result<()> {
     let q = match &p.orientation {
         Some(a) => attitude(source, at, a)?,
         None => LeftQuaternion::identity(),
@@ -539,8 +465,8 @@ fn add_point(world: &mut World, source: &str, at: &str, id: BodyId, p: &PointSpe
 }
 
 /// `loads[i]`.
-fn add_load(world: &mut World, source: &str, i: usize, l: &LoadSpec) -> Result<()> {
-    let at = format!("loads[{i}] '{}.{}'", l.body, l.name);
+pub(super) fn add_load(world: &mut World, source: Origin<'_>, entry: &str, l: &LoadSpec) -> Result<()> {
+    let at = format!("{entry} '{}.{}'", l.body, l.name);
     let body = located(source, &at, world.body_id(&l.body))?;
     let category = located(source, &at, LoadCategory::from_name(&l.category))?;
     let load = match (l.force, l.torque, l.point) {
@@ -567,21 +493,17 @@ fn add_load(world: &mut World, source: &str, i: usize, l: &LoadSpec) -> Result<(
 }
 
 /// `events[i]`: its time and actions, checked against the World as built.
-fn event(
+pub(super) fn event(
     world: &World,
-    source: &str,
-    i: usize,
+    source: Origin<'_>,
+    entry: &str,
     e: &EventSpec,
     duration: crate::time::Duration,
 ) -> Result<Vec<(crate::time::Duration, Event)>> {
     let Some(event_time) = e.time else {
-        return Err(invalid(
-            source,
-            &format!("events[{i}]"),
-            "needs a time (s from the start)",
-        ));
+        return Err(invalid(source, entry, "needs a time (s from the start)"));
     };
-    let at = format!("events[{i}] at t = {event_time} s");
+    let at = format!("{entry} at t = {event_time} s");
     let time = if event_time == 0.0 {
         crate::time::Duration::ZERO
     } else {
@@ -604,9 +526,14 @@ fn event(
 }
 
 /// `triggers[i]`: one trigger per action of its `then`, checked against the World as built.
-fn trigger(world: &World, source: &str, i: usize, t: &TriggerSpec) -> Result<Vec<crate::sim::Trigger>> {
-    let name = t.name.clone().unwrap_or_else(|| format!("triggers[{i}]"));
-    let at = format!("triggers[{i}] '{}'", crate::error::escape_controls(&name));
+pub(super) fn trigger(
+    world: &World,
+    source: Origin<'_>,
+    entry: &str,
+    t: &TriggerSpec,
+) -> Result<Vec<crate::sim::Trigger>> {
+    let name = t.name.clone().unwrap_or_else(|| entry.to_string());
+    let at = format!("{entry} '{}'", crate::error::escape_controls(&name));
     located(source, &at, Error::check_name("trigger", &name))?;
     if t.then.time.is_some() {
         return Err(invalid(
@@ -656,7 +583,7 @@ fn trigger(world: &World, source: &str, i: usize, t: &TriggerSpec) -> Result<Vec
 }
 
 /// The actions of one event or trigger entry (a `set_load` with `active` gives two).
-fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result<Vec<Event>> {
+fn event_actions(world: &World, source: Origin<'_>, at: &str, e: &EventSpec) -> Result<Vec<Event>> {
     let mut out = Vec::new();
     let at = at.to_string();
     let forms = [
@@ -679,14 +606,14 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
         ));
     }
     if let Some(spec) = &e.initialize {
-        let init = super::initializers::state_init(spec, source, &at, &attitude)?;
+        let init = super::convert::state_init(spec, source, &at)?;
         check_state_init(world, source, &at, &init)?;
         out.push(Event::Initialize(Box::new(init)));
         return Ok(out);
     }
     if let Some(spec) = &e.set_mass {
         let body = located(source, &at, world.body_id(&spec.body))?;
-        let properties = super::initializers::mass_properties(spec, source, &at, &attitude)?;
+        let properties = super::convert::core_properties(source, &at, &MassFields::of_set_mass(spec))?;
         out.push(Event::SetMass {
             body,
             properties: Box::new(properties),
@@ -884,34 +811,8 @@ fn event_actions(world: &World, source: &str, at: &str, e: &EventSpec) -> Result
     Ok(out)
 }
 
-/// The geometry of an attachment entry: mated points, or a pose.
-fn owned_geometry(source: &str, at: &str, a: &AttachmentSpec) -> Result<OwnedGeometry> {
-    match (&a.child_point, &a.parent_point, a.position) {
-        (Some(c), Some(p), None) if a.orientation.is_none() => Ok(OwnedGeometry::Points {
-            child_point: c.clone(),
-            parent_point: p.clone(),
-        }),
-        (None, None, Some(position)) => {
-            let q = match &a.orientation {
-                Some(o) => attitude(source, at, o)?,
-                None => LeftQuaternion::identity(),
-            };
-            Ok(OwnedGeometry::Pose(located(
-                source,
-                at,
-                Pose::from_quaternion(v3(position), &q, || at.to_string()),
-            )?))
-        }
-        _ => Err(invalid(
-            source,
-            at,
-            "give child_point and parent_point, or position (with an optional orientation)",
-        )),
-    }
-}
-
 /// Resolves a recording variable (see [`RecordingSpec::variables`]).
-fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
+fn probe(world: &World, source: Origin<'_>, variable: &str) -> Result<Probe> {
     let at = format!("recording.variables '{variable}'");
     let Some((subject, item)) = variable.rsplit_once('.') else {
         return Err(invalid(
@@ -998,7 +899,11 @@ fn probe(world: &World, source: &str, variable: &str) -> Result<Probe> {
 }
 
 /// The environment, for probes that need planets.
-fn planet_environment<'a>(world: &'a World, source: &str, at: &str) -> Result<&'a crate::env::Environment> {
+fn planet_environment<'a>(
+    world: &'a World,
+    source: Origin<'_>,
+    at: &str,
+) -> Result<&'a crate::env::Environment> {
     world.environment().ok_or_else(|| {
         invalid(
             source,
@@ -1009,7 +914,7 @@ fn planet_environment<'a>(world: &'a World, source: &str, at: &str) -> Result<&'
 }
 
 /// The planet whose inertial or planet-fixed frame `frame` is, and whether it is the fixed one.
-fn planet_frame(world: &World, source: &str, at: &str, frame: FrameId) -> Result<(String, bool)> {
+fn planet_frame(world: &World, source: Origin<'_>, at: &str, frame: FrameId) -> Result<(String, bool)> {
     planet_environment(world, source, at)?
         .planet_of_frame(frame)
         .map(|(p, fixed)| (p.to_string(), fixed))
@@ -1026,7 +931,7 @@ fn planet_frame(world: &World, source: &str, at: &str, frame: FrameId) -> Result
 /// the planet whose inertial frame is that vehicle's integration frame.
 fn lvlh_probe(
     world: &World,
-    source: &str,
+    source: Origin<'_>,
     at: &str,
     frame: FrameId,
     vehicle: Option<&str>,

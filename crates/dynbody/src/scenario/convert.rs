@@ -6,8 +6,8 @@ use super::locate::Locator;
 use super::origin::Origin;
 use super::schema::*;
 use crate::actions::{ActionKind, BodyAction, Reference, StateInit, StateValues};
-use crate::derived::{Geodetic, PlanetShape};
 use crate::body::OwnedGeometry;
+use crate::derived::{Geodetic, PlanetShape};
 use crate::error::{Error, Result};
 use crate::mass::MassProperties;
 use crate::math::{EulerSequence, InertiaTensor, LeftQuaternion, Matrix3, Pose, Vector3};
@@ -101,8 +101,8 @@ pub(super) fn initializer_actions(
     for (i, spec) in specs.iter().enumerate() {
         let name = spec.name.clone().unwrap_or_else(|| format!("initializers[{i}]"));
         let at = format!("initializers[{i}] '{}'", crate::error::escape_controls(&name));
-        let init = state_init(spec, source, &at)
-            .map_err(|e| locator.locate(e, &format!("initializers[{i}]")))?;
+        let init =
+            state_init(spec, source, &at).map_err(|e| locator.locate(e, &format!("initializers[{i}]")))?;
         actions.push(BodyAction {
             name,
             kind: ActionKind::State(init),
@@ -112,11 +112,7 @@ pub(super) fn initializer_actions(
 }
 
 /// One state initialization.
-pub(super) fn state_init(
-    spec: &InitializerSpec,
-    source: Origin<'_>,
-    at: &str,
-) -> Result<StateInit> {
+pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -> Result<StateInit> {
     let reference = match (&spec.reference, &spec.lvlh, &spec.ned) {
         (Some(frame), None, None) => Reference::Frame(frame.clone()),
         (None, Some(l), None) => Reference::Lvlh {
@@ -462,12 +458,20 @@ pub(super) fn core_properties(source: Origin<'_>, at: &str, m: &MassFields<'_>) 
         None => Matrix3::identity(),
     };
     if m.principal_axes.is_some() && m.principal_moments.is_none() {
-        return Err(invalid(source, at, "principal_axes is only used together with principal_moments"));
+        return Err(invalid(
+            source,
+            at,
+            "principal_axes is only used together with principal_moments",
+        ));
     }
     let inertia = match (m.inertia, m.principal_moments, m.inertia_about_structure_origin) {
         (Some(i), None, None) => located(source, at, InertiaTensor::new(m3(i), what))?,
         (None, Some(p), None) => match m.principal_axes {
-            None => located(source, at, InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what))?,
+            None => located(
+                source,
+                at,
+                InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what),
+            )?,
             Some(axes) => {
                 let axes = attitude(source, at, axes)?.matrix();
                 located(source, at, InertiaTensor::from_principal(p, &axes, what))?
@@ -477,7 +481,13 @@ pub(super) fn core_properties(source: Origin<'_>, at: &str, m: &MassFields<'_>) 
             return located(
                 source,
                 at,
-                MassProperties::from_inertia_about_structure_origin(m.mass, v3(m.center_of_mass), t_sb, m3(origin), what),
+                MassProperties::from_inertia_about_structure_origin(
+                    m.mass,
+                    v3(m.center_of_mass),
+                    t_sb,
+                    m3(origin),
+                    what,
+                ),
             )
         }
         _ => {
@@ -488,5 +498,9 @@ pub(super) fn core_properties(source: Origin<'_>, at: &str, m: &MassFields<'_>) 
             ))
         }
     };
-    located(source, at, MassProperties::new(m.mass, v3(m.center_of_mass), t_sb, inertia, what))
+    located(
+        source,
+        at,
+        MassProperties::new(m.mass, v3(m.center_of_mass), t_sb, inertia, what),
+    )
 }

@@ -11,6 +11,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use super::origin::Origin;
 use super::schema::*;
 use crate::env::{
     EarthOrientation, EarthRotationModel, EnvironmentSpec, EopTable, EphemerisSource, GravityControl,
@@ -192,58 +193,64 @@ pub(super) fn set_gravity_control(c: &SetGravitySpec) -> GravityControl {
     control(&c.source, c.active, c.spherical, c.degree, c.order, c.gradient)
 }
 
-/// The frame-switch triggers.
+/// The frame-switch triggers of `[[frame_switches]]`.
 pub(super) fn frame_switches(
     world: &World,
     specs: &[FrameSwitchSpec],
     source: &str,
 ) -> Result<Vec<FrameSwitchTrigger>> {
-    let mut out = Vec::new();
-    for (i, f) in specs.iter().enumerate() {
-        let at = format!("frame_switches[{i}] '{}' to '{}'", f.body, f.frame);
-        let located = |e: Error| scenario_error(source, &at, e.to_string());
-        let body = world.body_id(&f.body).map_err(located)?;
-        let frame = world.frame_id(&f.frame).map_err(located)?;
-        if !world.frames().get(frame).map_err(located)?.is_inertial() {
-            return Err(scenario_error(
-                source,
-                &at,
-                format!(
-                    "frame '{}' is not inertial: it cannot be an integration frame",
-                    f.frame
-                ),
-            ));
-        }
-        let reference = match &f.reference {
-            Some(r) => world.frame_id(r).map_err(located)?,
-            None => frame,
-        };
-        if !(f.distance.is_finite() && f.distance > 0.0) {
-            return Err(scenario_error(
-                source,
-                &at,
-                format!("distance must be finite and > 0 m (got {})", f.distance),
-            ));
-        }
-        let sense = match f.when.as_deref() {
-            None | Some("approach") => SwitchSense::Approach,
-            Some("departure") => SwitchSense::Departure,
-            Some(other) => {
-                return Err(scenario_error(
-                    source,
-                    &at,
-                    format!("when must be \"approach\" or \"departure\", not \"{other}\""),
-                ))
-            }
-        };
-        out.push(FrameSwitchTrigger {
-            body,
-            frame,
-            reference,
-            distance: f.distance,
-            sense,
-            fired_at: None,
-        });
+    specs
+        .iter()
+        .enumerate()
+        .map(|(i, f)| frame_switch(world, Origin::File(source), &format!("frame_switches[{i}]"), f))
+        .collect()
+}
+
+/// One frame-switch trigger (`entry` names it in errors).
+pub(super) fn frame_switch(
+    world: &World,
+    source: Origin<'_>,
+    entry: &str,
+    f: &FrameSwitchSpec,
+) -> Result<FrameSwitchTrigger> {
+    let at = format!("{entry} '{}' to '{}'", f.body, f.frame);
+    let located = |e: Error| source.wrap(&at, e);
+    let body = world.body_id(&f.body).map_err(located)?;
+    let frame = world.frame_id(&f.frame).map_err(located)?;
+    if !world.frames().get(frame).map_err(located)?.is_inertial() {
+        return Err(located(Error::NotInertial {
+            frame: f.frame.clone(),
+            purpose: format!("the integration frame of a frame switch of body '{}'", f.body),
+        }));
     }
-    Ok(out)
+    let reference = match &f.reference {
+        Some(r) => world.frame_id(r).map_err(located)?,
+        None => frame,
+    };
+    if !f.distance.is_finite() {
+        return Err(located(Error::NonFinite {
+            what: format!("distance of {at}"),
+        }));
+    }
+    if f.distance <= 0.0 {
+        return Err(source.rule(&at, &format!("distance must be > 0 m (got {})", f.distance)));
+    }
+    let sense = match f.when.as_deref() {
+        None | Some("approach") => SwitchSense::Approach,
+        Some("departure") => SwitchSense::Departure,
+        Some(other) => {
+            return Err(source.rule(
+                &at,
+                &format!("when must be \"approach\" or \"departure\", not \"{other}\""),
+            ))
+        }
+    };
+    Ok(FrameSwitchTrigger {
+        body,
+        frame,
+        reference,
+        distance: f.distance,
+        sense,
+        fired_at: None,
+    })
 }

@@ -6,9 +6,11 @@
 //! into a *new* World, so a scenario that fails anywhere leaves nothing half-applied.
 
 mod build;
+pub mod call;
+mod convert;
 mod environment;
-mod initializers;
 mod locate;
+mod origin;
 mod schema;
 
 pub use environment::{data_path, resolve_data_file};
@@ -31,9 +33,18 @@ pub fn parse(text: &str, source: &str) -> Result<ScenarioFile> {
             file: source.into(),
             line,
             column,
-            message: e.message().trim().to_string(),
+            message: serde_message(e.message()),
         }
     })
+}
+
+/// A message of serde's in the words of the scenario: Rust's integer types are named by
+/// the numbers they take (`expected usize` → `expected an integer ≥ 0`).
+pub fn serde_message(message: &str) -> String {
+    message
+        .trim()
+        .replace("expected usize", "expected an integer ≥ 0")
+        .replace("expected u8", "expected an integer from 0 to 255")
 }
 
 /// Parses and builds a scenario. Errors found while building are located at the line of

@@ -106,6 +106,23 @@ pub struct InitializerSpec {
     pub elements: Option<ElementsSpec>,
 }
 
+/// A body action (JEOD's `BodyAction`) of `World.apply_actions`: exactly one of
+/// `initialize` (an `[[initializers]]` entry), `attach` (an `[[attachments]]` entry) or
+/// `set_mass` (the `set_mass` event). Mass changes apply first, then attachments, then the
+/// state initializations in passes until every reference has the state it needs.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyActionSpec {
+    /// Name in errors and the report (default: the initializer's name, else `actions[k]`).
+    pub name: Option<String>,
+    /// A state initialization relative to a reference.
+    pub initialize: Option<InitializerSpec>,
+    /// An initialization-time attachment.
+    pub attach: Option<AttachmentSpec>,
+    /// Core mass properties of a body.
+    pub set_mass: Option<SetMassSpec>,
+}
+
 /// `{ vehicle = "...", planet = "Earth" }`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -128,8 +145,8 @@ pub struct NedSpec {
     pub longitude_deg: f64,
     /// Altitude above the planet's surface, m.
     pub altitude: f64,
-    /// `"wgs84"` (the Earth's default), `"spherical"` (the default elsewhere), or
-    /// `{ equatorial_radius, flattening }`.
+    /// `"wgs84"` (the Earth's default), `"spherical"` (the default elsewhere), a sphere's
+    /// radius in m, or `{ equatorial_radius, flattening }`.
     pub shape: Option<ShapeSpec>,
 }
 
@@ -139,6 +156,8 @@ pub struct NedSpec {
 pub enum ShapeSpec {
     /// `"wgs84"` or `"spherical"`.
     Named(String),
+    /// A sphere of this radius, m.
+    Radius(f64),
     /// An ellipsoid.
     Ellipsoid {
         /// m.
@@ -392,8 +411,14 @@ pub struct BodySpec {
     pub center_of_mass: [f64; 3],
     /// Inertia about the CoM in body axes, kg·m², rows (tensor form).
     pub inertia: Option<[[f64; 3]; 3]>,
-    /// Or principal moments, kg·m² (principal axes = body axes).
+    /// Or principal moments, kg·m².
     pub principal_moments: Option<[f64; 3]>,
+    /// With `principal_moments`: the principal axes relative to the body axes
+    /// (`T_body_principal`; default aligned).
+    pub principal_axes: Option<AttitudeSpec>,
+    /// Or the inertia about the structural origin in structural axes, kg·m², rows (shifted
+    /// to the CoM by the parallel-axis theorem).
+    pub inertia_about_structure_origin: Option<[[f64; 3]; 3]>,
     /// Body axes relative to structure (`T_struct_body`; default aligned).
     pub body_axes: Option<AttitudeSpec>,
     /// Mass points.
@@ -522,6 +547,12 @@ pub struct SetMassSpec {
     pub inertia: Option<[[f64; 3]; 3]>,
     /// Or principal moments, kg·m².
     pub principal_moments: Option<[f64; 3]>,
+    /// With `principal_moments`: the principal axes relative to the body axes
+    /// (`T_body_principal`; default aligned).
+    pub principal_axes: Option<AttitudeSpec>,
+    /// Or the inertia about the structural origin in structural axes, kg·m², rows (shifted
+    /// to the CoM by the parallel-axis theorem).
+    pub inertia_about_structure_origin: Option<[[f64; 3]; 3]>,
     /// `T_struct_body` (default aligned).
     pub body_axes: Option<AttitudeSpec>,
 }

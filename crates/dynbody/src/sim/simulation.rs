@@ -380,6 +380,14 @@ pub struct Simulation {
     next_event: usize,
 }
 
+/// The recording's column names of `probes` (`"<variable>[k]"`).
+fn columns_of(probes: &[(String, Probe)]) -> Vec<String> {
+    probes
+        .iter()
+        .flat_map(|(name, p)| (0..p.width()).map(move |k| format!("{name}[{k}]")))
+        .collect()
+}
+
 impl Simulation {
     /// A simulation of `world` (its clock at the start) with the given schedule.
     pub fn new(
@@ -391,10 +399,7 @@ impl Simulation {
         probes: Vec<(String, Probe)>,
     ) -> Self {
         events.sort_by_key(|(t, _)| *t);
-        let columns = probes
-            .iter()
-            .flat_map(|(name, p)| (0..p.width()).map(move |k| format!("{name}[{k}]")))
-            .collect();
+        let columns = columns_of(&probes);
         Self {
             world,
             step,
@@ -413,6 +418,86 @@ impl Simulation {
             surface_check: true,
             origins: Origins::default(),
             next_event: 0,
+        }
+    }
+
+    /// Schedules `events` (all of one entry, e.g. a `set_load` with `active` gives two):
+    /// after every scheduled event at or before their time, so events at equal times keep
+    /// the order they were added in. Refused (nothing changes): a time already past, or
+    /// after the end of the run. An event at the current time applies when the run goes
+    /// on, before its next step.
+    pub fn add_events(&mut self, events: Vec<(Duration, Event)>) -> Result<()> {
+        let now = self.world.clock.elapsed();
+        for (time, _) in &events {
+            if *time < now {
+                return Err(Error::InvalidValue {
+                    what: format!("event at t = {} s", time.to_seconds()),
+                    rule: format!(
+                        "the run is at t = {} s already: it would never happen",
+                        now.to_seconds()
+                    ),
+                });
+            }
+            if *time > self.duration {
+                return Err(Error::InvalidValue {
+                    what: format!("event at t = {} s", time.to_seconds()),
+                    rule: format!(
+                        "is after the end of the run ({} s): it would never happen",
+                        self.duration.to_seconds()
+                    ),
+                });
+            }
+        }
+        let index = self.origins.events.iter().map(|(i, _)| i + 1).max().unwrap_or(0);
+        for (time, event) in events {
+            let at = self.next_event
+                + self.events[self.next_event..]
+                    .iter()
+                    .take_while(|(t, _)| *t <= time)
+                    .count();
+            self.events.insert(at, (time, event));
+            if self.origins.events.len() + 1 == self.events.len() {
+                self.origins.events.insert(at, (index, 0));
+            }
+        }
+        Ok(())
+    }
+
+    /// Replaces what is recorded (`None`: nothing), before the run has begun. Refused once a
+    /// step has been taken or a sample recorded (a recording does not change its columns
+    /// part way).
+    pub fn set_recording(&mut self, interval: Option<Duration>, probes: Vec<(String, Probe)>) -> Result<()> {
+        if self.steps_taken > 0 || !self.recording.times.is_empty() {
+            return Err(Error::InvalidValue {
+                what: "recording".into(),
+                rule: "cannot change once the run has begun (it has samples or steps already)".into(),
+            });
+        }
+        let columns = columns_of(&probes);
+        self.interval = interval;
+        self.probes = probes;
+        self.recording = Recording {
+            columns,
+            ..Default::default()
+        };
+        Ok(())
+    }
+
+    /// Adds condition-triggered actions (all of one entry), checked after every step from
+    /// now on.
+    pub fn add_triggers(&mut self, triggers: Vec<Trigger>) {
+        let index = self
+            .origins
+            .triggers
+            .iter()
+            .map(|(i, _)| i + 1)
+            .max()
+            .unwrap_or(0);
+        for trigger in triggers {
+            if self.origins.triggers.len() == self.triggers.len() {
+                self.origins.triggers.push((index, 0));
+            }
+            self.triggers.push(trigger);
         }
     }
 
