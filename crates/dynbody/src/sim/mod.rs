@@ -4,6 +4,8 @@
 mod simulation;
 mod step;
 
+pub use step::StepProgress;
+
 pub use simulation::{
     Condition, Event, FrameSwitchTrigger, Origins, Probe, Recording, Simulation, SwitchSense, Trigger,
 };

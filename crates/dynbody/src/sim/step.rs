@@ -118,6 +118,15 @@ impl Dynamics for BodyDynamics<'_> {
     }
 }
 
+/// How far [`World::step_towards`] got.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StepProgress {
+    /// Steps taken.
+    pub taken: u64,
+    /// No more steps will be taken: the end was reached, or a step failed.
+    pub done: bool,
+}
+
 impl World {
     /// Advances every root body by `step` (exact; see [`crate::time::SimClock`]), as the
     /// stages below, in this order. Everything that can fail runs before the commit, which
@@ -138,6 +147,27 @@ impl World {
         // Checked in begin_step; only a held state that overflows (a reference frame near
         // 1e308 m) could still fail here, and it is reported, not hidden.
         self.apply_kinematic_holds()
+    }
+
+    /// Steps from the current time towards `end` with steps of `step`, the last one
+    /// shortened to end exactly on `end`, taking at most `limit` steps (a caller that must
+    /// stay responsive, e.g. to Ctrl-C, calls it in chunks: the steps do not depend on the
+    /// chunks). Returns the steps taken, whether it is done (the end reached or a step failed), and the first error (the
+    /// World then keeps the state of its last completed step).
+    pub fn step_towards(&mut self, end: Duration, step: Duration, limit: u64) -> (StepProgress, Result<()>) {
+        let mut taken = 0;
+        while taken < limit {
+            let now = self.clock.elapsed();
+            if now >= end {
+                return (StepProgress { taken, done: true }, Ok(()));
+            }
+            if let Err(e) = self.step(step.min(end - now)) {
+                return (StepProgress { taken, done: true }, Err(e));
+            }
+            taken += 1;
+        }
+        let done = self.clock.elapsed() >= end;
+        (StepProgress { taken, done }, Ok(()))
     }
 
     /// Stage 1: checks the step (positive, and the clock can take it), lists the integrated

@@ -1,0 +1,254 @@
+//! `World` methods: loads (forces, torques, wrenches) and their collection.
+
+use super::*;
+
+#[pymethods]
+impl PyWorld {
+    // --- loads -------------------------------------------------------------------------
+
+    /// Adds a load spelled as a ``[[loads]]`` entry of a scenario file: a dict (or keyword
+    /// arguments) with ``body``, ``name``, ``category`` (``"effector"``, ``"environmental"``,
+    /// ``"non_transmitted"``; see ``add_force``) and ``force`` (N), ``torque`` (N·m), or
+    /// ``force`` with ``point`` (m) and an optional ``torque`` (a wrench), all in the body's
+    /// structural frame, and ``active`` (default true). ``add_force``, ``add_torque`` and
+    /// ``add_wrench`` are the same with positional arguments.
+    ///
+    /// Raises UnknownNameError, DuplicateNameError, InvalidValueError (an unknown or missing
+    /// key, with its path; a wrong combination), NonFiniteError, TypeError. Nothing changes
+    /// on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn add_load(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: LoadSpec = crate::spec::dict_or_kwargs(py, spec, fields, "load")?;
+        dynbody::scenario::call::add_load(&mut self.world, &spec, "load").py()
+    }
+
+    /// Adds the force ``name`` (N, ``body``'s structural frame, acting through the body's
+    /// composite centre of mass; shape (3,)) to ``body``, active. ``category``:
+    /// ``"effector"`` (default) or ``"environmental"`` (both transmitted to the body this
+    /// one is attached to, with the moment of the force about its centre of mass), or
+    /// ``"non_transmitted"`` (acts only while ``body`` is a root). Loads are kept for the
+    /// life of the world (switch them off with ``set_load_active``).
+    ///
+    /// Raises UnknownNameError (body, category), DuplicateNameError (``body`` has a load of
+    /// that name), InvalidValueError (name, shape), NonFiniteError.
+    #[pyo3(signature = (body, name, value, category="effector"))]
+    fn add_force(
+        &mut self,
+        body: &str,
+        name: &str,
+        value: &Bound<'_, PyAny>,
+        category: &str,
+    ) -> PyResult<()> {
+        let force = vector3(value, &|| format!("force '{body}.{name}'"))?;
+        self.insert_load(body, name, category, Load::Force(force))
+    }
+
+    /// Adds the torque ``name`` (N·m, structural frame, a free vector; shape (3,)) to
+    /// ``body``; categories and errors as ``add_force``.
+    #[pyo3(signature = (body, name, value, category="effector"))]
+    fn add_torque(
+        &mut self,
+        body: &str,
+        name: &str,
+        value: &Bound<'_, PyAny>,
+        category: &str,
+    ) -> PyResult<()> {
+        let torque = vector3(value, &|| format!("torque '{body}.{name}'"))?;
+        self.insert_load(body, name, category, Load::Torque(torque))
+    }
+
+    /// Adds the wrench ``name`` to ``body``: a ``force`` (N) applied at ``point`` (m), plus
+    /// a ``torque`` (N·m) that does *not* include the force's moment — the collection adds
+    /// (point − composite CoM) × force. All in ``body``'s structural frame. Categories and
+    /// errors as ``add_force``.
+    #[pyo3(signature = (body, name, *, force, point, torque=None, category="effector"))]
+    fn add_wrench(
+        &mut self,
+        body: &str,
+        name: &str,
+        force: &Bound<'_, PyAny>,
+        point: &Bound<'_, PyAny>,
+        torque: Option<&Bound<'_, PyAny>>,
+        category: &str,
+    ) -> PyResult<()> {
+        let load = Load::Wrench {
+            force: vector3(force, &|| format!("wrench '{body}.{name}' force"))?,
+            torque: match torque {
+                Some(t) => vector3(t, &|| format!("wrench '{body}.{name}' torque"))?,
+                None => Vector3::zeros(),
+            },
+            point: vector3(point, &|| format!("wrench '{body}.{name}' point"))?,
+        };
+        self.insert_load(body, name, category, load)
+    }
+
+    /// Sets the value of ``body``'s force ``name`` (N, structural frame). Raises
+    /// UnknownNameError (body, load), InvalidValueError (the load is not a force; shape),
+    /// NonFiniteError.
+    fn set_force(&mut self, body: &str, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        let force = vector3(value, &|| format!("force '{body}.{name}'"))?;
+        self.world.set_load(id, Load::Force(force)).py()
+    }
+
+    /// Sets the value of ``body``'s torque ``name`` (N·m, structural frame); as
+    /// ``set_force``.
+    fn set_torque(&mut self, body: &str, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        let torque = vector3(value, &|| format!("torque '{body}.{name}'"))?;
+        self.world.set_load(id, Load::Torque(torque)).py()
+    }
+
+    /// Changes parts of ``body``'s wrench ``name``: its ``force`` (N), ``torque`` (N·m)
+    /// and/or application ``point`` (m); what is not given keeps its value. Raises
+    /// UnknownNameError, InvalidValueError (the load is not a wrench; shape),
+    /// NonFiniteError.
+    #[pyo3(signature = (body, name, *, force=None, torque=None, point=None))]
+    fn set_wrench(
+        &mut self,
+        body: &str,
+        name: &str,
+        force: Option<&Bound<'_, PyAny>>,
+        torque: Option<&Bound<'_, PyAny>>,
+        point: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        let current = self
+            .world
+            .loads(id.body)
+            .py()?
+            .iter()
+            .nth(id.index)
+            .map(|l| l.load);
+        let Some(Load::Wrench {
+            force: f0,
+            torque: t0,
+            point: p0,
+        }) = current
+        else {
+            let kind = current.map_or("missing load", |l| l.kind());
+            return Err(invalid_value(
+                format!("load '{body}.{name}'"),
+                format!("it is a {kind}; set_wrench changes wrenches only"),
+            ));
+        };
+        let part = |v: Option<&Bound<'_, PyAny>>, old: Vector3, field: &'static str| -> PyResult<Vector3> {
+            match v {
+                Some(v) => vector3(v, &|| format!("wrench '{body}.{name}' {field}")),
+                None => Ok(old),
+            }
+        };
+        let load = Load::Wrench {
+            force: part(force, f0, "force")?,
+            torque: part(torque, t0, "torque")?,
+            point: part(point, p0, "point")?,
+        };
+        self.world.set_load(id, load).py()
+    }
+
+    /// Switches ``body``'s load ``name`` on or off (an inactive load is kept but not
+    /// summed). Raises UnknownNameError.
+    fn set_load_active(&mut self, body: &str, name: &str, active: bool) -> PyResult<()> {
+        let id = self.load_handle(body, name)?;
+        self.world.set_load_active(id, active).py()
+    }
+
+    /// The loads of ``body`` in the order they were added: a list of dicts with ``name``,
+    /// ``category``, ``kind`` (``"force"``, ``"torque"`` or ``"wrench"``), ``active``, and
+    /// the values as float64 arrays of shape (3,), structural frame: ``force`` (N) for a
+    /// force, ``torque`` (N·m) for a torque, ``force``, ``torque`` and ``point`` (m) for a
+    /// wrench.
+    fn loads<'py>(&self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyList>> {
+        let id = self.body_id(body)?;
+        let out = PyList::empty(py);
+        for l in self.world.loads(id).py()?.iter() {
+            let d = PyDict::new(py);
+            d.set_item("name", &l.name)?;
+            d.set_item("category", l.category.name())?;
+            d.set_item("kind", l.load.kind())?;
+            d.set_item("active", l.active)?;
+            match &l.load {
+                Load::Force(f) => d.set_item("force", vector_to_py(py, f))?,
+                Load::Torque(t) => d.set_item("torque", vector_to_py(py, t))?,
+                Load::Wrench { force, torque, point } => {
+                    d.set_item("force", vector_to_py(py, force))?;
+                    d.set_item("torque", vector_to_py(py, torque))?;
+                    d.set_item("point", vector_to_py(py, point))?;
+                }
+            }
+            out.append(d)?;
+        }
+        Ok(out)
+    }
+
+    /// ``body``'s collected loads now (as a step would collect them): a dict with, for each
+    /// category ``"effector"``, ``"environmental"``, ``"non_transmitted"``, a dict of
+    /// ``force`` (N) and ``torque`` (N·m, about ``body``'s composite centre of mass), both
+    /// in ``body``'s structural frame — its own active loads plus what the bodies attached
+    /// below it transmit (effector and environmental only, with the moment of their forces)
+    /// — and the sums over the categories, ``total_force`` and ``total_torque``. For a body
+    /// attached to another, its ``non_transmitted`` loads are listed here but do not move
+    /// the tree. Raises UnknownNameError.
+    fn collected_loads<'py>(&mut self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyDict>> {
+        let id = self.body_id(body)?;
+        let c = self.world.collected_loads(id).py()?;
+        let d = PyDict::new(py);
+        for category in LoadCategory::ALL {
+            let (force, torque) = c.category(category);
+            let entry = PyDict::new(py);
+            entry.set_item("force", vector_to_py(py, &force))?;
+            entry.set_item("torque", vector_to_py(py, &torque))?;
+            d.set_item(category.name(), entry)?;
+        }
+        d.set_item("total_force", vector_to_py(py, &c.total_force()))?;
+        d.set_item("total_torque", vector_to_py(py, &c.total_torque()))?;
+        Ok(d)
+    }
+
+    /// The second derivatives of the body frame ``frame`` computed by the last step, or
+    /// None when the last step computed none for it: before the first step, and for every
+    /// frame that is not a registered vehicle point (the engine computes them for vehicle
+    /// points, spec §3.4.17 — register one at the centre of mass for the body's own) or that
+    /// is a point of an attached body whose ``compute_point_derivatives`` is off. They are
+    /// not recomputed when a state is set between steps. A dict of float64 arrays
+    /// of shape (3,): ``acceleration`` (m/s², of the frame's origin relative to the
+    /// integration frame, integration-frame axes), ``non_gravitational_acceleration``
+    /// (m/s², what an accelerometer there senses, integration-frame axes),
+    /// ``angular_acceleration`` (rad/s², relative to the integration frame, the frame's own
+    /// axes). Raises UnknownNameError.
+    fn frame_derivatives<'py>(&self, py: Python<'py>, frame: &str) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let id = self.frame_id(frame)?;
+        let Some(fd) = self.world.frame_derivatives(id) else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("acceleration", vector_to_py(py, &fd.acceleration))?;
+        d.set_item(
+            "non_gravitational_acceleration",
+            vector_to_py(py, &fd.non_gravitational_acceleration),
+        )?;
+        d.set_item("angular_acceleration", vector_to_py(py, &fd.angular_acceleration))?;
+        Ok(Some(d))
+    }
+
+    fn __repr__(&self) -> PyResult<String> {
+        let bodies = self.bodies()?;
+        const SHOWN: usize = 8;
+        let mut listed: Vec<String> = bodies.iter().take(SHOWN).map(|n| format!("'{n}'")).collect();
+        if bodies.len() > SHOWN {
+            listed.push("...".into());
+        }
+        let noun = if bodies.len() == 1 { "body" } else { "bodies" };
+        Ok(format!(
+            "World({} frames, {} {noun}: {})",
+            self.world.frames().len(),
+            bodies.len(),
+            listed.join(", ")
+        ))
+    }
+}
