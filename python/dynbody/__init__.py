@@ -84,10 +84,12 @@ from importlib.metadata import version as _version
 
 from . import _core
 from ._core import (
+    Body,
     EarthOrientation,
     EopTable,
     Ephemeris,
     Epoch,
+    Frame,
     FrameState,
     FrameTree,
     GravityField,
@@ -245,6 +247,8 @@ __all__ = [
     "MassProperties",
     # dynamic bodies
     "World",
+    "Body",
+    "Frame",
     # scenario runs
     "Simulation",
     "Recording",

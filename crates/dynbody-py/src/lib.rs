@@ -33,6 +33,7 @@ mod environment;
 mod errors;
 mod forms;
 mod frames;
+mod handles;
 mod mass;
 mod math;
 mod orbit;
@@ -50,6 +51,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<mass::PyMassTree>()?;
     m.add_class::<mass::PyMassProperties>()?;
     m.add_class::<world::PyWorld>()?;
+    m.add_class::<handles::PyBody>()?;
+    m.add_class::<handles::PyFrame>()?;
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<simulation::PyRecording>()?;
     m.add_function(wrap_pyfunction!(simulation::load_scenario, m)?)?;
