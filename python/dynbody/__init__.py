@@ -84,15 +84,19 @@ from importlib.metadata import version as _version
 
 from . import _core
 from ._core import (
+    ActionReport,
     Body,
     EarthOrientation,
     EopTable,
     Ephemeris,
     Epoch,
     Frame,
+    FrameDerivatives,
     FrameState,
     FrameTree,
+    GravityControl,
     GravityField,
+    Load,
     MassProperties,
     MassTree,
     Recording,
@@ -249,6 +253,10 @@ __all__ = [
     "World",
     "Body",
     "Frame",
+    "ActionReport",
+    "Load",
+    "GravityControl",
+    "FrameDerivatives",
     # scenario runs
     "Simulation",
     "Recording",

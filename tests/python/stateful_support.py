@@ -39,6 +39,16 @@ def fbits(x: float) -> int:
     return struct.unpack("<Q", struct.pack("<d", x))[0]
 
 
+# The frozen result classes and their fields.
+RESULT_CLASSES_FIELDS = {
+    dynbody.ActionReport: ("applied", "passes"),
+    dynbody.Load: ("name", "category", "kind", "active", "force", "torque", "point"),
+    dynbody.GravityControl: ("source", "active", "spherical", "degree", "order", "gradient"),
+    dynbody.FrameDerivatives: ("acceleration", "non_gravitational_acceleration", "angular_acceleration"),
+}
+RESULT_CLASSES = tuple(RESULT_CLASSES_FIELDS)
+
+
 def freeze(obj):
     """A hashable, bit-exact image of a query result."""
     if obj is None or isinstance(obj, (bool, str)):
@@ -57,6 +67,9 @@ def freeze(obj):
         return ("S", b"".join(getattr(obj, f).tobytes() for f in STATE_FIELDS))
     if isinstance(obj, dynbody.MassProperties):
         return ("M", fbits(obj.mass), b"".join(getattr(obj, f).tobytes() for f in PROPERTY_FIELDS[1:]))
+    if isinstance(obj, RESULT_CLASSES):
+        fields = RESULT_CLASSES_FIELDS[type(obj)]
+        return (type(obj).__name__, tuple(freeze(getattr(obj, f)) for f in fields))
     if isinstance(obj, dynbody.Epoch):
         return ("E", obj.iso("TAI"), *(freeze(f()) for f in (obj.tai_seconds, obj.tdb_seconds, obj.tt_seconds)))
     raise TypeError(f"cannot freeze {type(obj).__name__}")

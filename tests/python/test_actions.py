@@ -123,8 +123,9 @@ def test_order_does_not_matter():
     w1, w2 = make_world(), make_world()
     report1 = w1.apply_actions([CHASER, TARGET_ORBIT, TARGET_ATTITUDE])
     report2 = w2.apply_actions([TARGET_ORBIT, TARGET_ATTITUDE, CHASER])
-    assert report1 == {"applied": ["target_orbit", "target_attitude", "chaser_lvlh"], "passes": 2}
-    assert report2 == {"applied": ["target_orbit", "target_attitude", "chaser_lvlh"], "passes": 1}
+    assert (report1.applied, report1.passes) == (["target_orbit", "target_attitude", "chaser_lvlh"], 2)
+    assert (report2.applied, report2.passes) == (["target_orbit", "target_attitude", "chaser_lvlh"], 1)
+    assert repr(report2) == 'ActionReport(applied=["target_orbit", "target_attitude", "chaser_lvlh"], passes=1)'
     assert snapshot(w1) == snapshot(w2)  # identical states, bit for bit
     check_chaser(w1)
     for body in ["target", "chaser"]:
@@ -164,7 +165,7 @@ def test_mass_and_attach_actions_come_first():
             TARGET_ATTITUDE,
         ]
     )
-    assert report["applied"] == ["chaser_mass", "pod_on_chaser", "target_orbit", "target_attitude", "chaser_lvlh"]
+    assert report.applied == ["chaser_mass", "pod_on_chaser", "target_orbit", "target_attitude", "chaser_lvlh"]
     assert w.parent_body("pod") == "chaser"
     assert w.core("chaser").mass == 1500.0
     assert w.composite("chaser").mass == 1550.0

@@ -93,9 +93,18 @@ def test_fixed_earth_point_mass():
     a, g = w.gravity_at_center_of_mass("craft")
     assert not a.any() and not g.any()
     w.set_gravity_control("craft", "Earth", spherical=True, gradient=True)
-    assert w.gravity_controls("craft") == [
-        {"source": "Earth", "active": True, "spherical": True, "degree": None, "order": None, "gradient": True}
-    ]
+    (control,) = w.gravity_controls("craft")
+    assert (control.source, control.active, control.spherical, control.degree, control.order, control.gradient) == (
+        "Earth",
+        True,
+        True,
+        None,
+        None,
+        True,
+    )
+    assert repr(control) == (
+        'GravityControl(source="Earth", active=True, spherical=True, degree=None, order=None, gradient=True)'
+    )
     a, g = w.gravity_at_center_of_mass("craft")
     expected = point_mass(mu, r)
     assert np.max(np.abs(a - expected)) <= 4 * EPS * np.linalg.norm(expected)
@@ -398,9 +407,9 @@ def test_gravity_control_errors(earth_world):
     )
     raises_unchanged(w, InvalidValueError, "≥ 0", lambda: w.set_orientation_update_interval(-1.0))
     raises_unchanged(w, TypeError, "int", lambda: w.set_gravity_control("craft", "Earth", degree=4.0))
-    assert w.gravity_controls("craft")[0]["degree"] == 4
+    assert w.gravity_controls("craft")[0].degree == 4
     w.set_gravity_control("craft", "Earth", degree=np.int64(6))  # numpy integers are integers
-    assert w.gravity_controls("craft")[0]["degree"] == 6
+    assert w.gravity_controls("craft")[0].degree == 6
     # a valid change takes effect; gradient torque once a control has gradient=True
     w.set_gravity_controls(
         "craft", [{"source": "Earth", "degree": 2, "order": 0, "gradient": True}], gradient_torque=True

@@ -214,8 +214,8 @@ def python_world() -> dynbody.World:
     report = w.apply_actions(
         [{"attach": a} for a in actions["attachments"]] + [{"initialize": i} for i in actions["initializers"]]
     )
-    assert report["applied"][0] == "actions[0]"  # the attachment first, by its default name
-    assert report["applied"][1:] == ["target_orbit", "target_attitude", "chaser_lvlh"]
+    assert report.applied[0] == "actions[0]"  # the attachment first, by its default name
+    assert report.applied[1:] == ["target_orbit", "target_attitude", "chaser_lvlh"]
     for load in actions["loads"]:
         w.add_load(load)
     return w
@@ -305,7 +305,7 @@ def test_specs_are_refused_with_the_path_of_the_key_as_in_a_file():
         w.add_load(body="chaser", name="x", category="effector", force=[1.0, 0.0, 0.0], active="no")
     # NumPy arrays and scalars stand for arrays and numbers.
     w.add_load(body="chaser", name="np", category="effector", force=np.array([1.0, 2.0, 3.0]), active=np.bool_(True))
-    assert np.array_equal(w.loads("chaser")[-1]["force"], [1.0, 2.0, 3.0])
+    assert np.array_equal(w.loads("chaser")[-1].force, [1.0, 2.0, 3.0])
 
 
 def test_an_event_added_after_a_partial_run_applies_at_its_time():
@@ -333,6 +333,6 @@ def test_the_python_example_of_the_scenarios_page_runs():
     exec(compile(code, str(page), "exec"), namespace)  # noqa: S102 - the page's own example
     sim = namespace["sim"]
     assert sim.finished
-    loads = {load["name"]: load for load in sim.world.loads("visitor")}
-    assert loads["nose_jet_left"]["active"] is False
-    assert [load["name"] for load in sim.world.loads("station")][-1] == "vent"
+    loads = {load.name: load for load in sim.world.loads("visitor")}
+    assert loads["nose_jet_left"].active is False
+    assert [load.name for load in sim.world.loads("station")][-1] == "vent"

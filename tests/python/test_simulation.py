@@ -151,7 +151,7 @@ def test_world_is_shared_and_changes_before_run_are_what_runs():
     assert world.bodies() == ["tug", "payload"] and world.integrator == "rk4"
     assert world.epoch == dynbody.Epoch("2026-12-12T00:00:00 UTC")
     [jet] = world.loads("tug")
-    assert jet["name"] == "yaw_jet" and jet["kind"] == "wrench"
+    assert jet.name == "yaw_jet" and jet.kind == "wrench"
     world.set_load_active("tug", "yaw_jet", False)  # the events change its value, not this
     sim.run()
     np.testing.assert_array_equal(sim.recording.variable(RATE), 0.0)

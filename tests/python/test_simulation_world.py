@@ -181,8 +181,8 @@ def test_gravity_arguments():
     w.step(1.0)
     r = w.state("craft.composite_body").position
     d = w.frame_derivatives("craft.cg")  # a vehicle point at the centre of mass
-    assert rel(d["acceleration"], -mu * r / np.linalg.norm(r) ** 3) < 1e-12
-    np.testing.assert_allclose(d["non_gravitational_acceleration"], 0.0, atol=1e-12)
+    assert rel(d.acceleration, -mu * r / np.linalg.norm(r) ** 3) < 1e-12
+    np.testing.assert_allclose(d.non_gravitational_acceleration, 0.0, atol=1e-12)
 
 
 # --- loads ------------------------------------------------------------------------------
@@ -194,15 +194,16 @@ def test_load_management():
     w.add_torque("craft", "t", [0, 0, 1], category="environmental")
     w.add_wrench("craft", "jet", force=[1, 0, 0], point=[0, 1, 0], category="non_transmitted")
     loads = w.loads("craft")
-    assert [(l["name"], l["category"], l["kind"], l["active"]) for l in loads] == [
+    assert [(l.name, l.category, l.kind, l.active) for l in loads] == [
         ("f", "effector", "force", True),
         ("t", "environmental", "torque", True),
         ("jet", "non_transmitted", "wrench", True),
     ]
-    np.testing.assert_array_equal(loads[0]["force"], [1, 2, 3])
-    assert set(loads[0]) == {"name", "category", "kind", "active", "force"}
-    np.testing.assert_array_equal(loads[2]["torque"], [0, 0, 0])
-    np.testing.assert_array_equal(loads[2]["point"], [0, 1, 0])
+    np.testing.assert_array_equal(loads[0].force, [1, 2, 3])
+    assert loads[0].torque is None and loads[0].point is None  # a force has neither
+    assert repr(loads[0]) == 'Load("f", category="effector", force=[1.0, 2.0, 3.0], active=True)'
+    np.testing.assert_array_equal(loads[2].torque, [0, 0, 0])
+    np.testing.assert_array_equal(loads[2].point, [0, 1, 0])
 
     w.set_force("craft", "f", [4, 5, 6])
     w.set_torque("craft", "t", [0, 1, 0])
@@ -210,12 +211,12 @@ def test_load_management():
     w.set_wrench("craft", "jet", force=[0, 3, 0], point=[1, 0, 0])
     w.set_load_active("craft", "t", False)
     loads = w.loads("craft")
-    np.testing.assert_array_equal(loads[0]["force"], [4, 5, 6])
-    np.testing.assert_array_equal(loads[1]["torque"], [0, 1, 0])
-    assert loads[1]["active"] is False
-    np.testing.assert_array_equal(loads[2]["force"], [0, 3, 0])
-    np.testing.assert_array_equal(loads[2]["torque"], [0, 0, 2])
-    np.testing.assert_array_equal(loads[2]["point"], [1, 0, 0])
+    np.testing.assert_array_equal(loads[0].force, [4, 5, 6])
+    np.testing.assert_array_equal(loads[1].torque, [0, 1, 0])
+    assert loads[1].active is False
+    np.testing.assert_array_equal(loads[2].force, [0, 3, 0])
+    np.testing.assert_array_equal(loads[2].torque, [0, 0, 2])
+    np.testing.assert_array_equal(loads[2].point, [1, 0, 0])
 
 
 def test_load_errors_change_nothing():
@@ -246,9 +247,7 @@ def test_load_errors_change_nothing():
     after = w.loads("craft")
     assert len(after) == len(before) == 2
     for a, b in zip(after, before):
-        assert a.keys() == b.keys()
-        for k in a:
-            np.testing.assert_array_equal(a[k], b[k])
+        assert a == b  # frozen Load results compare field by field, arrays exactly
 
 
 def two_body_tree():
@@ -361,18 +360,18 @@ def test_frame_derivatives_after_a_step():
     t_ib = s.matrix
     a_cm = t_ib.T @ np.array([2.0, 0, 0]) / 10.0 + g  # the force turns with the body
     d = w.frame_derivatives("probe.cg")
-    assert set(d) == {"acceleration", "non_gravitational_acceleration", "angular_acceleration"}
-    np.testing.assert_allclose(d["acceleration"], a_cm, atol=1e-12)
-    np.testing.assert_allclose(d["non_gravitational_acceleration"], a_cm - g, atol=1e-12)
-    np.testing.assert_allclose(d["angular_acceleration"], alpha, atol=1e-12)
+    assert isinstance(d, dynbody.FrameDerivatives) and repr(d).startswith("FrameDerivatives(acceleration=[")
+    np.testing.assert_allclose(d.acceleration, a_cm, atol=1e-12)
+    np.testing.assert_allclose(d.non_gravitational_acceleration, a_cm - g, atol=1e-12)
+    np.testing.assert_allclose(d.angular_acceleration, alpha, atol=1e-12)
 
     r = np.array([1.0, 0, 0])  # tip relative to the CoM, body axes
     omega = s.ang_vel
     a_tip = a_cm + t_ib.T @ (np.cross(alpha, r) + np.cross(omega, np.cross(omega, r)))
     tip = w.frame_derivatives("probe.tip")
-    np.testing.assert_allclose(tip["acceleration"], a_tip, atol=1e-12)
-    np.testing.assert_allclose(tip["non_gravitational_acceleration"], a_tip - g, atol=1e-12)
-    np.testing.assert_allclose(tip["angular_acceleration"], alpha, atol=1e-12)
+    np.testing.assert_allclose(tip.acceleration, a_tip, atol=1e-12)
+    np.testing.assert_allclose(tip.non_gravitational_acceleration, a_tip - g, atol=1e-12)
+    np.testing.assert_allclose(tip.angular_acceleration, alpha, atol=1e-12)
 
 
 def test_world_documents_the_new_api():

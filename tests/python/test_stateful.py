@@ -1846,7 +1846,7 @@ class WorldMachine(RuleBasedStateMachine):
             assert w.integration_frame(b) == w.integration_frame(root)
             for c in w.child_bodies(b):
                 assert w.parent_body(c) == b
-            assert [(x["name"], x["kind"]) for x in w.loads(b)] == list(info["loads"].items())
+            assert [(x.name, x.kind) for x in w.loads(b)] == list(info["loads"].items())
             assert w.integrated_frame(b) in self.body_frames_of(b)
             states = w.user_states(b)
             assert (states is None) == (info["derivative"] is None)

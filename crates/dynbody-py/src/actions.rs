@@ -10,7 +10,7 @@ use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString};
 
-use dynbody::actions::{ActionReport, BodyAction, StateInit};
+use dynbody::actions::{BodyAction, StateInit};
 use dynbody::scenario::call;
 use dynbody::scenario::{BodyActionSpec, InitializerSpec};
 
@@ -46,13 +46,4 @@ pub(crate) fn body_actions(actions: &Bound<'_, PyAny>) -> PyResult<Vec<BodyActio
     let list = PyList::new(actions.py(), items)?;
     let specs: Vec<BodyActionSpec> = from_py(list.as_any(), "actions")?;
     call::body_actions(&specs, "actions").py()
-}
-
-/// The report of `World.apply_actions` as a dict: `applied` (the action names in the order
-/// they applied) and `passes` (the passes the state initializations took).
-pub(crate) fn report_to_py<'py>(py: Python<'py>, report: &ActionReport) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("applied", PyList::new(py, &report.applied)?)?;
-    d.set_item("passes", report.passes)?;
-    Ok(d)
 }

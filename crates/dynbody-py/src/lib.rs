@@ -37,6 +37,7 @@ mod handles;
 mod mass;
 mod math;
 mod orbit;
+mod results;
 mod simulation;
 mod spec;
 mod time;
@@ -53,6 +54,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<world::PyWorld>()?;
     m.add_class::<handles::PyBody>()?;
     m.add_class::<handles::PyFrame>()?;
+    m.add_class::<results::PyActionReport>()?;
+    m.add_class::<results::PyLoad>()?;
+    m.add_class::<results::PyGravityControl>()?;
+    m.add_class::<results::PyFrameDerivatives>()?;
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<simulation::PyRecording>()?;
     m.add_function(wrap_pyfunction!(simulation::load_scenario, m)?)?;

@@ -65,21 +65,19 @@ def run() -> CaseResult:
             scale = max(np.linalg.norm(a), 1e-9)
             ascale = max(np.linalg.norm(alpha), 1e-12)
             metrics.append(
-                Metric.at_most(
-                    f"{t:g}s_{child}_acceleration", float(np.linalg.norm(d["acceleration"] - a) / scale), 1e-12
-                )
+                Metric.at_most(f"{t:g}s_{child}_acceleration", float(np.linalg.norm(d.acceleration - a) / scale), 1e-12)
             )
             metrics.append(
                 Metric.at_most(
                     f"{t:g}s_{child}_non_grav_acceleration",
-                    float(np.linalg.norm(d["non_gravitational_acceleration"] - a) / scale),
+                    float(np.linalg.norm(d.non_gravitational_acceleration - a) / scale),
                     1e-12,
                 )
             )
             metrics.append(
                 Metric.at_most(
                     f"{t:g}s_{child}_angular_acceleration",
-                    float(np.linalg.norm(d["angular_acceleration"] - alpha) / ascale),
+                    float(np.linalg.norm(d.angular_acceleration - alpha) / ascale),
                     1e-12,
                 )
             )

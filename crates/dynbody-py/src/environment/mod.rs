@@ -17,7 +17,7 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyString};
 
 use dynbody::env::{
     naif_id, naif_name, EarthOrientation, EarthRotationModel, EnvironmentSpec, EopTable, EphemerisSource,
-    GravityControl, PlanetRotation, PlanetSpec, SharedSpk, SphericalHarmonicField, SpkFile, TdbSeconds,
+    PlanetRotation, PlanetSpec, SharedSpk, SphericalHarmonicField, SpkFile, TdbSeconds,
 };
 use dynbody::Error;
 

@@ -164,19 +164,3 @@ pub(crate) fn environment_spec(
         planets: specs,
     })
 }
-
-/// A gravity control as a dict (the keys of a `gravity` entry of `[[bodies]]`; degree and order None when
-/// left to their defaults).
-pub(crate) fn gravity_control_to_py<'py>(
-    py: Python<'py>,
-    c: &GravityControl,
-) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("source", &c.source)?;
-    d.set_item("active", c.active)?;
-    d.set_item("spherical", c.spherical)?;
-    d.set_item("degree", c.degree)?;
-    d.set_item("order", c.order)?;
-    d.set_item("gradient", c.gradient)?;
-    Ok(d)
-}

@@ -175,18 +175,21 @@ impl PyWorld {
         self.world.set_gravity_controls(id, list, gradient_torque).py()
     }
 
-    /// ``body``'s gravity controls as given: a list of dicts with ``source``, ``active``,
-    /// ``spherical``, ``degree``, ``order`` (None: the defaults) and ``gradient``; empty
-    /// when it has none. Raises UnknownNameError.
-    fn gravity_controls<'py>(&self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyList>> {
+    /// ``body``'s gravity controls as given: a list of :class:`GravityControl` with
+    /// ``source``, ``active``, ``spherical``, ``degree``, ``order`` (None: the defaults) and
+    /// ``gradient``; empty when it has none. Raises UnknownNameError.
+    fn gravity_controls(&self, body: &str) -> PyResult<Vec<crate::results::PyGravityControl>> {
         let id = self.body_id(body)?;
-        let out = PyList::empty(py);
-        if let Some(g) = self.world.gravity_controls(id) {
-            for c in g.controls() {
-                out.append(gravity_control_to_py(py, c)?)?;
-            }
-        }
-        Ok(out)
+        Ok(self
+            .world
+            .gravity_controls(id)
+            .map(|g| {
+                g.controls()
+                    .iter()
+                    .map(crate::results::PyGravityControl::of)
+                    .collect()
+            })
+            .unwrap_or_default())
     }
 
     /// Whether ``body`` feels gravity-gradient torque. Raises UnknownNameError.

@@ -158,32 +158,20 @@ impl PyWorld {
         self.world.set_load_active(id, active).py()
     }
 
-    /// The loads of ``body`` in the order they were added: a list of dicts with ``name``,
-    /// ``category``, ``kind`` (``"force"``, ``"torque"`` or ``"wrench"``), ``active``, and
-    /// the values as float64 arrays of shape (3,), structural frame: ``force`` (N) for a
-    /// force, ``torque`` (N·m) for a torque, ``force``, ``torque`` and ``point`` (m) for a
-    /// wrench.
-    fn loads<'py>(&self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyList>> {
+    /// The loads of ``body`` in the order they were added: a list of :class:`Load` with
+    /// ``name``, ``category``, ``kind`` (``"force"``, ``"torque"`` or ``"wrench"``),
+    /// ``active``, and the values as float64 arrays of shape (3,), structural frame:
+    /// ``force`` (N) for a force, ``torque`` (N·m) for a torque, ``force``, ``torque`` and
+    /// ``point`` (m) for a wrench (None where the kind has none).
+    fn loads(&self, body: &str) -> PyResult<Vec<crate::results::PyLoad>> {
         let id = self.body_id(body)?;
-        let out = PyList::empty(py);
-        for l in self.world.loads(id).py()?.iter() {
-            let d = PyDict::new(py);
-            d.set_item("name", &l.name)?;
-            d.set_item("category", l.category.name())?;
-            d.set_item("kind", l.load.kind())?;
-            d.set_item("active", l.active)?;
-            match &l.load {
-                Load::Force(f) => d.set_item("force", vector_to_py(py, f))?,
-                Load::Torque(t) => d.set_item("torque", vector_to_py(py, t))?,
-                Load::Wrench { force, torque, point } => {
-                    d.set_item("force", vector_to_py(py, force))?;
-                    d.set_item("torque", vector_to_py(py, torque))?;
-                    d.set_item("point", vector_to_py(py, point))?;
-                }
-            }
-            out.append(d)?;
-        }
-        Ok(out)
+        Ok(self
+            .world
+            .loads(id)
+            .py()?
+            .iter()
+            .map(crate::results::PyLoad::of)
+            .collect())
     }
 
     /// ``body``'s collected loads now (as a step would collect them): a dict with, for each
@@ -215,25 +203,18 @@ impl PyWorld {
     /// frame that is not a registered vehicle point (the engine computes them for vehicle
     /// points, spec §3.4.17 — register one at the centre of mass for the body's own) or that
     /// is a point of an attached body whose ``compute_point_derivatives`` is off. They are
-    /// not recomputed when a state is set between steps. A dict of float64 arrays
-    /// of shape (3,): ``acceleration`` (m/s², of the frame's origin relative to the
+    /// not recomputed when a state is set between steps. A :class:`FrameDerivatives` of
+    /// float64 arrays of shape (3,): ``acceleration`` (m/s², of the frame's origin relative to the
     /// integration frame, integration-frame axes), ``non_gravitational_acceleration``
     /// (m/s², what an accelerometer there senses, integration-frame axes),
     /// ``angular_acceleration`` (rad/s², relative to the integration frame, the frame's own
     /// axes). Raises UnknownNameError.
-    fn frame_derivatives<'py>(&self, py: Python<'py>, frame: &str) -> PyResult<Option<Bound<'py, PyDict>>> {
+    fn frame_derivatives(&self, frame: &str) -> PyResult<Option<crate::results::PyFrameDerivatives>> {
         let id = self.frame_id(frame)?;
-        let Some(fd) = self.world.frame_derivatives(id) else {
-            return Ok(None);
-        };
-        let d = PyDict::new(py);
-        d.set_item("acceleration", vector_to_py(py, &fd.acceleration))?;
-        d.set_item(
-            "non_gravitational_acceleration",
-            vector_to_py(py, &fd.non_gravitational_acceleration),
-        )?;
-        d.set_item("angular_acceleration", vector_to_py(py, &fd.angular_acceleration))?;
-        Ok(Some(d))
+        Ok(self
+            .world
+            .frame_derivatives(id)
+            .map(|d| crate::results::PyFrameDerivatives::of(&d)))
     }
 
     fn __repr__(&self) -> PyResult<String> {

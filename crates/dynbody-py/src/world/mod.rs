@@ -13,7 +13,7 @@ use std::sync::{Arc, Mutex};
 
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyList, PyString};
+use pyo3::types::{PyBytes, PyDict, PyString};
 
 use dynbody::body::{AttachGeometry, BodyOptions, DynBody, IntegratedFrame, StateItems};
 use dynbody::dynamics::GravityField;
@@ -28,7 +28,7 @@ use dynbody::time::duration_from_seconds;
 use dynbody::world::World;
 
 use crate::convert::{arg, array4, matrix3, matrix_to_py, vector3, vector_to_py};
-use crate::environment::{environment_spec, gravity_control_to_py, PyGravityField, VectorAndMatrix};
+use crate::environment::{environment_spec, PyGravityField, VectorAndMatrix};
 use crate::errors::{invalid_value, unknown_name, IntoPyResult};
 use crate::forms::{self, AttitudeArgs, PropertiesArgs};
 use crate::frames::{depth_first_names, PyFrameState};

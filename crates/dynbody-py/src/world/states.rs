@@ -174,7 +174,7 @@ impl PyWorld {
     // --- body actions (staged initialization) ---------------------------------------------
 
     /// Applies body actions in JEOD's staged order (spec §3.1.1.6–7, JEOD's ``BodyAction``
-    /// family) and returns ``{"applied": [names in the order applied], "passes": n}``: first
+    /// family) and returns an :class:`ActionReport` (``applied``: the names in the order applied; ``passes``): first
     /// every mass-property action, then every attachment, then the state initializations in
     /// passes over the list — each pass applies every one whose reference has the state it
     /// needs — until all are applied. The result does not depend on the order of the list.
@@ -200,14 +200,10 @@ impl PyWorld {
     /// NonFiniteError, InvalidQuaternionError, InvalidMatrixError, InvalidInertiaError,
     /// UnknownNameError (an Euler sequence), TypeError (a value of the wrong type). On any
     /// error nothing changes.
-    fn apply_actions<'py>(
-        &mut self,
-        py: Python<'py>,
-        actions: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyDict>> {
+    fn apply_actions(&mut self, actions: &Bound<'_, PyAny>) -> PyResult<crate::results::PyActionReport> {
         let actions = crate::actions::body_actions(actions)?;
         let report = self.world.apply_actions(&actions).py()?;
-        crate::actions::report_to_py(py, &report)
+        Ok(crate::results::PyActionReport::of(&report))
     }
 
     /// Initializes state items of a body frame now — before a run or between steps (a state

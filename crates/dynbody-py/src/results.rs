@@ -1,0 +1,250 @@
+//! Results as frozen classes with a `__repr__` (and equality), not dicts: the report of
+//! `World.apply_actions` (`ActionReport`), a load as `World.loads` lists it (`Load`), a
+//! gravity control as `World.gravity_controls` lists it (`GravityControl`), and the
+//! accelerations of a frame after a step (`FrameDerivatives`).
+
+use numpy::PyArray1;
+use pyo3::prelude::*;
+
+use dynbody::actions::ActionReport;
+use dynbody::dynamics::FrameDerivatives;
+use dynbody::env::GravityControl;
+use dynbody::loads::{Load, NamedLoad};
+
+use crate::convert::to_array1;
+
+/// `[x, y, z]` as Python writes a list of floats.
+fn triple(v: &[f64; 3]) -> String {
+    format!("[{:?}, {:?}, {:?}]", v[0], v[1], v[2])
+}
+
+/// What ``World.apply_actions`` did: ``applied`` (the action names in the order they were
+/// applied) and ``passes`` (the passes over the state initializations it took).
+#[pyclass(name = "ActionReport", module = "dynbody", frozen, eq, get_all)]
+#[derive(Clone, PartialEq)]
+pub struct PyActionReport {
+    /// The action names in the order they were applied.
+    applied: Vec<String>,
+    /// The passes over the state initializations.
+    passes: usize,
+}
+
+impl PyActionReport {
+    pub(crate) fn of(report: &ActionReport) -> Self {
+        Self {
+            applied: report.applied.clone(),
+            passes: report.passes,
+        }
+    }
+}
+
+#[pymethods]
+impl PyActionReport {
+    fn __repr__(&self) -> String {
+        format!("ActionReport(applied={:?}, passes={})", self.applied, self.passes)
+    }
+}
+
+/// A load of a body (``World.loads``): ``name``, ``category`` (``"effector"``,
+/// ``"environmental"``, ``"non_transmitted"``), ``kind`` (``"force"``, ``"torque"``,
+/// ``"wrench"``), ``active``, and ``force`` (N), ``torque`` (N·m), ``point`` (m) in the
+/// body's structural frame — None where the kind has none.
+#[pyclass(name = "Load", module = "dynbody", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyLoad {
+    name: String,
+    category: &'static str,
+    kind: &'static str,
+    active: bool,
+    force: Option<[f64; 3]>,
+    torque: Option<[f64; 3]>,
+    point: Option<[f64; 3]>,
+}
+
+impl PyLoad {
+    pub(crate) fn of(l: &NamedLoad) -> Self {
+        let v = |x: &dynbody::math::Vector3| [x.x, x.y, x.z];
+        let (force, torque, point) = match &l.load {
+            Load::Force(f) => (Some(v(f)), None, None),
+            Load::Torque(t) => (None, Some(v(t)), None),
+            Load::Wrench { force, torque, point } => (Some(v(force)), Some(v(torque)), Some(v(point))),
+        };
+        Self {
+            name: l.name.clone(),
+            category: l.category.name(),
+            kind: l.load.kind(),
+            active: l.active,
+            force,
+            torque,
+            point,
+        }
+    }
+}
+
+#[pymethods]
+impl PyLoad {
+    /// The load's name (unique within its body).
+    #[getter]
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// ``"effector"``, ``"environmental"`` or ``"non_transmitted"``.
+    #[getter]
+    fn category(&self) -> &'static str {
+        self.category
+    }
+
+    /// ``"force"``, ``"torque"`` or ``"wrench"``.
+    #[getter]
+    fn kind(&self) -> &'static str {
+        self.kind
+    }
+
+    /// Whether it acts.
+    #[getter]
+    fn active(&self) -> bool {
+        self.active
+    }
+
+    /// The force, N, structural frame (None for a torque).
+    #[getter]
+    fn force<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.force.map(|f| to_array1(py, &f))
+    }
+
+    /// The torque, N·m, structural frame (None for a force).
+    #[getter]
+    fn torque<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.torque.map(|t| to_array1(py, &t))
+    }
+
+    /// The point of application of a wrench, m, structural frame (None otherwise).
+    #[getter]
+    fn point<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.point.map(|p| to_array1(py, &p))
+    }
+
+    fn __repr__(&self) -> String {
+        let mut parts = vec![
+            format!("{:?}", self.name),
+            format!("category={:?}", self.category),
+        ];
+        for (key, value) in [
+            ("force", &self.force),
+            ("torque", &self.torque),
+            ("point", &self.point),
+        ] {
+            if let Some(v) = value {
+                parts.push(format!("{key}={}", triple(v)));
+            }
+        }
+        parts.push(format!("active={}", if self.active { "True" } else { "False" }));
+        format!("Load({})", parts.join(", "))
+    }
+}
+
+/// A gravity control of a body (``World.gravity_controls``): ``source`` (a planet),
+/// ``active``, ``spherical`` (point mass only), ``degree`` and ``order`` (None: the field's
+/// maximum, order = degree) and ``gradient`` — the fields of a ``gravity`` entry of
+/// ``[[bodies]]``.
+#[pyclass(name = "GravityControl", module = "dynbody", frozen, eq, get_all)]
+#[derive(Clone, PartialEq)]
+pub struct PyGravityControl {
+    /// The planet.
+    source: String,
+    /// Whether it pulls.
+    active: bool,
+    /// Point mass only.
+    spherical: bool,
+    /// Degree of the harmonic series (None: the field's maximum).
+    degree: Option<usize>,
+    /// Order (None: the degree).
+    order: Option<usize>,
+    /// Whether its gravity gradient is computed.
+    gradient: bool,
+}
+
+impl PyGravityControl {
+    pub(crate) fn of(c: &GravityControl) -> Self {
+        Self {
+            source: c.source.clone(),
+            active: c.active,
+            spherical: c.spherical,
+            degree: c.degree,
+            order: c.order,
+            gradient: c.gradient,
+        }
+    }
+}
+
+#[pymethods]
+impl PyGravityControl {
+    fn __repr__(&self) -> String {
+        let flag = |b: bool| if b { "True" } else { "False" };
+        let count = |n: Option<usize>| n.map_or("None".to_owned(), |n| n.to_string());
+        format!(
+            "GravityControl(source={:?}, active={}, spherical={}, degree={}, order={}, gradient={})",
+            self.source,
+            flag(self.active),
+            flag(self.spherical),
+            count(self.degree),
+            count(self.order),
+            flag(self.gradient)
+        )
+    }
+}
+
+/// The second derivatives of a body frame from the last step (``World.frame_derivatives``):
+/// ``acceleration`` (m/s², of the frame's origin relative to the integration frame,
+/// integration-frame axes), ``non_gravitational_acceleration`` (m/s², what an accelerometer
+/// there senses, integration-frame axes) and ``angular_acceleration`` (rad/s², relative to
+/// the integration frame, the frame's own axes).
+#[pyclass(name = "FrameDerivatives", module = "dynbody", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyFrameDerivatives {
+    acceleration: [f64; 3],
+    non_gravitational_acceleration: [f64; 3],
+    angular_acceleration: [f64; 3],
+}
+
+impl PyFrameDerivatives {
+    pub(crate) fn of(d: &FrameDerivatives) -> Self {
+        let v = |x: &dynbody::math::Vector3| [x.x, x.y, x.z];
+        Self {
+            acceleration: v(&d.acceleration),
+            non_gravitational_acceleration: v(&d.non_gravitational_acceleration),
+            angular_acceleration: v(&d.angular_acceleration),
+        }
+    }
+}
+
+#[pymethods]
+impl PyFrameDerivatives {
+    /// m/s², of the frame's origin relative to the integration frame, integration-frame axes.
+    #[getter]
+    fn acceleration<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.acceleration)
+    }
+
+    /// m/s², integration-frame axes: what an accelerometer there senses.
+    #[getter]
+    fn non_gravitational_acceleration<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.non_gravitational_acceleration)
+    }
+
+    /// rad/s², relative to the integration frame, the frame's own axes.
+    #[getter]
+    fn angular_acceleration<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.angular_acceleration)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "FrameDerivatives(acceleration={}, non_gravitational_acceleration={}, angular_acceleration={})",
+            triple(&self.acceleration),
+            triple(&self.non_gravitational_acceleration),
+            triple(&self.angular_acceleration)
+        )
+    }
+}
