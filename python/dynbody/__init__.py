@@ -86,10 +86,13 @@ from . import _core
 from ._core import (
     ActionReport,
     Body,
+    BodyOptions,
+    CollectedLoads,
     EarthOrientation,
     EopTable,
     Ephemeris,
     Epoch,
+    ForceAndTorque,
     Frame,
     FrameDerivatives,
     FrameState,
@@ -257,6 +260,9 @@ __all__ = [
     "Load",
     "GravityControl",
     "FrameDerivatives",
+    "ForceAndTorque",
+    "CollectedLoads",
+    "BodyOptions",
     # scenario runs
     "Simulation",
     "Recording",

@@ -45,6 +45,9 @@ RESULT_CLASSES_FIELDS = {
     dynbody.Load: ("name", "category", "kind", "active", "force", "torque", "point"),
     dynbody.GravityControl: ("source", "active", "spherical", "degree", "order", "gradient"),
     dynbody.FrameDerivatives: ("acceleration", "non_gravitational_acceleration", "angular_acceleration"),
+    dynbody.ForceAndTorque: ("force", "torque"),
+    dynbody.CollectedLoads: ("effector", "environmental", "non_transmitted", "total_force", "total_torque"),
+    dynbody.BodyOptions: ("integrated", "translational_dynamics", "rotational_dynamics", "compute_point_derivatives"),
 }
 RESULT_CLASSES = tuple(RESULT_CLASSES_FIELDS)
 

@@ -78,7 +78,7 @@ def test_body_handle_operations_are_the_worlds():
     pod.detach()
     station.add_load(name="thruster", category="effector", force=[1.0, 0.0, 0.0])
     assert [load.name for load in station.loads] == ["thruster"]
-    assert np.array_equal(station.collected_loads["effector"]["force"], [1.0, 0.0, 0.0])
+    assert np.array_equal(station.collected_loads.effector.force, [1.0, 0.0, 0.0])
     pod.initialize(reference="station.port", position=[1.0, 0.0, 0.0], velocity=[0.0, 0.0, 0.0])
     assert np.allclose(w.relative_state("pod.composite_body", "station.port").position, [1.0, 0.0, 0.0], atol=1e-12)
     pod.set_state("composite_body", "position", position=[20.0, 0.0, 0.0])

@@ -176,7 +176,7 @@ def world_snapshot(w: dynbody.World) -> dict:
         for frame in w.body_frames(body):
             out[frame + " items"] = tuple(w.initialized_items(frame))
         out[body + " tree"] = (w.parent_body(body), tuple(w.child_bodies(body)), w.integration_frame(body))
-        out[body + " options"] = tuple(sorted(w.body_options(body).items()))
+        out[body + " options"] = repr(w.body_options(body))
         for which, p in (("core", w.core(body)), ("composite", w.composite(body))):
             out[f"{body} {which}"] = (
                 p.mass,

@@ -45,7 +45,7 @@ def test_item1_dynamics_flags_hold_the_disabled_state():
     assert s.velocity.tolist() == [1.0, 0.0, 0.0]
     assert s.quaternion.tolist() == [1.0, 0.0, 0.0, 0.0]
     assert s.ang_vel.tolist() == [0.0, 0.0, 0.5]
-    assert w.collected_loads("b")["effector"]["force"].tolist() == [3.0, 0.0, 0.0]
+    assert w.collected_loads("b").effector.force.tolist() == [3.0, 0.0, 0.0]
 
 
 def test_item1_each_flag_holds_only_its_part():

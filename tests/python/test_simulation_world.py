@@ -286,8 +286,8 @@ def test_collected_loads_of_a_two_body_tree_against_hand_sums():
         "non_transmitted": ([0, 0, 0], [5.0, 5.0, 5.0]),
     }
     for category, (f, tq) in expected_arm.items():
-        np.testing.assert_allclose(arm[category]["force"], f, atol=1e-12, err_msg=category)
-        np.testing.assert_allclose(arm[category]["torque"], tq, atol=1e-12, err_msg=category)
+        np.testing.assert_allclose(arm.category(category).force, f, atol=1e-12, err_msg=category)
+        np.testing.assert_allclose(arm.category(category).torque, tq, atol=1e-12, err_msg=category)
 
     bus = w.collected_loads("bus")
     moved = lambda f: t_pc.T @ np.asarray(f, float)  # noqa: E731 - arm axes to bus axes
@@ -299,15 +299,13 @@ def test_collected_loads_of_a_two_body_tree_against_hand_sums():
         "non_transmitted": ([0, 0, 5.0], np.array([0, 0.2, 0]) + np.cross(np.array([1.0, 1.0, 0]) - com, [0, 0, 5.0])),
     }
     for category, (f, tq) in expected_bus.items():
-        np.testing.assert_allclose(bus[category]["force"], f, atol=1e-12, err_msg=category)
-        np.testing.assert_allclose(bus[category]["torque"], tq, atol=1e-12, err_msg=category)
+        np.testing.assert_allclose(bus.category(category).force, f, atol=1e-12, err_msg=category)
+        np.testing.assert_allclose(bus.category(category).torque, tq, atol=1e-12, err_msg=category)
+    np.testing.assert_allclose(bus.total_force, sum(np.asarray(v[0], float) for v in expected_bus.values()), atol=1e-12)
     np.testing.assert_allclose(
-        bus["total_force"], sum(np.asarray(v[0], float) for v in expected_bus.values()), atol=1e-12
+        bus.total_torque, sum(np.asarray(v[1], float) for v in expected_bus.values()), atol=1e-12
     )
-    np.testing.assert_allclose(
-        bus["total_torque"], sum(np.asarray(v[1], float) for v in expected_bus.values()), atol=1e-12
-    )
-    assert set(bus) == {"effector", "environmental", "non_transmitted", "total_force", "total_torque"}
+    assert bus.effector == bus.category("effector") and repr(bus).startswith("CollectedLoads(total_force=[")
 
 
 def test_inactive_loads_are_not_collected():
@@ -315,10 +313,10 @@ def test_inactive_loads_are_not_collected():
     w.set_load_active("bus", "main", False)
     w.set_load_active("arm", "rcs", False)
     bus = w.collected_loads("bus")
-    np.testing.assert_allclose(bus["effector"]["force"], 0.0, atol=1e-15)
-    np.testing.assert_allclose(bus["effector"]["torque"], 0.0, atol=1e-15)
+    np.testing.assert_allclose(bus.effector.force, 0.0, atol=1e-15)
+    np.testing.assert_allclose(bus.effector.torque, 0.0, atol=1e-15)
     w.set_load_active("arm", "rcs", True)
-    np.testing.assert_allclose(w.collected_loads("bus")["effector"]["force"], t_pc.T @ [0, 1.0, 0], atol=1e-15)
+    np.testing.assert_allclose(w.collected_loads("bus").effector.force, t_pc.T @ [0, 1.0, 0], atol=1e-15)
 
 
 # --- accelerations after a step -----------------------------------------------------------

@@ -1854,9 +1854,13 @@ class WorldMachine(RuleBasedStateMachine):
                 assert all(math.isfinite(x) for x in states), f"user states of {b!r} are not finite: {states}"
             collected = w.collected_loads(b)
             for total, part in (("total_force", "force"), ("total_torque", "torque")):
-                parts = sum(collected[c][part] for c in ("effector", "environmental", "non_transmitted"))
+                parts = sum(
+                    getattr(collected.category(c), part) for c in ("effector", "environmental", "non_transmitted")
+                )
                 if moderate(parts, limit=1e100):
-                    assert np.allclose(collected[total], parts, rtol=1e-12, atol=1e-12 * (1 + np.abs(parts).max()))
+                    assert np.allclose(
+                        getattr(collected, total), parts, rtol=1e-12, atol=1e-12 * (1 + np.abs(parts).max())
+                    )
             # composite mass: the body, its child bodies and the pure mass bodies on it
             core, comp = w.core(b), w.composite(b)
             assert_finite_properties(f"core of {b!r}", core)

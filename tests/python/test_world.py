@@ -95,13 +95,18 @@ def test_body_frames_names_and_queries():
     assert (w.root_body("arm"), w.root_body("hub"), w.root_body("zeta")) == ("hub", "hub", "zeta")
     assert w.integration_frame("zeta") == "A" and w.integration_frame("arm") == "root"
     assert (w.integrated_frame("hub"), w.integrated_frame("zeta")) == ("hub.composite_body", "zeta.structure")
-    assert w.body_options("zeta") == {
-        "integrated": "structure",
-        "translational_dynamics": False,
-        "rotational_dynamics": True,
-        "compute_point_derivatives": True,
-    }
-    assert w.body_options("hub")["integrated"] == "composite_body"
+    zeta = w.body_options("zeta")
+    assert (zeta.integrated, zeta.translational_dynamics, zeta.rotational_dynamics, zeta.compute_point_derivatives) == (
+        "structure",
+        False,
+        True,
+        True,
+    )
+    assert repr(zeta) == (
+        'BodyOptions(integrated="structure", translational_dynamics=False, rotational_dynamics=True, '
+        "compute_point_derivatives=True)"
+    )
+    assert w.body_options("hub").integrated == "composite_body"
     assert w.frame_names()[:3] == ["root", "A", "zeta.structure"]
     assert set(w.frame_names()) == {"root", "A"} | {f for b in w.bodies() for f in w.body_frames(b)}
     assert all(w.frame_parent(f) == "root" for f in w.body_frames("hub") + w.body_frames("arm"))

@@ -85,7 +85,7 @@ def snapshot(w):
             w.root_body(b),
             w.integration_frame(b),
             w.integrated_frame(b),
-            tuple(sorted(w.body_options(b).items())),
+            repr(w.body_options(b)),
             props(w.core(b)),
             props(w.composite(b)),
             tuple((f, tuple(w.initialized_items(f))) for f in w.body_frames(b)),

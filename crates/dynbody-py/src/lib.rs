@@ -58,6 +58,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::PyLoad>()?;
     m.add_class::<results::PyGravityControl>()?;
     m.add_class::<results::PyFrameDerivatives>()?;
+    m.add_class::<results::PyForceAndTorque>()?;
+    m.add_class::<results::PyCollectedLoads>()?;
+    m.add_class::<results::PyBodyOptions>()?;
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<simulation::PyRecording>()?;
     m.add_function(wrap_pyfunction!(simulation::load_scenario, m)?)?;

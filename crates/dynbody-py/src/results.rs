@@ -248,3 +248,165 @@ impl PyFrameDerivatives {
         )
     }
 }
+
+/// A force (N) and a torque (N·m) in a body's structural frame: one category of
+/// :class:`CollectedLoads`.
+#[pyclass(name = "ForceAndTorque", module = "dynbody", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyForceAndTorque {
+    force: [f64; 3],
+    torque: [f64; 3],
+}
+
+#[pymethods]
+impl PyForceAndTorque {
+    /// N, structural frame.
+    #[getter]
+    fn force<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.force)
+    }
+
+    /// N·m about the composite centre of mass, structural frame.
+    #[getter]
+    fn torque<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.torque)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "ForceAndTorque(force={}, torque={})",
+            triple(&self.force),
+            triple(&self.torque)
+        )
+    }
+}
+
+/// The loads of a body's tree collected at the body (``World.collected_loads``; spec eqs.
+/// 3.7–3.12), per category — ``effector``, ``environmental``, ``non_transmitted`` (each a
+/// :class:`ForceAndTorque`, or ``category(name)``) — and their sums ``total_force`` (N)
+/// and ``total_torque`` (N·m), all in the body's structural frame.
+#[pyclass(name = "CollectedLoads", module = "dynbody", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyCollectedLoads {
+    effector: PyForceAndTorque,
+    environmental: PyForceAndTorque,
+    non_transmitted: PyForceAndTorque,
+    total_force: [f64; 3],
+    total_torque: [f64; 3],
+}
+
+impl PyCollectedLoads {
+    pub(crate) fn of(c: &dynbody::loads::CollectedLoads) -> Self {
+        use dynbody::loads::LoadCategory;
+        let v = |x: &dynbody::math::Vector3| [x.x, x.y, x.z];
+        let part = |category| {
+            let (force, torque) = c.category(category);
+            PyForceAndTorque {
+                force: v(&force),
+                torque: v(&torque),
+            }
+        };
+        Self {
+            effector: part(LoadCategory::Effector),
+            environmental: part(LoadCategory::Environmental),
+            non_transmitted: part(LoadCategory::NonTransmitted),
+            total_force: v(&c.total_force()),
+            total_torque: v(&c.total_torque()),
+        }
+    }
+}
+
+#[pymethods]
+impl PyCollectedLoads {
+    /// The effector loads (transmitted to the parent).
+    #[getter]
+    fn effector(&self) -> PyForceAndTorque {
+        self.effector.clone()
+    }
+
+    /// The environmental loads (transmitted to the parent).
+    #[getter]
+    fn environmental(&self) -> PyForceAndTorque {
+        self.environmental.clone()
+    }
+
+    /// The non-transmitted loads (they act only while the body is a root).
+    #[getter]
+    fn non_transmitted(&self) -> PyForceAndTorque {
+        self.non_transmitted.clone()
+    }
+
+    /// One category by name (``"effector"``, ``"environmental"``, ``"non_transmitted"``).
+    /// Raises UnknownNameError.
+    fn category(&self, name: &str) -> PyResult<PyForceAndTorque> {
+        match name {
+            "effector" => Ok(self.effector.clone()),
+            "environmental" => Ok(self.environmental.clone()),
+            "non_transmitted" => Ok(self.non_transmitted.clone()),
+            _ => Err(crate::errors::unknown_name(format!(
+                "unknown load category '{name}' (expected one of effector, environmental, non_transmitted)"
+            ))),
+        }
+    }
+
+    /// The sum of the categories, N, structural frame.
+    #[getter]
+    fn total_force<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.total_force)
+    }
+
+    /// The sum of the categories, N·m, structural frame.
+    #[getter]
+    fn total_torque<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        to_array1(py, &self.total_torque)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "CollectedLoads(total_force={}, total_torque={})",
+            triple(&self.total_force),
+            triple(&self.total_torque)
+        )
+    }
+}
+
+/// How a body is integrated (``World.body_options``): ``integrated`` (``"composite_body"``
+/// or ``"structure"``), ``translational_dynamics``, ``rotational_dynamics`` and
+/// ``compute_point_derivatives`` — the options of ``World.add_body``.
+#[pyclass(name = "BodyOptions", module = "dynbody", frozen, eq, get_all)]
+#[derive(Clone, PartialEq)]
+pub struct PyBodyOptions {
+    /// ``"composite_body"`` or ``"structure"``.
+    integrated: &'static str,
+    /// Whether position and velocity are integrated.
+    translational_dynamics: bool,
+    /// Whether attitude and rate are integrated.
+    rotational_dynamics: bool,
+    /// Whether every body frame's derivatives are computed (not only vehicle points').
+    compute_point_derivatives: bool,
+}
+
+impl PyBodyOptions {
+    pub(crate) fn of(o: &dynbody::body::BodyOptions, integrated: &'static str) -> Self {
+        Self {
+            integrated,
+            translational_dynamics: o.translational_dynamics,
+            rotational_dynamics: o.rotational_dynamics,
+            compute_point_derivatives: o.compute_point_derivatives,
+        }
+    }
+}
+
+#[pymethods]
+impl PyBodyOptions {
+    fn __repr__(&self) -> String {
+        let flag = |b: bool| if b { "True" } else { "False" };
+        format!(
+            "BodyOptions(integrated={:?}, translational_dynamics={}, rotational_dynamics={}, compute_point_derivatives={})",
+            self.integrated,
+            flag(self.translational_dynamics),
+            flag(self.rotational_dynamics),
+            flag(self.compute_point_derivatives)
+        )
+    }
+}

@@ -36,8 +36,8 @@ def rigid_body_values(world, child):
     s = world.relative_state(f"{root}.composite_body", FRAME)  # T: inertial → root body axes
     loads = world.collected_loads(root)
     t_sb = comp.t_struct_body
-    force_body = t_sb @ loads["total_force"]
-    torque_body = t_sb @ loads["total_torque"]
+    force_body = t_sb @ loads.total_force
+    torque_body = t_sb @ loads.total_torque
     omega = s.ang_vel
     alpha = np.linalg.solve(comp.inertia, torque_body - np.cross(omega, comp.inertia @ omega))
     c = world.relative_state(f"{child}.core_body", f"{root}.composite_body")

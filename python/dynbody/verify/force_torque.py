@@ -72,9 +72,9 @@ def run() -> CaseResult:
         metrics.append(Metric.at_most(name, float(np.max(np.abs(np.asarray(value) - np.asarray(expected)))), limit))
 
     def loads_close(name, body, category, force, torque):
-        sums = sim.world.collected_loads(body)[category]
+        sums = sim.world.collected_loads(body).category(category)
         scale = k["f_c"] + k["t_c"]
-        err = max(np.max(np.abs(sums["force"] - force)), np.max(np.abs(sums["torque"] - torque))) / scale
+        err = max(np.max(np.abs(sums.force - force)), np.max(np.abs(sums.torque - torque))) / scale
         metrics.append(Metric.at_most(name, float(err), LIMIT))
 
     F, T = k["f_c"], k["t_c"]

@@ -174,28 +174,19 @@ impl PyWorld {
             .collect())
     }
 
-    /// ``body``'s collected loads now (as a step would collect them): a dict with, for each
-    /// category ``"effector"``, ``"environmental"``, ``"non_transmitted"``, a dict of
-    /// ``force`` (N) and ``torque`` (N·m, about ``body``'s composite centre of mass), both
+    /// ``body``'s collected loads now (as a step would collect them): a
+    /// :class:`CollectedLoads` with, for each category ``effector``, ``environmental``,
+    /// ``non_transmitted``, a :class:`ForceAndTorque` of ``force`` (N) and ``torque`` (N·m,
+    /// about ``body``'s composite centre of mass), both
     /// in ``body``'s structural frame — its own active loads plus what the bodies attached
     /// below it transmit (effector and environmental only, with the moment of their forces)
     /// — and the sums over the categories, ``total_force`` and ``total_torque``. For a body
     /// attached to another, its ``non_transmitted`` loads are listed here but do not move
     /// the tree. Raises UnknownNameError.
-    fn collected_loads<'py>(&mut self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyDict>> {
+    fn collected_loads(&mut self, body: &str) -> PyResult<crate::results::PyCollectedLoads> {
         let id = self.body_id(body)?;
         let c = self.world.collected_loads(id).py()?;
-        let d = PyDict::new(py);
-        for category in LoadCategory::ALL {
-            let (force, torque) = c.category(category);
-            let entry = PyDict::new(py);
-            entry.set_item("force", vector_to_py(py, &force))?;
-            entry.set_item("torque", vector_to_py(py, &torque))?;
-            d.set_item(category.name(), entry)?;
-        }
-        d.set_item("total_force", vector_to_py(py, &c.total_force()))?;
-        d.set_item("total_torque", vector_to_py(py, &c.total_torque()))?;
-        Ok(d)
+        Ok(crate::results::PyCollectedLoads::of(&c))
     }
 
     /// The second derivatives of the body frame ``frame`` computed by the last step, or

@@ -46,17 +46,15 @@ impl PyWorld {
         self.frame_name(self.body(body)?.integrated_frame())
     }
 
-    /// The options of ``body``: a dict with ``integrated`` (``"composite_body"`` or
+    /// The options of ``body``: a :class:`BodyOptions` with ``integrated`` (``"composite_body"`` or
     /// ``"structure"``), ``translational_dynamics``, ``rotational_dynamics``,
     /// ``compute_point_derivatives``.
-    fn body_options<'py>(&self, py: Python<'py>, body: &str) -> PyResult<Bound<'py, PyDict>> {
+    fn body_options(&self, body: &str) -> PyResult<crate::results::PyBodyOptions> {
         let o = *self.body(body)?.options();
-        let d = PyDict::new(py);
-        d.set_item("integrated", integrated_name(o.integrated))?;
-        d.set_item("translational_dynamics", o.translational_dynamics)?;
-        d.set_item("rotational_dynamics", o.rotational_dynamics)?;
-        d.set_item("compute_point_derivatives", o.compute_point_derivatives)?;
-        Ok(d)
+        Ok(crate::results::PyBodyOptions::of(
+            &o,
+            integrated_name(o.integrated),
+        ))
     }
 
     /// The name of the body ``body`` is attached to, None for a root.
