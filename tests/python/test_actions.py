@@ -480,10 +480,10 @@ then = { attach = { child = "chaser", parent = "target", child_point = "probe", 
 """
     sim = dynbody.Simulation.from_toml(text, "triggers.toml")
     [before] = sim.triggers
-    assert before["name"] == "dock" and before["when"] == "below" and before["fired_at"] is None
-    assert before["frame"] == "chaser.probe" and before["reference"] == "target.dock" and before["distance"] == 0.5
+    assert before.name == "dock" and before.when == "below" and before.fired_at is None
+    assert before.frame == "chaser.probe" and before.reference == "target.dock" and before.distance == 0.5
     sim.run()
     [after] = sim.triggers
     # Closing at 0.1 m/s from 2 m between the ports: inside 0.5 m after 15 s, on the 0.5 s grid.
-    assert 15.0 < after["fired_at"] <= 16.0
+    assert 15.0 < after.fired_at <= 16.0
     assert sim.world.parent_body("chaser") == "target"

@@ -320,22 +320,27 @@ def test_frame_switch_fires_on_approach():
     sim.add_frame_switch("probe", "Moon.inertial", 6.05e5)
     sim.add_frame_switch("probe", "Earth.inertial", 1.0e9, reference="Moon.inertial", when="departure")
     listed = sim.frame_switches
-    assert listed[0] == {
-        "body": "probe",
-        "frame": "Moon.inertial",
-        "reference": "Moon.inertial",
-        "distance": 6.05e5,
-        "when": "approach",
-        "fired_at": None,
-    }
-    assert listed[1]["when"] == "departure" and listed[1]["reference"] == "Moon.inertial"
+    first = listed[0]
+    assert (first.body, first.frame, first.reference, first.distance, first.when, first.fired_at) == (
+        "probe",
+        "Moon.inertial",
+        "Moon.inertial",
+        6.05e5,
+        "approach",
+        None,
+    )
+    assert repr(first) == (
+        'FrameSwitch(body="probe", frame="Moon.inertial", reference="Moon.inertial", distance=605000.0, '
+        'when="approach", fired_at=None)'
+    )
+    assert listed[1].when == "departure" and listed[1].reference == "Moon.inertial"
     sim.run_until(490.0)
-    assert sim.frame_switches[0]["fired_at"] is None
+    assert sim.frame_switches[0].fired_at is None
     assert sim.world.integration_frame("probe") == "Earth.inertial"
     sim.run()
     fired = sim.frame_switches
-    assert fired[0]["fired_at"] == 500.0
-    assert fired[1]["fired_at"] is None  # never beyond 1e9 m
+    assert fired[0].fired_at == 500.0
+    assert fired[1].fired_at is None  # never beyond 1e9 m
     w = sim.world
     assert w.integration_frame("probe") == "Moon.inertial"
     # 1000 m/s × 600 s from −1.1e6 m relative to the Moon (RK4 is exact for straight lines)

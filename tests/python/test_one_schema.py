@@ -260,8 +260,8 @@ def test_a_simulation_from_python_calls_records_what_the_scenario_records_bit_fo
     assert ra.values.tobytes() == rb.values.tobytes()
     assert world_snapshot(a.world) == world_snapshot(b.world)
     # The events and the trigger did happen (in both, as the bits say).
-    assert [t["fired_at"] for t in a.triggers] == [t["fired_at"] for t in b.triggers]
-    assert a.triggers[0]["fired_at"] is not None
+    assert a.triggers == b.triggers
+    assert a.triggers[0].fired_at is not None
     assert b.world.parent_body("pod") is None and b.world.core("chaser").mass == 1400.0
 
 

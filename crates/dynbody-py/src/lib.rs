@@ -61,6 +61,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<results::PyForceAndTorque>()?;
     m.add_class::<results::PyCollectedLoads>()?;
     m.add_class::<results::PyBodyOptions>()?;
+    m.add_class::<results::PyFrameSwitch>()?;
+    m.add_class::<results::PyTriggerState>()?;
     m.add_class::<simulation::PySimulation>()?;
     m.add_class::<simulation::PyRecording>()?;
     m.add_function(wrap_pyfunction!(simulation::load_scenario, m)?)?;

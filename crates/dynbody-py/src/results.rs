@@ -410,3 +410,78 @@ impl PyBodyOptions {
         )
     }
 }
+
+/// A distance-triggered frame switch of a Simulation (``Simulation.frame_switches``):
+/// ``body``, ``frame`` (the new integration frame) and ``reference`` (names; None for one
+/// removed from the World since), ``distance`` (m), ``when`` (``"approach"`` or
+/// ``"departure"``) and ``fired_at`` (the simulation time, s, at which it fired; None until
+/// it has).
+#[pyclass(name = "FrameSwitch", module = "dynbody", frozen, eq, get_all)]
+#[derive(Clone, PartialEq)]
+pub struct PyFrameSwitch {
+    /// The body whose tree switches.
+    pub(crate) body: Option<String>,
+    /// The new integration frame.
+    pub(crate) frame: Option<String>,
+    /// The frame whose origin the distance is measured from.
+    pub(crate) reference: Option<String>,
+    /// m.
+    pub(crate) distance: f64,
+    /// ``"approach"`` or ``"departure"``.
+    pub(crate) when: &'static str,
+    /// s, or None.
+    pub(crate) fired_at: Option<f64>,
+}
+
+#[pymethods]
+impl PyFrameSwitch {
+    fn __repr__(&self) -> String {
+        let name = |n: &Option<String>| n.as_ref().map_or("None".to_owned(), |n| format!("{n:?}"));
+        format!(
+            "FrameSwitch(body={}, frame={}, reference={}, distance={:?}, when={:?}, fired_at={})",
+            name(&self.body),
+            name(&self.frame),
+            name(&self.reference),
+            self.distance,
+            self.when,
+            self.fired_at.map_or("None".to_owned(), |t| format!("{t:?}"))
+        )
+    }
+}
+
+/// A condition-triggered action of a Simulation (``Simulation.triggers``): ``name``,
+/// ``frame`` and ``reference`` (the two frames whose distance is checked; None for one
+/// removed since), ``distance`` (m), ``when`` (``"below"`` or ``"above"``) and ``fired_at``
+/// (the simulation time, s, at which it fired; None until it has).
+#[pyclass(name = "TriggerState", module = "dynbody", frozen, eq, get_all)]
+#[derive(Clone, PartialEq)]
+pub struct PyTriggerState {
+    /// The trigger's name.
+    pub(crate) name: String,
+    /// One frame.
+    pub(crate) frame: Option<String>,
+    /// The other.
+    pub(crate) reference: Option<String>,
+    /// m.
+    pub(crate) distance: f64,
+    /// ``"below"`` or ``"above"``.
+    pub(crate) when: &'static str,
+    /// s, or None.
+    pub(crate) fired_at: Option<f64>,
+}
+
+#[pymethods]
+impl PyTriggerState {
+    fn __repr__(&self) -> String {
+        let name = |n: &Option<String>| n.as_ref().map_or("None".to_owned(), |n| format!("{n:?}"));
+        format!(
+            "TriggerState(name={:?}, frame={}, reference={}, distance={:?}, when={:?}, fired_at={})",
+            self.name,
+            name(&self.frame),
+            name(&self.reference),
+            self.distance,
+            self.when,
+            self.fired_at.map_or("None".to_owned(), |t| format!("{t:?}"))
+        )
+    }
+}

@@ -57,7 +57,7 @@ def run() -> CaseResult:
     sim.run()
     rec = sim.recording
     times = np.asarray(rec.times)
-    fired = sim.frame_switches[0]["fired_at"]
+    fired = sim.frame_switches[0].fired_at
     switch_time = float("inf") if fired is None else float(fired)
     reference = "EMBary.inertial"
     r_stays = rec.variable(f"stays.composite_body@{reference}.position")

@@ -33,6 +33,7 @@ use dynbody::scenario::{EventSpec, FrameSwitchSpec, RecordingSpec, TriggerSpec};
 use dynbody::sim::{Event, Probe, Simulation, SwitchSense};
 
 use crate::errors::{invalid_value, to_py, IntoPyResult};
+use crate::results::{PyFrameSwitch, PyTriggerState};
 use crate::spec::{dict_or_kwargs, from_py};
 use crate::world::{PyWorld, SimulationReference};
 

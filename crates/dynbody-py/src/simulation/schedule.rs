@@ -436,68 +436,66 @@ impl PySimulation {
         self.refresh_references(py)
     }
 
-    /// The frame-switch triggers, in the order added: dicts with ``body``, ``frame``,
-    /// ``reference`` (names; None for one removed from the World since), ``distance`` (m),
-    /// ``when`` (``"approach"`` or ``"departure"``) and ``fired_at`` (the simulation time, s,
-    /// at which it fired; None until it has).
+    /// The frame-switch triggers, in the order added: a list of :class:`FrameSwitch` with
+    /// ``body``, ``frame``, ``reference`` (names; None for one removed from the World since),
+    /// ``distance`` (m), ``when`` (``"approach"`` or ``"departure"``) and ``fired_at`` (the
+    /// simulation time, s, at which it fired; None until it has).
     #[getter]
-    fn frame_switches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    fn frame_switches(&self, py: Python<'_>) -> PyResult<Vec<PyFrameSwitch>> {
         let world = self.world.bind(py).try_borrow()?;
         let w = &world.world;
         let frame_name = |id| w.frames().name(id).ok().map(str::to_owned);
-        let out = PyList::empty(py);
-        for t in &self.sim.frame_switches {
-            let d = PyDict::new(py);
-            d.set_item("body", w.body(t.body).ok().map(|b| b.name().to_owned()))?;
-            d.set_item("frame", frame_name(t.frame))?;
-            d.set_item("reference", frame_name(t.reference))?;
-            d.set_item("distance", t.distance)?;
-            d.set_item(
-                "when",
-                match t.sense {
+        Ok(self
+            .sim
+            .frame_switches
+            .iter()
+            .map(|t| PyFrameSwitch {
+                body: w.body(t.body).ok().map(|b| b.name().to_owned()),
+                frame: frame_name(t.frame),
+                reference: frame_name(t.reference),
+                distance: t.distance,
+                when: match t.sense {
                     SwitchSense::Approach => "approach",
                     SwitchSense::Departure => "departure",
                 },
-            )?;
-            d.set_item("fired_at", t.fired_at)?;
-            out.append(d)?;
-        }
-        Ok(out)
+                fired_at: t.fired_at,
+            })
+            .collect())
     }
 
-    /// The scenario's condition-triggered actions (``[[triggers]]``), one dict each:
-    /// ``name``, ``frame`` and ``reference`` (the two frames whose distance is checked),
-    /// ``distance`` (m), ``when`` (``"below"`` or ``"above"``) and ``fired_at`` (the
-    /// simulation time, s, at which it fired; None until it has).
+    /// The condition-triggered actions (``[[triggers]]`` and ``add_trigger``): a list of
+    /// :class:`TriggerState` with ``name``, ``frame`` and ``reference`` (the two frames whose
+    /// distance is checked), ``distance`` (m), ``when`` (``"below"`` or ``"above"``) and
+    /// ``fired_at`` (the simulation time, s, at which it fired; None until it has).
     #[getter]
-    fn triggers<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+    fn triggers(&self, py: Python<'_>) -> PyResult<Vec<PyTriggerState>> {
         let world = self.world.bind(py).try_borrow()?;
         let w = &world.world;
         let frame_name = |id| w.frames().name(id).ok().map(str::to_owned);
-        let out = PyList::empty(py);
-        for t in &self.sim.triggers {
-            let d = PyDict::new(py);
-            d.set_item("name", &t.name)?;
-            let dynbody::sim::Condition::Distance {
-                frame,
-                reference,
-                distance,
-                sense,
-            } = t.condition;
-            d.set_item("frame", frame_name(frame))?;
-            d.set_item("reference", frame_name(reference))?;
-            d.set_item("distance", distance)?;
-            d.set_item(
-                "when",
-                match sense {
-                    SwitchSense::Approach => "below",
-                    SwitchSense::Departure => "above",
-                },
-            )?;
-            d.set_item("fired_at", t.fired_at)?;
-            out.append(d)?;
-        }
-        Ok(out)
+        Ok(self
+            .sim
+            .triggers
+            .iter()
+            .map(|t| {
+                let dynbody::sim::Condition::Distance {
+                    frame,
+                    reference,
+                    distance,
+                    sense,
+                } = t.condition;
+                PyTriggerState {
+                    name: t.name.clone(),
+                    frame: frame_name(frame),
+                    reference: frame_name(reference),
+                    distance,
+                    when: match sense {
+                        SwitchSense::Approach => "below",
+                        SwitchSense::Departure => "above",
+                    },
+                    fired_at: t.fired_at,
+                }
+            })
+            .collect())
     }
 
     /// The name the scenario was loaded under (its path, or ``from_toml``'s ``source``).
