@@ -524,6 +524,21 @@ impl PySimulation {
         self.sim.surface_check = value;
     }
 
+    /// When a timed event applies: ``"exact"`` (a step is shortened to end on its time; the
+    /// default) or ``"step_grid"`` (at the first step boundary at or after its time, without
+    /// shortening a step, as JEOD's timed actions do); the scenario's ``[simulation]
+    /// event_timing``. Setting another name raises UnknownNameError.
+    #[getter]
+    fn event_timing(&self) -> &'static str {
+        self.sim.event_timing.name()
+    }
+
+    #[setter]
+    fn set_event_timing(&mut self, value: &str) -> PyResult<()> {
+        self.sim.event_timing = dynbody::sim::EventTiming::from_name(value).py()?;
+        Ok(())
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Simulation('{}', step {:?} s, duration {:?} s, {} events, {} recorded variables{})",

@@ -334,6 +334,14 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
     simulation.surface_check = file.simulation.surface_check.unwrap_or(true);
+    if let Some(name) = &file.simulation.event_timing {
+        simulation.event_timing = located(
+            source,
+            "simulation.event_timing",
+            crate::sim::EventTiming::from_name(name),
+        )
+        .map_err(|e| setting("simulation.event_timing", e))?;
+    }
     simulation.triggers = triggers;
     simulation.origins = Origins {
         file: file_name.into(),

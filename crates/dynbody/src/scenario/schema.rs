@@ -332,6 +332,10 @@ pub struct SimulationSpec {
     /// Stop the run when a body's composite CoM goes below an installed planet's reference
     /// surface (default true).
     pub surface_check: Option<bool>,
+    /// `"exact"` (default: a step is shortened to end on an event's time) or `"step_grid"`
+    /// (an event applies at the first step boundary at or after its time, as JEOD's timed
+    /// actions do).
+    pub event_timing: Option<String>,
 }
 
 /// `gravity = { kind = "none" | "uniform" | "point_mass", ... }`.

@@ -7,5 +7,6 @@ mod step;
 pub use step::StepProgress;
 
 pub use simulation::{
-    Condition, Event, FrameSwitchTrigger, Origins, Probe, Recording, Simulation, SwitchSense, Trigger,
+    Condition, Event, EventTiming, FrameSwitchTrigger, Origins, Probe, Recording, Simulation, SwitchSense,
+    Trigger,
 };

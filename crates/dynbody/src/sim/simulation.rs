@@ -375,9 +375,48 @@ pub struct Simulation {
     /// Stop with [`Error::BelowSurface`] when a body's composite CoM goes below the
     /// reference surface of an installed planet (checked after every step; default on).
     pub surface_check: bool,
+    /// When a timed event applies: at its exact time (a step is shortened to end there;
+    /// the default) or at the first step boundary at or after it (JEOD).
+    pub event_timing: EventTiming,
     /// Where `events` and `triggers` come from (for their errors).
     pub origins: Origins,
     next_event: usize,
+}
+
+/// When a timed event applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum EventTiming {
+    /// At its exact time: the step that would pass it is shortened to end there, and the
+    /// next one ends on the step grid again.
+    #[default]
+    Exact,
+    /// At the first boundary of the step grid at or after it, without shortening a step
+    /// (JEOD's timed actions: one scheduled at 32.777 s with a 0.01 s step applies at
+    /// 32.78 s).
+    StepGrid,
+}
+
+impl EventTiming {
+    /// `"exact"` or `"step_grid"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            EventTiming::Exact => "exact",
+            EventTiming::StepGrid => "step_grid",
+        }
+    }
+
+    /// The timing named `name` (`"exact"`, `"step_grid"`).
+    pub fn from_name(name: &str) -> Result<Self> {
+        match name {
+            "exact" => Ok(EventTiming::Exact),
+            "step_grid" => Ok(EventTiming::StepGrid),
+            other => Err(Error::UnknownChoice {
+                kind: "event timing",
+                name: other.to_string(),
+                expected: "exact, step_grid".into(),
+            }),
+        }
+    }
 }
 
 /// The recording's column names of `probes` (`"<variable>[k]"`).
@@ -416,6 +455,7 @@ impl Simulation {
             frame_switches: Vec::new(),
             triggers: Vec::new(),
             surface_check: true,
+            event_timing: EventTiming::Exact,
             origins: Origins::default(),
             next_event: 0,
         }
@@ -553,9 +593,11 @@ impl Simulation {
         let step_ns = self.step.total_nanoseconds();
         let grid = Duration::from_total_nanoseconds((now.total_nanoseconds() / step_ns + 1) * step_ns);
         let mut stop = grid.min(self.duration);
-        if let Some((t, _)) = self.events.get(self.next_event) {
-            if *t > now && *t < stop {
-                stop = *t;
+        if self.event_timing == EventTiming::Exact {
+            if let Some((t, _)) = self.events.get(self.next_event) {
+                if *t > now && *t < stop {
+                    stop = *t;
+                }
             }
         }
         Some(stop)
