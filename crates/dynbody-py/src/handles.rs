@@ -24,6 +24,14 @@ fn call<'py>(
     world.as_any().call_method(name, args, kwargs)
 }
 
+/// The hash of a handle: its World's identity and the name (as `__eq__` compares them).
+fn handle_hash(world: &Py<PyWorld>, name: &str) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    (world.as_ptr() as usize, name).hash(&mut h);
+    h.finish()
+}
+
 /// A DynBody of a World, by name (``World.body(name)``).
 #[pyclass(name = "Body", module = "dynbody", frozen)]
 pub struct PyBody {
@@ -287,10 +295,7 @@ impl PyBody {
     }
 
     fn __hash__(&self) -> u64 {
-        use std::hash::{Hash, Hasher};
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        (self.world.as_ptr() as usize, &self.name).hash(&mut h);
-        h.finish()
+        handle_hash(&self.world, &self.name)
     }
 }
 
@@ -355,10 +360,7 @@ impl PyFrame {
     }
 
     fn __hash__(&self) -> u64 {
-        use std::hash::{Hash, Hasher};
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        (self.world.as_ptr() as usize, &self.name).hash(&mut h);
-        h.finish()
+        handle_hash(&self.world, &self.name)
     }
 }
 

@@ -13,6 +13,20 @@ use dynbody::loads::{Load, NamedLoad};
 
 use crate::convert::to_array1;
 
+/// `True` / `False`, as Python writes a bool.
+fn py_bool(b: bool) -> &'static str {
+    if b {
+        "True"
+    } else {
+        "False"
+    }
+}
+
+/// `None`, or the value as Python writes it (a quoted string, a number).
+fn py_option<T: std::fmt::Debug>(value: Option<T>) -> String {
+    value.map_or_else(|| "None".to_owned(), |v| format!("{v:?}"))
+}
+
 /// `[x, y, z]` as Python writes a list of floats.
 fn triple(v: &[f64; 3]) -> String {
     format!("[{:?}, {:?}, {:?}]", v[0], v[1], v[2])
@@ -139,7 +153,7 @@ impl PyLoad {
                 parts.push(format!("{key}={}", triple(v)));
             }
         }
-        parts.push(format!("active={}", if self.active { "True" } else { "False" }));
+        parts.push(format!("active={}", py_bool(self.active)));
         format!("Load({})", parts.join(", "))
     }
 }
@@ -181,16 +195,14 @@ impl PyGravityControl {
 #[pymethods]
 impl PyGravityControl {
     fn __repr__(&self) -> String {
-        let flag = |b: bool| if b { "True" } else { "False" };
-        let count = |n: Option<usize>| n.map_or("None".to_owned(), |n| n.to_string());
         format!(
             "GravityControl(source={:?}, active={}, spherical={}, degree={}, order={}, gradient={})",
             self.source,
-            flag(self.active),
-            flag(self.spherical),
-            count(self.degree),
-            count(self.order),
-            flag(self.gradient)
+            py_bool(self.active),
+            py_bool(self.spherical),
+            py_option(self.degree),
+            py_option(self.order),
+            py_bool(self.gradient)
         )
     }
 }
@@ -400,13 +412,12 @@ impl PyBodyOptions {
 #[pymethods]
 impl PyBodyOptions {
     fn __repr__(&self) -> String {
-        let flag = |b: bool| if b { "True" } else { "False" };
         format!(
             "BodyOptions(integrated={:?}, translational_dynamics={}, rotational_dynamics={}, compute_point_derivatives={})",
             self.integrated,
-            flag(self.translational_dynamics),
-            flag(self.rotational_dynamics),
-            flag(self.compute_point_derivatives)
+            py_bool(self.translational_dynamics),
+            py_bool(self.rotational_dynamics),
+            py_bool(self.compute_point_derivatives)
         )
     }
 }
@@ -436,15 +447,14 @@ pub struct PyFrameSwitch {
 #[pymethods]
 impl PyFrameSwitch {
     fn __repr__(&self) -> String {
-        let name = |n: &Option<String>| n.as_ref().map_or("None".to_owned(), |n| format!("{n:?}"));
         format!(
             "FrameSwitch(body={}, frame={}, reference={}, distance={:?}, when={:?}, fired_at={})",
-            name(&self.body),
-            name(&self.frame),
-            name(&self.reference),
+            py_option(self.body.as_ref()),
+            py_option(self.frame.as_ref()),
+            py_option(self.reference.as_ref()),
             self.distance,
             self.when,
-            self.fired_at.map_or("None".to_owned(), |t| format!("{t:?}"))
+            py_option(self.fired_at)
         )
     }
 }
@@ -473,15 +483,14 @@ pub struct PyTriggerState {
 #[pymethods]
 impl PyTriggerState {
     fn __repr__(&self) -> String {
-        let name = |n: &Option<String>| n.as_ref().map_or("None".to_owned(), |n| format!("{n:?}"));
         format!(
             "TriggerState(name={:?}, frame={}, reference={}, distance={:?}, when={:?}, fired_at={})",
             self.name,
-            name(&self.frame),
-            name(&self.reference),
+            py_option(self.frame.as_ref()),
+            py_option(self.reference.as_ref()),
             self.distance,
             self.when,
-            self.fired_at.map_or("None".to_owned(), |t| format!("{t:?}"))
+            py_option(self.fired_at)
         )
     }
 }
