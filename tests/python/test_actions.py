@@ -487,3 +487,49 @@ then = { attach = { child = "chaser", parent = "target", child_point = "probe", 
     # Closing at 0.1 m/s from 2 m between the ports: inside 0.5 m after 15 s, on the 0.5 s grid.
     assert 15.0 < after.fired_at <= 16.0
     assert sim.world.parent_body("chaser") == "target"
+
+
+def test_elements_in_a_planet_fixed_frame_mean_an_inertial_orbit_by_default():
+    """Issue 15, item 5: elements relative to Earth.pfix are, as in JEOD's orbit
+    initializer, an inertial orbit expressed in the fixed axes at the epoch — the inertial
+    state is (Tᵀ r, Tᵀ v), T = T_inertial_pfix, without ω × r (``velocity = "inertial"``,
+    the default); ``velocity = "relative"`` makes (r, v) the state relative to the rotating
+    frame. (r, v) come from state_from_elements (the engine's conversion, checked against
+    the independent oracle in test_orbit.py). The two meanings differ by exactly |ω × r|
+    (about 440 m/s here). Tolerances: rotating 6.8e6 m and 7.7e3 m/s vectors through two
+    matrix products rounds to ~1e-9 m and ~1e-12 m/s; limits 1e-8 m and 1e-11 m/s."""
+    r, v = dynbody.state_from_elements(2, ELEMENTS_RAD, make_world().planet_mu("Earth"))
+    found = {}
+    for meaning in ("inertial", "relative", None):
+        w = make_world()
+        elements = ELEMENTS if meaning is None else {**ELEMENTS, "velocity": meaning}
+        w.apply_actions(
+            [{"name": "orbit", "initialize": {"body": "target", "reference": "Earth.pfix", "elements": elements}}]
+        )
+        pfix = w.relative_state("Earth.pfix", "Earth.inertial")
+        inertial = w.relative_state("target.composite_body", "Earth.inertial")
+        relative = w.relative_state("target.composite_body", "Earth.pfix")
+        np.testing.assert_allclose(inertial.position, pfix.matrix.T @ r, rtol=0, atol=1e-8)
+        if meaning == "relative":
+            np.testing.assert_allclose(relative.velocity, v, rtol=0, atol=1e-11)
+        else:
+            np.testing.assert_allclose(inertial.velocity, pfix.matrix.T @ v, rtol=0, atol=1e-11)
+        found[meaning] = inertial.velocity
+        omega_cross_r = np.linalg.norm(np.cross(pfix.ang_vel, r))
+    assert np.array_equal(found[None], found["inertial"])
+    gap = np.linalg.norm(found["inertial"] - found["relative"])
+    assert abs(gap - omega_cross_r) <= 1e-9 and gap > 400.0, gap
+    w = make_world()
+    with pytest.raises(dynbody.UnknownNameError, match="elements velocity"):
+        w.apply_actions(
+            [
+                {
+                    "name": "orbit",
+                    "initialize": {
+                        "body": "target",
+                        "reference": "Earth.pfix",
+                        "elements": {**ELEMENTS, "velocity": "rotating"},
+                    },
+                }
+            ]
+        )

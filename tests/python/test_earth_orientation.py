@@ -261,3 +261,98 @@ def test_moon_iau_transform_is_a_rotation():
         assert np.max(np.abs(rate + wx @ t)) <= bound
     with pytest.raises(dynbody.NonFiniteError):
         dynbody.moon_iau_transform(float("nan"), 0.0)
+
+
+def erfa_c2t_iau76_80(tt1, tt2, eop, polar_motion=True, pole_offsets=True, equinoxes="iau1994"):
+    """T_J2000→ITRF of the IAU 1976/1980 equinox-based model from ERFA's building blocks:
+    ``W(x_p, y_p, s'=0) · R3(GAST) · N(Δψ + dψ, Δε + dε) · P76`` with GAST = gmst82(UT1) +
+    eqeq94(TT) + dψ cos ε_A and the table's pole offsets converted as dψ = dX / sin ε_A,
+    dε = dY (IERS Conventions 2010 §5.5.4, first order). ``equinoxes="iau1982"``: the
+    equation of the equinoxes is the classical (Δψ + dψ) cos(ε_A + Δε + dε), JEOD's form."""
+    ut1_minus_tt = eop["ut1_minus_tai"] - TT_MINUS_TAI
+    eps = erfa.obl80(tt1, tt2)
+    dpsi80, deps80 = erfa.nut80(tt1, tt2)
+    dpsi, deps = (eop["dx"] / math.sin(eps), eop["dy"]) if pole_offsets else (0.0, 0.0)
+    npb = erfa.numat(eps, dpsi80 + dpsi, deps80 + deps) @ erfa.pmat76(tt1, tt2)
+    if equinoxes == "iau1994":
+        equation = erfa.eqeq94(tt1, tt2) + dpsi * math.cos(eps)
+    else:
+        equation = (dpsi80 + dpsi) * math.cos(eps + deps80 + deps)
+    gast = erfa.gmst82(tt1, tt2 + ut1_minus_tt / 86400.0) + equation
+    xp, yp = (eop["x_pole"], eop["y_pole"]) if polar_motion else (0.0, 0.0)
+    rpom = erfa.pom00(xp, yp, 0.0)
+    return erfa.c2teqx(npb, gast, rpom), rpom
+
+
+def test_iau76_80_matches_erfa_with_each_eop_part(table, rows):
+    """JEOD's default RNP (issue 15, item 4): the IAU 1976/1980 model agrees with ERFA's
+    building blocks to 1e-12 rad (the module docstring's rounding budget: the same SOFA
+    algorithms on the same inputs) with polar motion and pole offsets each on and off; the
+    angular velocity is W (0, 0, dGMST82/dt (1 − LOD/86400))."""
+    worst = 0.0
+    for polar_motion in (True, False):
+        for pole_offsets in (True, False):
+            eo = dynbody.EarthOrientation("iau76_80", table, polar_motion=polar_motion, pole_offsets=pole_offsets)
+            assert (eo.model, eo.polar_motion, eo.pole_offsets) == ("iau76_80", polar_motion, pole_offsets)
+            for tt1, tt2 in random_tt_dates(rows, 6, seed=1980):
+                eop = interpolate(rows, utc_mjd_of_tt(tt1, tt2))
+                expected, rpom = erfa_c2t_iau76_80(tt1, tt2, eop, polar_motion, pole_offsets)
+                t, omega = eo.matrix(tt1, tt2)
+                diff = float(np.max(np.abs(t - expected)))
+                assert diff <= MATRIX_TOLERANCE, (polar_motion, pole_offsets, tt1, tt2, diff)
+                worst = max(worst, diff)
+                # GMST 1982 rate (rad/s of UT1) at this epoch from a central difference of
+                # erfa.gmst82 over ±600 s: the polynomial's curvature makes the difference
+                # exact to ~1e-22 rad/s; the rounding of two ~6 rad values over 1200 s is
+                # ~1e-18 rad/s, so 1e-17 rad/s (1.4e-13 relative) accepts only rounding.
+                ut1 = tt2 + (eop["ut1_minus_tai"] - TT_MINUS_TAI) / 86400.0
+                d = erfa.gmst82(tt1, ut1 + 600.0 / 86400.0) - erfa.gmst82(tt1, ut1 - 600.0 / 86400.0)
+                rate = (d % (2 * math.pi)) / 1200.0 * (1.0 - eop["length_of_day_excess"] / 86400.0)
+                np.testing.assert_allclose(omega, rpom[:, 2] * rate, rtol=0, atol=1e-17)
+    print(f"IAU 76/80 vs ERFA building blocks: max |dT| = {worst:.3g}")
+    # JEOD's equation of the equinoxes (no complementary terms, true obliquity): the same
+    # tolerance; it differs from IAU 1994 by up to 0.00264″ + 0.000063″ ≈ 1.3e-8 rad.
+    eo = dynbody.EarthOrientation("iau76_80", table, equation_of_equinoxes="iau1982")
+    assert eo.equation_of_equinoxes == "iau1982"
+    iau1994 = dynbody.EarthOrientation("iau76_80", table)
+    for tt1, tt2 in random_tt_dates(rows, 6, seed=1982):
+        eop = interpolate(rows, utc_mjd_of_tt(tt1, tt2))
+        expected, _ = erfa_c2t_iau76_80(tt1, tt2, eop, equinoxes="iau1982")
+        t, _ = eo.matrix(tt1, tt2)
+        assert np.max(np.abs(t - expected)) <= MATRIX_TOLERANCE
+        gap = float(np.max(np.abs(t - iau1994.matrix(tt1, tt2)[0])))
+        assert 1e-11 < gap < 1.4e-8, gap
+    with pytest.raises(dynbody.UnknownNameError):
+        dynbody.EarthOrientation("iau76_80", equation_of_equinoxes="iau2000")
+
+
+def test_iau76_80_without_eop_and_its_size_against_iau2006():
+    """Without EOP (UT1 = UTC, no polar motion, no offsets) the model is ERFA's
+    ``c2teqx(pnm80, gmst82 + eqeq94, I)``; it differs from IAU 2006/2000A by the known
+    deficiencies of the 1976/1980 precession–nutation: between 1e-8 and 5e-7 rad after a
+    few years from J2000 (issue 15 measured 1.2e-7 rad without polar motion and offsets),
+    so the two models are really different and the test could tell them apart."""
+    new, old = dynbody.EarthOrientation("iau2006"), dynbody.EarthOrientation("iau76_80")
+    for tt1, tt2 in [(2451545.0, 0.0), (2455197.5, 0.3125), (2460310.5, 0.7)]:
+        tai1, tai2 = erfa.tttai(tt1, tt2)
+        utc1, utc2 = erfa.taiutc(tai1, tai2)
+        ut1_minus_tt = ((utc1 - tt1) + (utc2 - tt2)) * 86400.0
+        eop = {"ut1_minus_tai": ut1_minus_tt + TT_MINUS_TAI, "x_pole": 0.0, "y_pole": 0.0, "dx": 0.0, "dy": 0.0}
+        expected, _ = erfa_c2t_iau76_80(tt1, tt2, eop)
+        t, _ = old.matrix(tt1, tt2)
+        assert np.max(np.abs(t - expected)) <= MATRIX_TOLERANCE
+        gap = float(np.max(np.abs(t - new.matrix(tt1, tt2)[0])))
+        assert 1e-9 < gap < 5e-7, gap
+
+
+def test_iau76_80_is_selectable_per_planet_in_a_world(table):
+    """The model is chosen per planet: the Earth.pfix frame of a World with ``rotation =
+    "iau76_80"`` is the model's matrix at the World's epoch (TT)."""
+    world = dynbody.World()
+    world.set_epoch("2020-06-01T00:00:00 TT")
+    world.set_environment(planets=[{"name": "Earth", "rotation": "iau76_80", "eop": table, "polar_motion": False}])
+    t = world.relative_state("Earth.pfix", "Earth.inertial").matrix
+    expected, _ = dynbody.EarthOrientation("iau76_80", table, polar_motion=False).matrix(2459001.5, 0.0)
+    assert np.max(np.abs(t - expected)) <= 1e-15  # the same function on the same date
+    with pytest.raises(dynbody.InvalidValueError, match="iau76_80"):
+        world.set_environment(planets=[{"name": "Earth", "rotation": "iau1976"}])

@@ -457,3 +457,47 @@ impl Error {
         }
     }
 }
+
+/// Gives a plain enum of choices its scenario names: `ALL` (every choice, in order),
+/// `name()` (its name in scenarios and Python), `from_name()` (ASCII case ignored; anything
+/// else is [`Error::UnknownChoice`] of kind `$kind`, whose message lists the names) and
+/// `Display` (the name).
+///
+/// ```ignore
+/// named_choices!(EventTiming, "event timing", { Exact => "exact", StepGrid => "step_grid" });
+/// ```
+macro_rules! named_choices {
+    ($ty:ident, $kind:literal, { $($variant:ident => $name:literal),+ $(,)? }) => {
+        impl $ty {
+            /// Every choice, in declaration order.
+            pub const ALL: [$ty; [$($name),+].len()] = [$($ty::$variant),+];
+
+            /// The name in scenarios and Python.
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $($ty::$variant => $name),+
+                }
+            }
+
+            /// The choice named `name` (ASCII case ignored); anything else is
+            /// `Error::UnknownChoice` listing the names.
+            pub fn from_name(name: &str) -> $crate::error::Result<Self> {
+                Self::ALL
+                    .into_iter()
+                    .find(|choice| choice.name().eq_ignore_ascii_case(name))
+                    .ok_or_else(|| $crate::error::Error::UnknownChoice {
+                        kind: $kind,
+                        name: name.to_string(),
+                        expected: Self::ALL.map(Self::name).join(", "),
+                    })
+            }
+        }
+
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(self.name())
+            }
+        }
+    };
+}
+pub(crate) use named_choices;

@@ -2,7 +2,7 @@
 //! order independence, readiness, cycles, states relative to rotating frames, LVLH,
 //! orbital elements in a planet-fixed frame, and the rules of bad input.
 
-use dynbody::actions::{ActionKind, BodyAction, Reference, StateInit, StateValues};
+use dynbody::actions::{ActionKind, BodyAction, ElementsVelocity, Reference, StateInit, StateValues};
 use dynbody::body::{BodyOptions, StateItems};
 use dynbody::env::{EnvironmentSpec, EphemerisSource, PlanetSpec};
 use dynbody::frame::FrameState;
@@ -305,64 +305,75 @@ fn lvlh_initialization_uses_jeod_axes_and_rotation() {
     );
 }
 
-/// Orbital elements relative to the rotating Earth frame: the Keplerian state is the state
-/// relative to Earth.pfix, so relative to Earth.inertial the velocity gains ω⊕ × r
-/// (≈ 0.5 km/s at LEO: a wrong convention is obvious).
+/// Orbital elements relative to the rotating Earth frame, both meanings: `Relative` — the
+/// Keplerian state is the state relative to Earth.pfix, so relative to Earth.inertial the
+/// velocity gains ω⊕ × r (≈ 0.5 km/s at LEO: a wrong convention is obvious); `Inertial`
+/// (JEOD's, the default) — an inertial orbit in the fixed axes: the inertial state is
+/// `(Tᵀ r, Tᵀ v)`. Tolerances: rotations of 6.9e6 m and 7.6e3 m/s vectors, ~1e-9 m and
+/// ~1e-12 m/s of rounding.
 #[test]
-fn elements_in_a_planet_fixed_frame_are_relative_to_that_frame() {
-    let mut w = world_with(&["sat"]);
-    let set = ElementSet::Set2 {
-        semi_major_axis: 6.9e6,
-        eccentricity: 0.001,
-        inclination: 45f64.to_radians(),
-        raan: 0.0,
-        arg_periapsis: 0.0,
-        mean_anomaly: 90f64.to_radians(),
-    };
-    let mu = w.environment().unwrap().mu("Earth").unwrap();
-    let (r, v) = set.to_state(mu, 6378137.0).unwrap();
-    w.apply_actions(&[
-        state(
-            "sat_elements",
-            "sat",
-            "composite_body",
-            Reference::Frame("Earth.pfix".into()),
-            StateValues::Elements {
-                set,
-                planet_radius: None,
-            },
-        ),
-        state(
-            "sat_attitude",
-            "sat",
-            "composite_body",
-            Reference::Frame("Earth.inertial".into()),
-            StateValues::Rotational {
-                attitude: LeftQuaternion::identity(),
-                rate: Vector3::zeros(),
-            },
-        ),
-    ])
-    .unwrap();
-    let comp = w.frame_id("sat.composite_body").unwrap();
-    let pfix = w.frame_id("Earth.pfix").unwrap();
-    let s = w.relative_state(comp, pfix).unwrap();
-    assert!(
-        (s.position - r).norm() < 1e-8 && (s.velocity - v).norm() < 1e-11,
-        "{} {}",
-        s.position,
-        s.velocity
-    );
-    let inertial = w
-        .relative_state(comp, w.frame_id("Earth.inertial").unwrap())
+fn elements_in_a_planet_fixed_frame_inertial_or_relative() {
+    for meaning in ElementsVelocity::ALL {
+        let mut w = world_with(&["sat"]);
+        let set = ElementSet::Set2 {
+            semi_major_axis: 6.9e6,
+            eccentricity: 0.001,
+            inclination: 45f64.to_radians(),
+            raan: 0.0,
+            arg_periapsis: 0.0,
+            mean_anomaly: 90f64.to_radians(),
+        };
+        let mu = w.environment().unwrap().mu("Earth").unwrap();
+        let (r, v) = set.to_state(mu, 6378137.0).unwrap();
+        w.apply_actions(&[
+            state(
+                "sat_elements",
+                "sat",
+                "composite_body",
+                Reference::Frame("Earth.pfix".into()),
+                StateValues::Elements {
+                    set,
+                    planet_radius: None,
+                    velocity: meaning,
+                },
+            ),
+            state(
+                "sat_attitude",
+                "sat",
+                "composite_body",
+                Reference::Frame("Earth.inertial".into()),
+                StateValues::Rotational {
+                    attitude: LeftQuaternion::identity(),
+                    rate: Vector3::zeros(),
+                },
+            ),
+        ])
         .unwrap();
-    let earth = w
-        .relative_state(pfix, w.frame_id("Earth.inertial").unwrap())
-        .unwrap();
-    let t = *earth.matrix();
-    let expected = t.transpose() * (v + earth.ang_vel.cross(&r));
-    assert!((inertial.velocity - expected).norm() < 1e-11 * v.norm());
-    assert!((earth.ang_vel.cross(&r)).norm() > 300.0);
+        let comp = w.frame_id("sat.composite_body").unwrap();
+        let pfix = w.frame_id("Earth.pfix").unwrap();
+        let s = w.relative_state(comp, pfix).unwrap();
+        assert!((s.position - r).norm() < 1e-8, "{}", s.position);
+        let inertial = w
+            .relative_state(comp, w.frame_id("Earth.inertial").unwrap())
+            .unwrap();
+        let earth = w
+            .relative_state(pfix, w.frame_id("Earth.inertial").unwrap())
+            .unwrap();
+        let t = *earth.matrix();
+        let expected = match meaning {
+            ElementsVelocity::Relative => {
+                assert!((s.velocity - v).norm() < 1e-11, "{}", s.velocity);
+                t.transpose() * (v + earth.ang_vel.cross(&r))
+            }
+            ElementsVelocity::Inertial => t.transpose() * v,
+        };
+        assert!(
+            (inertial.velocity - expected).norm() < 1e-11 * v.norm(),
+            "{meaning:?}: {} vs {expected}",
+            inertial.velocity
+        );
+        assert!((earth.ang_vel.cross(&r)).norm() > 300.0);
+    }
 }
 
 /// Mass initializations and attachments apply before states (JEOD's staging), whatever the
@@ -498,6 +509,7 @@ fn mass_and_attachment_actions_come_first_and_bad_actions_change_nothing() {
                         arg_periapsis: 0.0,
                     },
                     planet_radius: None,
+                    velocity: ElementsVelocity::Inertial,
                 },
             )],
             "own tree",
@@ -518,6 +530,7 @@ fn mass_and_attachment_actions_come_first_and_bad_actions_change_nothing() {
                         arg_periapsis: 0.0,
                     },
                     planet_radius: None,
+                    velocity: ElementsVelocity::Inertial,
                 },
             )],
             "neither",

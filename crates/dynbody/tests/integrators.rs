@@ -6,7 +6,9 @@
 //! Run in release mode (`cargo test --release -p dynbody --test integrators`): the
 //! conservation test takes 10⁶ RK4 steps.
 
-use dynbody::integ::{Dynamics, Integrator, IntegratorKind, RigidDerivative, RigidState};
+use dynbody::integ::{
+    AttitudeIntegration, Dynamics, Integrator, IntegratorKind, RigidDerivative, RigidState,
+};
 use dynbody::math::{LeftQuaternion, Vector3};
 use dynbody::{Error, Result};
 use nalgebra::UnitQuaternion;
@@ -141,8 +143,20 @@ fn run<D: Dynamics>(
     h: f64,
     steps: usize,
 ) -> Solution {
+    run_with(kind, AttitudeIntegration::default(), dynamics, start, h, steps)
+}
+
+/// [`run`] with the attitude integrated as `attitude` says.
+fn run_with<D: Dynamics>(
+    kind: IntegratorKind,
+    attitude: AttitudeIntegration,
+    dynamics: &mut D,
+    start: Solution,
+    h: f64,
+    steps: usize,
+) -> Solution {
     let (mut state, mut extra) = start;
-    let mut integ = Integrator::new(kind, extra.len());
+    let mut integ = Integrator::with_attitude(kind, extra.len(), attitude);
     for i in 0..steps {
         integ
             .step(i as f64 * h, h, &mut state, &mut extra, dynamics)
@@ -212,6 +226,34 @@ fn is_exponential_map(kind: IntegratorKind) -> bool {
     )
 }
 
+/// The kinds `AttitudeIntegration` applies to (the explicit Runge–Kutta methods).
+fn is_runge_kutta(kind: IntegratorKind) -> bool {
+    matches!(
+        kind,
+        IntegratorKind::Euler
+            | IntegratorKind::Rk2Heun
+            | IntegratorKind::Rk2Midpoint
+            | IntegratorKind::Rk4
+            | IntegratorKind::Rkf45
+            | IntegratorKind::Rkf78
+    )
+}
+
+/// Whether `kind` with `attitude` turns a body at constant rate exactly: the splitting
+/// methods (exact exponential drift) and the Runge–Kutta methods on the rotation group.
+fn keeps_constant_spin_exact(kind: IntegratorKind, attitude: AttitudeIntegration) -> bool {
+    is_exponential_map(kind) || (is_runge_kutta(kind) && attitude == AttitudeIntegration::LieGroup)
+}
+
+/// The attitude choices that change `kind`'s results (one for the kinds it does not apply to).
+fn attitudes_of(kind: IntegratorKind) -> &'static [AttitudeIntegration] {
+    if is_runge_kutta(kind) {
+        &AttitudeIntegration::ALL
+    } else {
+        &[AttitudeIntegration::LieGroup]
+    }
+}
+
 // ---------- convergence ----------
 
 /// Base steps (s) per kind for problem 1 (end time 8 s): (translation and rotation, extras).
@@ -245,12 +287,16 @@ fn convergence_order_of_every_kind_on_the_analytic_problem() {
     for c in [0.0, 0.1] {
         let p = OscillatorSpin { k: 1.0, c };
         let exact = exact_oscillator(p, T_END);
-        for kind in IntegratorKind::ALL {
+        for (kind, &attitude) in IntegratorKind::ALL
+            .into_iter()
+            .flat_map(|k| attitudes_of(k).iter().map(move |a| (k, a)))
+        {
             let (h_main, h_extra) = base_steps(kind);
             let errs = |h0: f64| -> [Errors; 3] {
                 [h0, h0 / 2.0, h0 / 4.0].map(|h| {
-                    let got = run(
+                    let got = run_with(
                         kind,
+                        attitude,
                         &mut p.clone(),
                         initial_oscillator(),
                         h,
@@ -266,8 +312,8 @@ fn convergence_order_of_every_kind_on_the_analytic_problem() {
             let rotation = orders(main.map(|e| e.rotation));
             let extras = orders(extra.map(|e| e.extra));
             println!(
-                "c = {c}: {:16} order {p_theory}: translation {translation:.3?} (e = {:.3e}), extras \
-                 {extras:.3?} (e = {:.3e}), rotation {rotation:.3?} (e = {:.3e})",
+                "c = {c}: {:16} {attitude:10} order {p_theory}: translation {translation:.3?} (e = {:.3e}), \
+                 extras {extras:.3?} (e = {:.3e}), rotation {rotation:.3?} (e = {:.3e})",
                 kind.name(),
                 main[2].translation,
                 extra[2].extra,
@@ -293,7 +339,7 @@ fn convergence_order_of_every_kind_on_the_analytic_problem() {
                     );
                 }
             }
-            if is_exponential_map(kind) {
+            if keeps_constant_spin_exact(kind, attitude) {
                 for e in main {
                     assert!(
                         e.rotation <= ROUND_OFF,
@@ -338,7 +384,10 @@ fn convergence_order_of_every_kind_on_the_coupled_torque_free_body() {
         1.0 / 256.0,
         4096,
     );
-    for kind in IntegratorKind::ALL {
+    for (kind, &attitude) in IntegratorKind::ALL
+        .into_iter()
+        .flat_map(|k| attitudes_of(k).iter().map(move |a| (k, a)))
+    {
         let h0 = match kind {
             IntegratorKind::Euler | IntegratorKind::SymplecticEuler => 1.0 / 32.0,
             IntegratorKind::Rk2Heun | IntegratorKind::Rk2Midpoint | IntegratorKind::Rk4 => 1.0 / 8.0,
@@ -347,14 +396,21 @@ fn convergence_order_of_every_kind_on_the_coupled_torque_free_body() {
             IntegratorKind::Abm4 | IntegratorKind::VelocityVerlet | IntegratorKind::Beeman => 1.0 / 16.0,
         };
         let e = [h0, h0 / 2.0, h0 / 4.0].map(|h| {
-            let got = run(kind, &mut dynamics, start.clone(), h, (T_END / h) as usize);
+            let got = run_with(
+                kind,
+                attitude,
+                &mut dynamics,
+                start.clone(),
+                h,
+                (T_END / h) as usize,
+            );
             errors(&got, &reference)
         });
         let p = f64::from(kind.order());
         let translation = orders(e.map(|e| e.translation));
         let rotation = orders(e.map(|e| e.rotation));
         println!(
-            "torque-free: {:16} order {p}: translation {translation:.3?}, rotation {rotation:.3?}",
+            "torque-free: {:16} {attitude:10} order {p}: translation {translation:.3?}, rotation {rotation:.3?}",
             kind.name()
         );
         for (what, measured) in [("translation", &translation), ("rotation", &rotation)] {
@@ -362,9 +418,57 @@ fn convergence_order_of_every_kind_on_the_coupled_torque_free_body() {
             for m in measured {
                 assert!(
                     *m >= p - 0.3 && *m <= p + 0.5,
-                    "{} {what}: measured order {m:.3}, theory {p}",
+                    "{} {attitude} {what}: measured order {m:.3}, theory {p}",
                     kind.name()
                 );
+            }
+        }
+    }
+}
+
+/// A body spinning at a constant ω = 1 rad/s (about an oblique axis; no torque, spherical
+/// inertia, so ω̇ = 0 exactly) for 10⁴ steps of 0.01 s (100 rad) keeps its exact attitude
+/// `E(ω t) ⊗ Q₀` to 1e-13 rad with every Runge–Kutta method on the rotation group (issue
+/// 15): every stage's rotation vector is parallel to ω, so `dexp⁻¹` returns ω and each step
+/// is the exact rotation; what remains is the round-off of 10⁴ quaternion products and
+/// normalizations, a random walk of ~1e-16 per step, ≈ 1e-14 rad. The component scheme
+/// lags: RK4's steady lag of 5.2e-12 rad/s (issue 15) gives 5.2e-10 rad after 100 s, so it
+/// must exceed 1e-10 rad (the test would fail on a scheme that is not exact).
+#[test]
+fn a_constant_spin_keeps_its_exact_attitude_on_the_rotation_group() {
+    let omega = Vector3::new(2.0, -1.0, 2.0) / 3.0; // |ω| = 1 rad/s
+    let (h, steps) = (0.01, 10_000usize);
+    let mut spin = |_t: f64, _s: &RigidState, _x: &[f64], _dx: &mut [f64]| -> Result<RigidDerivative> {
+        Ok(RigidDerivative {
+            acceleration: Vector3::zeros(),
+            angular_acceleration: Vector3::zeros(),
+        })
+    };
+    let start = RigidState {
+        position: Vector3::zeros(),
+        velocity: Vector3::zeros(),
+        attitude: q0(),
+        ang_vel: omega,
+    };
+    let t_end = h * steps as f64;
+    let turn = LeftQuaternion::from_axis_angle(omega, omega.norm() * t_end, || "turn".into()).unwrap();
+    let exact = LeftQuaternion::from_unit_quaternion(q0()).then(&turn);
+    for kind in IntegratorKind::ALL.into_iter().filter(|&k| is_runge_kutta(k)) {
+        for attitude in AttitudeIntegration::ALL {
+            let (state, _) = run_with(kind, attitude, &mut spin, (start, Vec::new()), h, steps);
+            let error = LeftQuaternion::from_unit_quaternion(state.attitude).angle_to(&exact);
+            println!(
+                "{:12} {attitude:10}: attitude error after 100 rad {error:.3e} rad",
+                kind.name()
+            );
+            match attitude {
+                AttitudeIntegration::LieGroup => {
+                    assert!(error <= 1e-13, "{} on the group: {error:e} rad", kind.name());
+                }
+                AttitudeIntegration::Components if kind == IntegratorKind::Rk4 => {
+                    assert!(error > 1e-10, "rk4 by components should lag: {error:e} rad");
+                }
+                AttitudeIntegration::Components => {}
             }
         }
     }

@@ -72,25 +72,23 @@ impl PyEopTable {
 }
 
 /// The Earth rotation model names accepted by `EarthOrientation` and `World.set_environment`.
-pub(crate) const EARTH_MODELS: &str = "\"iau2006\" or \"rotation_angle_only\"";
+pub(crate) const EARTH_MODELS: &str = "\"iau2006\", \"iau76_80\" or \"rotation_angle_only\"";
 
-/// `"iau2006"` / `"rotation_angle_only"` → the model.
+/// `"iau2006"` / `"iau76_80"` / `"rotation_angle_only"` → the model.
 pub(crate) fn earth_model_arg(name: &str, what: &str) -> PyResult<EarthRotationModel> {
-    match name {
-        "iau2006" => Ok(EarthRotationModel::Iau2006),
-        "rotation_angle_only" => Ok(EarthRotationModel::RotationAngleOnly),
-        _ => Err(invalid_value(
-            what.to_string(),
-            format!("'{name}' is not an Earth rotation model (expected {EARTH_MODELS})"),
-        )),
-    }
+    EarthRotationModel::ALL
+        .into_iter()
+        .find(|m| m.name() == name)
+        .ok_or_else(|| {
+            invalid_value(
+                what.to_string(),
+                format!("'{name}' is not an Earth rotation model (expected {EARTH_MODELS})"),
+            )
+        })
 }
 
 fn earth_model_name(model: EarthRotationModel) -> &'static str {
-    match model {
-        EarthRotationModel::Iau2006 => "iau2006",
-        EarthRotationModel::RotationAngleOnly => "rotation_angle_only",
-    }
+    model.name()
 }
 
 /// `eop`: an `EopTable` or the path of a finals2000A file.
@@ -110,13 +108,22 @@ pub(crate) fn eop_arg(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<EopTable> 
 /// The Earth's orientation: the left transformation from the ICRF (GCRS axes) to the ITRF
 /// and the ITRF's angular velocity, as the environment's ``Earth.pfix`` frame uses it.
 ///
-/// ``EarthOrientation(model="iau2006", eop=None)``:
+/// ``EarthOrientation(model="iau2006", eop=None, polar_motion=True, pole_offsets=True)``:
 ///
 /// - ``"iau2006"``: the CIO-based IAU 2006/2000A transformation of the IERS Conventions 2010,
 ///   ``T = W(x_p, y_p, s') · R3(ERA) · C(X + dX, Y + dY, s)``; with an EOP table, UT1, the
 ///   polar motion and the celestial-pole offsets dX, dY come from it (≈ 0.1 mas), without one
 ///   UT1 = UTC and there is no polar motion nor dX, dY (≈ 400 m at the surface);
+/// - ``"iau76_80"``: JEOD's default, the equinox-based IAU 1976 precession and IAU 1980
+///   nutation with GAST (GMST 1982 + the IAU 1994 equation of the equinoxes),
+///   ``T = W(x_p, y_p) · R3(GAST) · N · P`` (ERFA ``pnm80``, ``gst94``, ``pom00`` with
+///   s' = 0); the table's dX, dY enter as ``dψ = dX / sin ε_A``, ``dε = dY``;
 /// - ``"rotation_angle_only"``: ``T = R3(ERA)`` (UT1 from the table when given).
+///
+/// ``polar_motion`` / ``pole_offsets``: use the table's polar motion / celestial-pole
+/// offsets (both by default; no effect without a table). ``equation_of_equinoxes`` (for
+/// ``"iau76_80"``): ``"iau1994"`` (ERFA ``eqeq94``, with the complementary terms) or
+/// ``"iau1982"`` (``Δψ cos ε`` with the true obliquity, as JEOD).
 ///
 /// ``eop``: an :class:`EopTable` or the path of a ``finals2000A`` file. Dates are two-part
 /// Julian dates (any split; the most precise is the JD of 0h plus the day fraction). Raises
@@ -129,19 +136,48 @@ pub struct PyEarthOrientation {
 #[pymethods]
 impl PyEarthOrientation {
     #[new]
-    #[pyo3(signature = (model="iau2006", eop=None))]
-    fn new(model: &str, eop: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+    #[pyo3(signature = (model="iau2006", eop=None, polar_motion=true, pole_offsets=true, equation_of_equinoxes="iau1994"))]
+    fn new(
+        model: &str,
+        eop: Option<&Bound<'_, PyAny>>,
+        polar_motion: bool,
+        pole_offsets: bool,
+        equation_of_equinoxes: &str,
+    ) -> PyResult<Self> {
+        let equinoxes = dynbody::env::EquationOfEquinoxes::from_name(equation_of_equinoxes).py()?;
         let model = earth_model_arg(model, "argument 'model'")?;
         let eop = eop.map(|e| eop_arg(e, "argument 'eop'")).transpose()?;
+        let eop_use = dynbody::env::EopUse {
+            polar_motion,
+            pole_offsets,
+        };
         Ok(Self {
-            inner: EarthOrientation::new(model, eop),
+            inner: EarthOrientation::with_eop_use(model, eop, eop_use).with_equation_of_equinoxes(equinoxes),
         })
     }
 
-    /// The rotation model: ``"iau2006"`` or ``"rotation_angle_only"``.
+    /// The rotation model: ``"iau2006"``, ``"iau76_80"`` or ``"rotation_angle_only"``.
     #[getter]
     fn model(&self) -> &'static str {
         earth_model_name(self.inner.model())
+    }
+
+    /// Whether the table's polar motion is used.
+    #[getter]
+    fn polar_motion(&self) -> bool {
+        self.inner.eop_use().polar_motion
+    }
+
+    /// The ``"iau76_80"`` model's equation of the equinoxes: ``"iau1994"`` or ``"iau1982"``.
+    #[getter]
+    fn equation_of_equinoxes(&self) -> &'static str {
+        self.inner.equation_of_equinoxes().name()
+    }
+
+    /// Whether the table's celestial-pole offsets are used.
+    #[getter]
+    fn pole_offsets(&self) -> bool {
+        self.inner.eop_use().pole_offsets
     }
 
     /// The EOP table (a copy), or None.
@@ -171,8 +207,9 @@ impl PyEarthOrientation {
     /// The slowly varying terms at TT ``tt_jd1 + tt_jd2``: a dict with
     /// ``celestial_to_intermediate`` (3, 3; ``C``, v_CIRS = C @ v_ICRF),
     /// ``polar_motion`` (3, 3; ``W``, v_ITRF = W @ v_TIRS), ``ut1_minus_tt`` (s) and
-    /// ``rotation_rate`` (rad/s of TT: 7.292115146706979e-5 × (1 − LOD/86400)). Errors as
-    /// ``matrix``.
+    /// ``rotation_rate`` (rad/s of TT: 7.292115146706979e-5 × (1 − LOD/86400); for
+    /// ``"iau76_80"`` the rate of GMST 1982) and ``equation_of_equinoxes`` (rad; ``"iau76_80"``
+    /// only, else 0; ``C`` is then ``N · P``). Errors as ``matrix``.
     fn slow_terms<'py>(
         &self,
         py: Python<'py>,
@@ -188,6 +225,7 @@ impl PyEarthOrientation {
         d.set_item("polar_motion", matrix_to_py(py, &slow.polar_motion))?;
         d.set_item("ut1_minus_tt", slow.ut1_minus_tt)?;
         d.set_item("rotation_rate", slow.rotation_rate)?;
+        d.set_item("equation_of_equinoxes", slow.equation_of_equinoxes)?;
         Ok(d)
     }
 

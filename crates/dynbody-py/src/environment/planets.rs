@@ -3,7 +3,8 @@
 use super::*;
 
 /// The keys of a planet dict of `World.set_environment`.
-const PLANET_KEYS: &str = "name, mu, gravity_field, rotation, eop, position";
+const PLANET_KEYS: &str =
+    "name, mu, gravity_field, rotation, eop, polar_motion, pole_offsets, equation_of_equinoxes, position";
 /// The `(key, value)` pairs of `obj`, a dict with str keys (each one of `allowed`, a
 /// comma-separated list); `what` names the dict in errors. None values count as absent.
 fn dict_entries<'py>(
@@ -49,6 +50,13 @@ fn str_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<String
     }
 }
 
+fn bool_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<bool> {
+    match value.cast::<PyBool>() {
+        Ok(b) => Ok(b.is_true()),
+        Err(_) => Err(type_error(what, key, "a bool", value)),
+    }
+}
+
 fn float_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<f64> {
     if value.is_instance_of::<PyString>() || value.is_instance_of::<PyBool>() {
         return Err(type_error(what, key, "a number", value));
@@ -59,7 +67,7 @@ fn float_value(what: &str, key: &str, value: &Bound<'_, PyAny>) -> PyResult<f64>
 }
 
 /// The rotation names of a planet dict.
-const ROTATIONS: &str = "\"iau2006\", \"rotation_angle_only\", \"iau_moon\" or \"none\"";
+const ROTATIONS: &str = "\"iau2006\", \"iau76_80\", \"rotation_angle_only\", \"iau_moon\" or \"none\"";
 
 /// One planet dict of `World.set_environment` (`index` in the list), checked: unknown keys,
 /// types, the rotation name, `eop` only with an Earth rotation, `position` only without an
@@ -75,12 +83,20 @@ fn planet_spec(obj: &Bound<'_, PyAny>, index: usize, has_ephemeris: bool) -> PyR
     let mut planet = PlanetSpec::new(&name);
     let mut rotation: Option<String> = None;
     let mut eop: Option<EopTable> = None;
+    let mut eop_use = dynbody::env::EopUse::default();
+    let mut equinoxes = dynbody::env::EquationOfEquinoxes::default();
     for (key, value) in &entries {
         match key.as_str() {
             "mu" => planet.mu = Some(float_value(&what, key, value)?),
             "gravity_field" => planet.field = Some(field_arg(value, &format!("{what} 'gravity_field'"))?),
             "rotation" => rotation = Some(str_value(&what, key, value)?),
             "eop" => eop = Some(eop_arg(value, &format!("{what} 'eop'"))?),
+            "polar_motion" => eop_use.polar_motion = bool_value(&what, key, value)?,
+            "pole_offsets" => eop_use.pole_offsets = bool_value(&what, key, value)?,
+            "equation_of_equinoxes" => {
+                equinoxes =
+                    dynbody::env::EquationOfEquinoxes::from_name(&str_value(&what, key, value)?).py()?
+            }
             "position" => {
                 if has_ephemeris {
                     return Err(invalid_value(
@@ -94,13 +110,17 @@ fn planet_spec(obj: &Bound<'_, PyAny>, index: usize, has_ephemeris: bool) -> PyR
         }
     }
     let earth = |model: EarthRotationModel, eop: Option<EopTable>| {
-        Some(PlanetRotation::Earth(EarthOrientation::new(model, eop)))
+        Some(PlanetRotation::Earth(
+            EarthOrientation::with_eop_use(model, eop, eop_use).with_equation_of_equinoxes(equinoxes),
+        ))
     };
     let has_eop = eop.is_some();
     planet.rotation = match rotation.as_deref() {
         None if has_eop => earth(EarthRotationModel::Iau2006, eop),
         None => None,
-        Some(model @ ("iau2006" | "rotation_angle_only")) => earth(earth_model_arg(model, &what)?, eop),
+        Some(model @ ("iau2006" | "iau76_80" | "rotation_angle_only")) => {
+            earth(earth_model_arg(model, &what)?, eop)
+        }
         Some("iau_moon") => Some(PlanetRotation::MoonIau),
         Some("none") => Some(PlanetRotation::None),
         Some(other) => {
@@ -113,7 +133,7 @@ fn planet_spec(obj: &Bound<'_, PyAny>, index: usize, has_ephemeris: bool) -> PyR
     if has_eop && !matches!(planet.rotation, Some(PlanetRotation::Earth(_))) {
         return Err(invalid_value(
             format!("{what} 'eop'"),
-            "applies only to an Earth rotation model (rotation \"iau2006\" or \"rotation_angle_only\")",
+            "applies only to an Earth rotation model (rotation \"iau2006\", \"iau76_80\" or \"rotation_angle_only\")",
         ));
     }
     Ok(planet)

@@ -171,6 +171,39 @@ impl PyWorld {
         self.world.integrator().name()
     }
 
+    /// How the Runge–Kutta methods (``euler``, ``rk2_heun``, ``rk2_midpoint``, ``rk4``,
+    /// ``rkf45``, ``rkf78``) integrate the attitude: ``"lie_group"`` (the default: on the
+    /// rotation group, Runge–Kutta–Munthe-Kaas, so a body spinning at a constant rate keeps
+    /// its exact attitude, as in JEOD) or ``"components"`` (the quaternion components,
+    /// normalized after each step). Setting it restarts the integrators; another name
+    /// raises UnknownNameError.
+    #[getter]
+    fn attitude_integration(&self) -> &'static str {
+        self.world.attitude_integration().name()
+    }
+
+    #[setter]
+    fn set_attitude_integration(&mut self, name: &str) -> PyResult<()> {
+        let attitude: dynbody::integ::AttitudeIntegration = name.parse().py()?;
+        self.world.set_attitude_integration(attitude);
+        Ok(())
+    }
+
+    /// When the stages of a step see the planets move: ``"per_stage"`` (the default: at
+    /// each stage's time) or ``"per_step"`` (held where they were at the step's start, as
+    /// JEOD's environment jobs). Another name raises UnknownNameError.
+    #[getter]
+    fn ephemeris_update(&self) -> &'static str {
+        self.world.ephemeris_update().name()
+    }
+
+    #[setter]
+    fn set_ephemeris_update(&mut self, name: &str) -> PyResult<()> {
+        let update = dynbody::env::EphemerisUpdate::from_name(name).py()?;
+        self.world.set_ephemeris_update(update);
+        Ok(())
+    }
+
     /// Discards the multistep histories (``abm4``, ``beeman``): the next step restarts them,
     /// as after an event. Needed only after a discontinuity the engine cannot see (a step
     /// of another size, or a changed state, already restarts them); no effect on one-step

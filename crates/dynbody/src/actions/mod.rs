@@ -147,8 +147,31 @@ pub enum StateValues {
         /// The radius altitudes are measured from (m; `None`: the planet's equatorial
         /// radius, see [`crate::env::default_radius`]).
         planet_radius: Option<f64>,
+        /// What the elements' velocity is when the reference is a planet-fixed frame.
+        velocity: ElementsVelocity,
     },
 }
+
+/// The meaning of orbital elements given relative to a planet-fixed (rotating) frame; for
+/// a planet's inertial frame both are the same.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ElementsVelocity {
+    /// JEOD's orbit initializer (`DynBodyInitOrbit`): the elements describe an inertial
+    /// orbit whose position and velocity are expressed in the planet-fixed axes at the
+    /// epoch: the inertial state is `(Tᵀ r, Tᵀ v)` with `T` the planet-fixed frame's
+    /// attitude, no `ω × r` (the default).
+    #[default]
+    Inertial,
+    /// The elements' position and velocity are the state relative to the rotating frame
+    /// (the inertial velocity is `Tᵀ (v + ω × r)`); for the ISS the two differ by |ω × r| ≈ 430 m/s.
+    Relative,
+}
+
+crate::error::named_choices!(ElementsVelocity, "elements velocity", {
+    Inertial => "inertial",
+    Relative => "relative",
+});
 
 impl StateValues {
     /// The state items it sets.

@@ -34,6 +34,26 @@ use crate::handles::FrameId;
 use crate::math::{Matrix3, Vector3};
 use crate::time::{Epoch, TimeScale};
 
+/// When the planets' positions and orientations are evaluated during an integration step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EphemerisUpdate {
+    /// At every derivative evaluation, at the stage's own time (the default; the more
+    /// accurate choice: the third-body and planet-fixed terms follow the planets).
+    #[default]
+    PerStage,
+    /// Once per step: every stage of a step sees the planets (positions, velocities and
+    /// planet-fixed orientations) where they were at the step's start, as JEOD's
+    /// environment jobs do (they run once per integration step, before the integrator's
+    /// derivative jobs). The planets still move to the step's end when the step commits.
+    PerStep,
+}
+
+crate::error::named_choices!(EphemerisUpdate, "ephemeris update", {
+    PerStage => "per_stage",
+    PerStep => "per_step",
+});
+
 /// Name of the root frame an environment creates.
 pub const ROOT_FRAME: &str = "SSB.inertial";
 

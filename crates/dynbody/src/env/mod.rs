@@ -18,10 +18,12 @@ pub mod moon_orientation;
 pub mod spk;
 
 pub use crate::time::{EopTable, EopValues};
-pub use earth_orientation::{EarthOrientation, EarthRotationModel, EarthSlowTerms};
+pub use earth_orientation::{
+    EarthOrientation, EarthRotationModel, EarthSlowTerms, EopUse, EquationOfEquinoxes,
+};
 pub use environment::{
-    default_mu, default_radius, Environment, EnvironmentSpec, EphemerisSource, PlanetRotation, PlanetSpec,
-    SharedSpk, ROOT_FRAME,
+    default_mu, default_radius, Environment, EnvironmentSpec, EphemerisSource, EphemerisUpdate,
+    PlanetRotation, PlanetSpec, SharedSpk, ROOT_FRAME,
 };
 pub(crate) use environment::{EnvironmentTime, NodeSnapshot};
 pub(crate) use gravity_controls::{gravity_gradient_torque, ApparentGravity, IntegrationOrigin};

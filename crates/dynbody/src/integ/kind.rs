@@ -113,6 +113,41 @@ impl IntegratorKind {
     }
 }
 
+/// How the Runge–Kutta kinds (`Euler`, `Rk2Heun`, `Rk2Midpoint`, `Rk4`, `Rkf45`, `Rkf78`)
+/// integrate the attitude.
+///
+/// The other kinds are not affected: the splitting methods (`SymplecticEuler`,
+/// `VelocityVerlet`, `Beeman`) always turn the attitude by the exact exponential map, and
+/// `Abm4` (a multistep method, with its RK4 starter) integrates the quaternion components.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AttitudeIntegration {
+    /// On the rotation group (Runge–Kutta–Munthe-Kaas, see `integ::runge_kutta`): the stage
+    /// attitudes are rotations of the start attitude, the method keeps its order, and a
+    /// body spinning at a constant rate keeps its exact attitude (to round-off), as JEOD's
+    /// rotational integration does. The default.
+    #[default]
+    LieGroup,
+    /// The four quaternion components integrated like any other component and normalized
+    /// after the step (the classical scheme; same order, but a steady lag at a constant
+    /// rate: 5.2e-12 rad/s at ω = 1 rad/s, h = 0.01 s with RK4).
+    Components,
+}
+
+crate::error::named_choices!(AttitudeIntegration, "attitude integration", {
+    LieGroup => "lie_group",
+    Components => "components",
+});
+
+impl FromStr for AttitudeIntegration {
+    type Err = Error;
+
+    /// [`AttitudeIntegration::from_name`].
+    fn from_str(s: &str) -> Result<Self> {
+        Self::from_name(s)
+    }
+}
+
 impl fmt::Display for IntegratorKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.name())

@@ -31,13 +31,23 @@
 //! ṙ = v,   v̇ = a(t, y),   Q̇ = [0, −½ω] ⊗ Q,   ω̇ = α(t, y),   ẋ = g(t, y)
 //! ```
 //!
-//! (`Q̇` is JEOD's left-quaternion kinematics, `docs/conventions.md`). The four quaternion
-//! components are integrated linearly like any other component, so stage quaternions are
-//! not of unit norm; the dynamics is shown the unit quaternion `Q/‖Q‖` of each stage (the
-//! exact flow keeps `‖Q‖ = 1`, so this changes neither the solution nor the order), and
-//! `Q̇` is formed from the raw components. After the step the quaternion is normalized: a
-//! projection onto the invariant `‖Q‖ = 1`, which keeps the order of the method (Hairer,
-//! Lubich & Wanner, *Geometric Numerical Integration*, 2nd ed. (HLW GNI), §IV.4).
+//! (`Q̇` is JEOD's left-quaternion kinematics, `docs/conventions.md`). The attitude is
+//! integrated in one of two ways ([`AttitudeIntegration`]):
+//!
+//! - **On the rotation group** (the default): Runge–Kutta–Munthe-Kaas. Each stage attitude
+//!   is a rotation `E(θᵢ) ⊗ Q₀` of the start attitude by a rotation vector `θᵢ`, which the
+//!   tableau integrates from `θ̇ = dexp⁻¹_θ(ω)` like any other component (see
+//!   `runge_kutta`). Every stage attitude is of unit norm, the method keeps the order of
+//!   its tableau, and a constant body rate is integrated exactly (to round-off), as JEOD's
+//!   rotational integration does.
+//! - **By components**: the four quaternion components are integrated linearly like any
+//!   other component, so stage quaternions are not of unit norm; the dynamics is shown the
+//!   unit quaternion `Q/‖Q‖` of each stage (the exact flow keeps `‖Q‖ = 1`, so this changes
+//!   neither the solution nor the order), and `Q̇` is formed from the raw components.
+//!
+//! After the step the quaternion is normalized: a projection onto the invariant `‖Q‖ = 1`
+//! (which keeps the order of the method: Hairer, Lubich & Wanner, *Geometric Numerical
+//! Integration*, 2nd ed. (HLW GNI), §IV.4); on the group it only removes round-off.
 //!
 //! The Butcher tableaux (Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations
 //! I*, 2nd ed. (HNW I), §II.1, §II.5) are checked in the unit tests against every order
@@ -121,7 +131,7 @@ mod split;
 mod system;
 mod tableau;
 
-pub use kind::IntegratorKind;
+pub use kind::{AttitudeIntegration, IntegratorKind};
 
 use nalgebra::UnitQuaternion;
 use serde::{Deserialize, Serialize};
@@ -291,6 +301,7 @@ impl History {
 #[serde(into = "IntegratorData", try_from = "IntegratorData")]
 pub struct Integrator {
     kind: IntegratorKind,
+    attitude: AttitudeIntegration,
     extra_len: usize,
     work: Work,
     history: History,
@@ -301,6 +312,8 @@ pub struct Integrator {
 #[serde(deny_unknown_fields)]
 struct IntegratorData {
     kind: IntegratorKind,
+    #[serde(default)]
+    attitude: AttitudeIntegration,
     extra_len: usize,
     history: History,
 }
@@ -309,6 +322,7 @@ impl From<Integrator> for IntegratorData {
     fn from(i: Integrator) -> Self {
         IntegratorData {
             kind: i.kind,
+            attitude: i.attitude,
             extra_len: i.extra_len,
             history: i.history,
         }
@@ -319,7 +333,7 @@ impl TryFrom<IntegratorData> for Integrator {
     type Error = Error;
 
     fn try_from(data: IntegratorData) -> Result<Self> {
-        let mut integrator = Integrator::new(data.kind, data.extra_len);
+        let mut integrator = Integrator::with_attitude(data.kind, data.extra_len, data.attitude);
         let expected = &integrator.history;
         let max_count = expected.past.len().min(match data.kind {
             IntegratorKind::Abm4 => adams::PAST,
@@ -348,8 +362,15 @@ impl TryFrom<IntegratorData> for Integrator {
 
 impl Integrator {
     /// An integrator of the given kind for a [`RigidState`] plus `extra_len` extra states,
-    /// with every buffer it will need allocated now.
+    /// with every buffer it will need allocated now, integrating the attitude on the
+    /// rotation group ([`AttitudeIntegration::LieGroup`], the default).
     pub fn new(kind: IntegratorKind, extra_len: usize) -> Self {
+        Self::with_attitude(kind, extra_len, AttitudeIntegration::default())
+    }
+
+    /// As [`Self::new`], with the attitude integrated as `attitude` says (which matters for
+    /// the Runge–Kutta kinds only, see [`AttitudeIntegration`]).
+    pub fn with_attitude(kind: IntegratorKind, extra_len: usize, attitude: AttitudeIntegration) -> Self {
         let m = extra_len;
         let stages = match kind {
             IntegratorKind::Euler => tableau::EULER.stages(),
@@ -368,6 +389,7 @@ impl Integrator {
         };
         Integrator {
             kind,
+            attitude,
             extra_len,
             work: Work {
                 y0: [0.0; RIGID_LEN],
@@ -389,6 +411,11 @@ impl Integrator {
     /// The method.
     pub fn kind(&self) -> IntegratorKind {
         self.kind
+    }
+
+    /// How the attitude is integrated.
+    pub fn attitude(&self) -> AttitudeIntegration {
+        self.attitude
     }
 
     /// The number of extra states each step advances.
@@ -422,12 +449,25 @@ impl Integrator {
         let continues = self.kind.is_multistep() && self.history.continues(t, h, &work.y0, &work.x0);
         let mut start_derivative = None;
         match self.kind {
-            IntegratorKind::Euler => runge_kutta::step(&tableau::EULER, work, t, h, dynamics)?,
-            IntegratorKind::Rk2Heun => runge_kutta::step(&tableau::HEUN, work, t, h, dynamics)?,
-            IntegratorKind::Rk2Midpoint => runge_kutta::step(&tableau::MIDPOINT, work, t, h, dynamics)?,
-            IntegratorKind::Rk4 => runge_kutta::step(&tableau::RK4, work, t, h, dynamics)?,
-            IntegratorKind::Rkf45 => runge_kutta::step(&tableau::RKF45, work, t, h, dynamics)?,
-            IntegratorKind::Rkf78 => runge_kutta::step(&tableau::RKF78, work, t, h, dynamics)?,
+            IntegratorKind::Euler
+            | IntegratorKind::Rk2Heun
+            | IntegratorKind::Rk2Midpoint
+            | IntegratorKind::Rk4
+            | IntegratorKind::Rkf45
+            | IntegratorKind::Rkf78 => {
+                let tab = match self.kind {
+                    IntegratorKind::Euler => &tableau::EULER,
+                    IntegratorKind::Rk2Heun => &tableau::HEUN,
+                    IntegratorKind::Rk2Midpoint => &tableau::MIDPOINT,
+                    IntegratorKind::Rk4 => &tableau::RK4,
+                    IntegratorKind::Rkf45 => &tableau::RKF45,
+                    _ => &tableau::RKF78,
+                };
+                match self.attitude {
+                    AttitudeIntegration::LieGroup => runge_kutta::step_on_group(tab, work, t, h, dynamics)?,
+                    AttitudeIntegration::Components => runge_kutta::step(tab, work, t, h, dynamics)?,
+                }
+            }
             IntegratorKind::Abm4 => adams::step(work, &self.history, continues, t, h, dynamics)?,
             IntegratorKind::SymplecticEuler => split::symplectic_euler(work, t, h, state, extra, dynamics)?,
             IntegratorKind::VelocityVerlet => {

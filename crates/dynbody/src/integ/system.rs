@@ -16,8 +16,10 @@ use crate::math::Vector3;
 const POS: usize = 0;
 /// Offset of the velocity (m/s); in a derivative, of the acceleration (m/s²).
 pub(super) const VEL: usize = 3;
-/// Offset of the quaternion components `[s, x, y, z]`.
-const QUAT: usize = 6;
+/// Offset of the quaternion components `[s, x, y, z]`; under the Lie-group Runge–Kutta
+/// methods a stage state and a stage derivative hold `[0, θ]` and `[0, θ̇]` there instead
+/// (`runge_kutta`).
+pub(super) const QUAT: usize = 6;
 /// Offset of the angular velocity (rad/s, body axes); in a derivative, of the angular
 /// acceleration (rad/s²).
 pub(super) const OMEGA: usize = 10;
@@ -38,11 +40,11 @@ fn put_vector(y: &mut Rigid, at: usize, v: &Vector3) {
 }
 
 /// The raw (not normalized) quaternion components.
-fn quaternion_at(y: &Rigid) -> Quaternion<f64> {
+pub(super) fn quaternion_at(y: &Rigid) -> Quaternion<f64> {
     Quaternion::new(y[QUAT], y[QUAT + 1], y[QUAT + 2], y[QUAT + 3])
 }
 
-fn put_quaternion(y: &mut Rigid, q: &Quaternion<f64>) {
+pub(super) fn put_quaternion(y: &mut Rigid, q: &Quaternion<f64>) {
     y[QUAT] = q.w;
     y[QUAT + 1] = q.i;
     y[QUAT + 2] = q.j;
@@ -153,6 +155,66 @@ pub(super) fn evaluate<D: Dynamics + ?Sized>(
         &state.velocity,
         &d.acceleration,
         &quaternion_rate(&q, &state.ang_vel),
+        &d.angular_acceleration,
+    );
+    Ok(())
+}
+
+/// The rotation vector `θ` (rad, body axes of the step's start attitude) held in the
+/// quaternion slots `[0, θ]` of a Lie-group stage state.
+pub(super) fn rotation_vector_at(y: &Rigid) -> Vector3 {
+    vector_at(y, QUAT + 1)
+}
+
+/// Below this rotation angle (rad), `c(φ) = (1 − (φ/2)cot(φ/2))/φ²` of [`dexp_inverse`] is
+/// evaluated by its series `1/12 + φ²/720 + φ⁴/30240 + φ⁶/1209600`. The first neglected
+/// term, `φ⁸/47900160`, is below 2.1e-16 at φ = 0.1; `c` multiplies `θ × (θ × ω)` of size
+/// `φ²|ω|`, so the error in `θ̇` is below 2.1e-18·|ω|. Above it, the closed form loses at
+/// most `ε/(φ²/12) ≈ 1.3e-13` of `c` to the cancellation, again below 1e-16·|ω| in `θ̇`.
+const SERIES_ANGLE: f64 = 0.1;
+
+/// `dexp⁻¹_θ(ω) = ω + ½ θ × ω + c(|θ|) θ × (θ × ω)`: the rate of the rotation vector `θ`
+/// (rad, body axes of the start attitude) of `Q = E(θ) ⊗ Q₀` when the body turns at `ω`
+/// (rad/s, body axes of `Q`) under `Q̇ = [0, −½ω] ⊗ Q` (see `runge_kutta`); rad/s.
+pub(super) fn dexp_inverse(theta: &Vector3, omega: &Vector3) -> Vector3 {
+    let phi2 = theta.norm_squared();
+    let c = if phi2 < SERIES_ANGLE * SERIES_ANGLE {
+        1.0 / 12.0 + phi2 * (1.0 / 720.0 + phi2 * (1.0 / 30240.0 + phi2 / 1_209_600.0))
+    } else {
+        let half = 0.5 * phi2.sqrt();
+        (1.0 - half / half.tan()) / phi2
+    };
+    let cross = theta.cross(omega);
+    omega + 0.5 * cross + c * theta.cross(&cross)
+}
+
+/// `(dy, dx) = f(t, y, x)` for a Lie-group stage: `y` holds `[0, θ]` in its quaternion
+/// slots, the stage attitude is `E(θ) ⊗ q0` (`q0` the unit start quaternion), and `dy`
+/// receives `[v, a, [0, dexp⁻¹_θ(ω)], α]`.
+#[inline]
+pub(super) fn evaluate_on_group<D: Dynamics + ?Sized>(
+    dynamics: &mut D,
+    t: f64,
+    y: &Rigid,
+    q0: &Quaternion<f64>,
+    x: &[f64],
+    dy: &mut Rigid,
+    dx: &mut [f64],
+) -> Result<()> {
+    let theta = rotation_vector_at(y);
+    let state = RigidState {
+        position: vector_at(y, POS),
+        velocity: vector_at(y, VEL),
+        attitude: stage_attitude(&(rotation_increment(&theta, 1.0) * q0))?,
+        ang_vel: vector_at(y, OMEGA),
+    };
+    let d = call(dynamics, t, &state, x, dx)?;
+    let rate = dexp_inverse(&theta, &state.ang_vel);
+    pack_rigid(
+        dy,
+        &state.velocity,
+        &d.acceleration,
+        &Quaternion::new(0.0, rate.x, rate.y, rate.z),
         &d.angular_acceleration,
     );
     Ok(())

@@ -2,6 +2,7 @@
 //! [`Error::Scenario`] naming the table entry (e.g. `bodies[2] 'tug'`) and wrapping the
 //! engine's own error; the World is new, so nothing is left half-built.
 
+use super::conventions::Conventions;
 use super::convert::{attitude, invalid, located, owned_geometry, v3, MassFields};
 use super::locate::Locator;
 use super::origin::Origin;
@@ -10,15 +11,16 @@ use crate::actions::{Reference, StateInit, StateValues};
 use crate::body::OwnedGeometry;
 use crate::body::{BodyOptions, IntegratedFrame, StateItems};
 use crate::dynamics::GravityField;
+use crate::env::EphemerisUpdate;
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
 use crate::handles::{BodyId, FrameId};
-use crate::integ::IntegratorKind;
+use crate::integ::{AttitudeIntegration, IntegratorKind};
 use crate::loads::{Load, LoadCategory};
 use crate::mass::MassPoint;
 use crate::math::{EulerSequence, LeftQuaternion, Pose};
 use crate::sim::{Event, Origins, Probe, Simulation};
-use crate::time::{duration_from_seconds, parse_epoch, Duration};
+use crate::time::{duration_from_seconds, parse_epoch_with_utc, Duration, UtcBefore1972};
 use crate::world::World;
 
 /// A body frame of `body` by its short name (`composite_body`, `structure`, `core_body`, a
@@ -103,7 +105,10 @@ fn check_state_init(world: &World, source: Origin<'_>, at: &str, init: &StateIni
                     ),
                 ));
             }
-            if let StateValues::Elements { set, planet_radius } = &init.values {
+            if let StateValues::Elements {
+                set, planet_radius, ..
+            } = &init.values
+            {
                 let env = environment()?;
                 let Some((planet, _)) = env.planet_of_frame(frame) else {
                     return Err(invalid(
@@ -193,9 +198,23 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
     let sim = &file.simulation;
     // A setting's error is located at its value.
     let setting = |at: &'static str, e: Error| locator.locate(e, at);
+    let conventions = match &sim.conventions {
+        Some(name) => located(source, "simulation.conventions", Conventions::from_name(name))
+            .map_err(|e| setting("simulation.conventions", e))?,
+        None => Conventions::Default,
+    };
+    let utc = match &sim.utc_before_1972 {
+        Some(name) => located(
+            source,
+            "simulation.utc_before_1972",
+            UtcBefore1972::from_name(name),
+        )
+        .map_err(|e| setting("simulation.utc_before_1972", e))?,
+        None => conventions.utc_before_1972(),
+    };
     if let Some(epoch) = &sim.epoch {
         let set = |world: &mut World| {
-            let epoch = located(source, "simulation.epoch", parse_epoch(epoch))?;
+            let epoch = located(source, "simulation.epoch", parse_epoch_with_utc(epoch, None, utc))?;
             located(source, "simulation.epoch", world.set_epoch(epoch))
         };
         set(&mut world).map_err(|e| setting("simulation.epoch", e))?;
@@ -217,6 +236,26 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
             .map_err(|e| setting("simulation.integrator", e))?;
         world.set_integrator(kind);
     }
+    let attitude = match &sim.attitude_integration {
+        Some(name) => located(
+            source,
+            "simulation.attitude_integration",
+            name.parse::<AttitudeIntegration>(),
+        )
+        .map_err(|e| setting("simulation.attitude_integration", e))?,
+        None => conventions.attitude_integration(),
+    };
+    world.set_attitude_integration(attitude);
+    let ephemeris_update = match &sim.ephemeris_update {
+        Some(name) => located(
+            source,
+            "simulation.ephemeris_update",
+            EphemerisUpdate::from_name(name),
+        )
+        .map_err(|e| setting("simulation.ephemeris_update", e))?,
+        None => conventions.ephemeris_update(),
+    };
+    world.set_ephemeris_update(ephemeris_update);
     if let Some(g) = &sim.gravity {
         let field = match g {
             GravitySpec::None => GravityField::None,
@@ -228,7 +267,7 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
     }
 
     if let Some(environment) = &file.environment {
-        super::environment::build_environment(&mut world, environment, file_name)?;
+        super::environment::build_environment(&mut world, environment, file_name, conventions)?;
     }
 
     for (i, f) in file.frames.iter().enumerate() {
@@ -334,14 +373,15 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
     simulation.surface_check = file.simulation.surface_check.unwrap_or(true);
-    if let Some(name) = &file.simulation.event_timing {
-        simulation.event_timing = located(
+    simulation.event_timing = match &file.simulation.event_timing {
+        Some(name) => located(
             source,
             "simulation.event_timing",
             crate::sim::EventTiming::from_name(name),
         )
-        .map_err(|e| setting("simulation.event_timing", e))?;
-    }
+        .map_err(|e| setting("simulation.event_timing", e))?,
+        None => conventions.event_timing(),
+    };
     simulation.triggers = triggers;
     simulation.origins = Origins {
         file: file_name.into(),

@@ -5,7 +5,7 @@
 use super::locate::Locator;
 use super::origin::Origin;
 use super::schema::*;
-use crate::actions::{ActionKind, BodyAction, Reference, StateInit, StateValues};
+use crate::actions::{ActionKind, BodyAction, ElementsVelocity, Reference, StateInit, StateValues};
 use crate::body::OwnedGeometry;
 use crate::derived::{Geodetic, PlanetShape};
 use crate::error::{Error, Result};
@@ -177,6 +177,10 @@ pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -
             StateValues::Elements {
                 set: element_set(e, source, at)?,
                 planet_radius: e.planet_radius,
+                velocity: match &e.velocity {
+                    Some(name) => located(source, &format!("{at}.elements.velocity"), ElementsVelocity::from_name(name))?,
+                    None => ElementsVelocity::default(),
+                },
             }
         }
         _ => {

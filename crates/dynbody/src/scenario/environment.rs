@@ -11,11 +11,13 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use super::conventions::Conventions;
 use super::origin::Origin;
 use super::schema::*;
 use crate::env::{
-    EarthOrientation, EarthRotationModel, EnvironmentSpec, EopTable, EphemerisSource, GravityControl,
-    PlanetRotation, PlanetSpec, SharedSpk, SphericalHarmonicField, SpkFile,
+    EarthOrientation, EarthRotationModel, EnvironmentSpec, EopTable, EopUse, EphemerisSource,
+    EquationOfEquinoxes, GravityControl, PlanetRotation, PlanetSpec, SharedSpk, SphericalHarmonicField,
+    SpkFile,
 };
 use crate::error::{Error, Result};
 use crate::math::Vector3;
@@ -88,7 +90,12 @@ fn resolve_with_hint(name: &str, source: &str, what: &str, hint: &str) -> Result
 }
 
 /// Installs the scenario's environment in `world`.
-pub(super) fn build_environment(world: &mut World, spec: &EnvironmentFileSpec, source: &str) -> Result<()> {
+pub(super) fn build_environment(
+    world: &mut World,
+    spec: &EnvironmentFileSpec,
+    source: &str,
+    conventions: Conventions,
+) -> Result<()> {
     let located = |at: &str, e: Error| scenario_error(source, at, e.to_string());
     let ephemeris = match &spec.ephemeris {
         Some(name) => {
@@ -116,29 +123,54 @@ pub(super) fn build_environment(world: &mut World, spec: &EnvironmentFileSpec, s
             }
             None => None,
         };
-        planet.rotation = match p.rotation.as_deref() {
-            None if eop.is_some() => Some(PlanetRotation::Earth(EarthOrientation::new(EarthRotationModel::Iau2006, eop.clone()))),
-            None => None,
-            Some("iau2006") => Some(PlanetRotation::Earth(EarthOrientation::new(EarthRotationModel::Iau2006, eop.clone()))),
-            Some("rotation_angle_only") => Some(PlanetRotation::Earth(EarthOrientation::new(
-                EarthRotationModel::RotationAngleOnly,
-                eop.clone(),
-            ))),
-            Some("iau_moon") => Some(PlanetRotation::MoonIau),
-            Some("none") => Some(PlanetRotation::None),
-            Some(other) => {
-                return Err(scenario_error(
-                    source,
-                    &at,
-                    format!("rotation must be \"iau2006\", \"rotation_angle_only\", \"iau_moon\" or \"none\", not \"{other}\""),
-                ))
-            }
+        let eop_use = EopUse {
+            polar_motion: p.polar_motion.unwrap_or(true),
+            pole_offsets: p.pole_offsets.unwrap_or(true),
         };
+        let equinoxes = match &p.equation_of_equinoxes {
+            Some(name) => EquationOfEquinoxes::from_name(name).map_err(|e| located(&at, e))?,
+            None => conventions.equation_of_equinoxes(),
+        };
+        let earth = |model: EarthRotationModel| {
+            Some(PlanetRotation::Earth(
+                EarthOrientation::with_eop_use(model, eop.clone(), eop_use)
+                    .with_equation_of_equinoxes(equinoxes),
+            ))
+        };
+        let is_earth = p.name.eq_ignore_ascii_case("earth");
+        planet.rotation = match p.rotation.as_deref() {
+            None if eop.is_some() || is_earth => earth(conventions.earth_rotation_model()),
+            None => None,
+            Some(name) => match EarthRotationModel::ALL.into_iter().find(|m| m.name() == name) {
+                Some(model) => earth(model),
+                None => match name {
+                    "iau_moon" => Some(PlanetRotation::MoonIau),
+                    "none" => Some(PlanetRotation::None),
+                    other => {
+                        return Err(scenario_error(
+                            source,
+                            &at,
+                            format!(
+                                "rotation must be \"iau2006\", \"iau76_80\", \"rotation_angle_only\", \"iau_moon\" or \"none\", not \"{other}\""
+                            ),
+                        ))
+                    }
+                },
+            },
+        };
+        if (p.polar_motion.is_some() || p.pole_offsets.is_some()) && eop.is_none() {
+            return Err(scenario_error(
+                source,
+                &at,
+                "polar_motion and pole_offsets choose what is used of an EOP table: give `eop` too".into(),
+            ));
+        }
         if eop.is_some() && !matches!(planet.rotation, Some(PlanetRotation::Earth(_))) {
             return Err(scenario_error(
                 source,
                 &at,
-                "eop applies only to an Earth rotation model (iau2006 or rotation_angle_only)".into(),
+                "eop applies only to an Earth rotation model (iau2006, iau76_80 or rotation_angle_only)"
+                    .into(),
             ));
         }
         if let Some(position) = p.position {

@@ -7,12 +7,14 @@
 
 mod build;
 pub mod call;
+mod conventions;
 mod convert;
 mod environment;
 mod locate;
 mod origin;
 mod schema;
 
+pub use conventions::Conventions;
 pub use environment::{data_path, resolve_data_file};
 pub use locate::{decode, read_file};
 

@@ -214,6 +214,10 @@ pub struct ElementsSpec {
     pub radial_velocity: Option<f64>,
     /// The radius altitudes are measured from, m.
     pub planet_radius: Option<f64>,
+    /// Relative to a planet-fixed frame: `"inertial"` (default, JEOD's: an inertial orbit
+    /// expressed in the planet-fixed axes, no ω × r) or `"relative"` (the state relative to
+    /// the rotating frame).
+    pub velocity: Option<String>,
 }
 
 /// `[environment]`.
@@ -242,11 +246,20 @@ pub struct PlanetFileSpec {
     /// Spherical-harmonic field: a shipped table (`"earth_egm2008_36x36"`,
     /// `"earth_jgm3_36x36"`, `"moon_grgm1200a_36x36"`), or a table / ICGEM `.gfc` file.
     pub gravity_field: Option<String>,
-    /// `"iau2006"` (Earth default), `"rotation_angle_only"`, `"iau_moon"` (Moon default),
-    /// `"none"`.
+    /// `"iau2006"` (Earth default; `"iau76_80"` with `conventions = "jeod"`), `"iau76_80"`
+    /// (IAU 1976 precession, IAU 1980 nutation, GAST: JEOD's RNP), `"rotation_angle_only"`,
+    /// `"iau_moon"` (Moon default), `"none"`.
     pub rotation: Option<String>,
     /// IERS `finals2000A.all` for the Earth's polar motion, UT1 and pole offsets.
     pub eop: Option<String>,
+    /// Use the table's polar motion (default true; needs `eop`).
+    pub polar_motion: Option<bool>,
+    /// Use the table's celestial-pole offsets (default true; needs `eop`).
+    pub pole_offsets: Option<bool>,
+    /// The `"iau76_80"` model's equation of the equinoxes: `"iau1994"` (default, with the
+    /// complementary terms) or `"iau1982"` (`Δψ cos ε`, JEOD's; the default with
+    /// `conventions = "jeod"`).
+    pub equation_of_equinoxes: Option<String>,
     /// Fixed position relative to the barycentre, m (without an ephemeris; default origin).
     pub position: Option<[f64; 3]>,
 }
@@ -336,6 +349,19 @@ pub struct SimulationSpec {
     /// (an event applies at the first step boundary at or after its time, as JEOD's timed
     /// actions do).
     pub event_timing: Option<String>,
+    /// How the Runge–Kutta integrators integrate the attitude: `"lie_group"` (default: on
+    /// the rotation group, exact at a constant rate, as JEOD) or `"components"` (the
+    /// quaternion components, normalized after each step).
+    pub attitude_integration: Option<String>,
+    /// `"per_stage"` (default: the stages see the planets at their own times) or
+    /// `"per_step"` (held at the step's start, as JEOD).
+    pub ephemeris_update: Option<String>,
+    /// How a UTC epoch before 1972 is read: `"erfa"` (default: the official UTC of the
+    /// time, ERFA's `dat`) or `"jeod"` (TAI − UTC = 10 s, JEOD's table).
+    pub utc_before_1972: Option<String>,
+    /// `"default"` or `"jeod"`: sets every JEOD-versus-default choice at once (see
+    /// `docs/conventions.md`); an explicit key wins.
+    pub conventions: Option<String>,
 }
 
 /// `gravity = { kind = "none" | "uniform" | "point_mass", ... }`.

@@ -396,28 +396,10 @@ pub enum EventTiming {
     StepGrid,
 }
 
-impl EventTiming {
-    /// `"exact"` or `"step_grid"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            EventTiming::Exact => "exact",
-            EventTiming::StepGrid => "step_grid",
-        }
-    }
-
-    /// The timing named `name` (`"exact"`, `"step_grid"`).
-    pub fn from_name(name: &str) -> Result<Self> {
-        match name {
-            "exact" => Ok(EventTiming::Exact),
-            "step_grid" => Ok(EventTiming::StepGrid),
-            other => Err(Error::UnknownChoice {
-                kind: "event timing",
-                name: other.to_string(),
-                expected: "exact, step_grid".into(),
-            }),
-        }
-    }
-}
+crate::error::named_choices!(EventTiming, "event timing", {
+    Exact => "exact",
+    StepGrid => "step_grid",
+});
 
 /// The recording's column names of `probes` (`"<variable>[k]"`).
 fn columns_of(probes: &[(String, Probe)]) -> Vec<String> {

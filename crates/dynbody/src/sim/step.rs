@@ -10,7 +10,9 @@
 
 use crate::body::{IntegratedFrame, StateItems};
 use crate::dynamics::{Accelerations, EnvironmentTerms, FrameDerivatives, RigidBodyModel};
-use crate::env::{BodyGravity, Environment, EnvironmentTime, IntegrationOrigin, NodeSnapshot};
+use crate::env::{
+    BodyGravity, Environment, EnvironmentTime, EphemerisUpdate, IntegrationOrigin, NodeSnapshot,
+};
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
@@ -30,6 +32,8 @@ struct BodyEnvironment<'a> {
     /// Time arguments at the step's start and the step's start in elapsed seconds.
     start: EnvironmentTime,
     start_elapsed: f64,
+    /// Every stage sees the planets at the step's start (`EphemerisUpdate::PerStep`).
+    held_at_start: bool,
     slow: &'a [SlowTerms],
     snapshot: &'a mut [NodeSnapshot],
 }
@@ -44,7 +48,11 @@ impl BodyEnvironment<'_> {
         r: &Vector3,
         t_ix: &Matrix3,
     ) -> Result<(EnvironmentTerms, Matrix3)> {
-        let time = self.start.plus_seconds(t - self.start_elapsed);
+        let time = if self.held_at_start {
+            self.start
+        } else {
+            self.start.plus_seconds(t - self.start_elapsed)
+        };
         self.environment.snapshot(
             &time,
             self.slow,
@@ -222,11 +230,12 @@ impl World {
             ang_vel: s.ang_vel,
         };
         let (range, segments) = self.gather_user_states(root)?;
-        let kind = self.integrator_kind;
+        let (kind, attitude) = (self.integrator_kind, self.attitude_integration);
         let integrator = match self.integrators.get_mut(root) {
-            Some(i) if i.kind() == kind && i.extra_len() == range.len() => i,
+            Some(i) if i.kind() == kind && i.attitude() == attitude && i.extra_len() == range.len() => i,
             _ => {
-                self.integrators.insert(root, Integrator::new(kind, range.len()));
+                self.integrators
+                    .insert(root, Integrator::with_attitude(kind, range.len(), attitude));
                 self.integrators.get_mut(root).ok_or_else(|| Error::StaleHandle {
                     kind: "integrator",
                     handle: format!("{root:?}"),
@@ -241,6 +250,7 @@ impl World {
                 positions: environment.position_mask(gravity.source_mask(), origin.node),
                 start: step_start,
                 start_elapsed: t,
+                held_at_start: self.ephemeris_update == EphemerisUpdate::PerStep,
                 slow: &self.environment_slow,
                 snapshot: &mut self.environment_snapshot,
             }),

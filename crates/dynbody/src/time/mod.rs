@@ -48,6 +48,30 @@ pub fn parse_epoch(text: &str) -> Result<Epoch> {
     Ok(parse::parse(text, None)?.0)
 }
 
+/// How a UTC reading before 1972-01-01 becomes an instant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UtcBefore1972 {
+    /// The official UTC (ERFA's `dat`): from 1961 to 1971 TAI − UTC follows the drift
+    /// formulas of the time (1.42 s in 1961 to 9.89 s at the end of 1971); before 1960 there is
+    /// no UTC. The default.
+    #[default]
+    Erfa,
+    /// JEOD's table: TAI − UTC = 10 s for every date before 1972 (its Apollo runs rely on
+    /// it). On 1968-12-21 (Apollo 8) the two differ by 2.97 s (ERFA: 7.03 s).
+    Jeod,
+}
+
+crate::error::named_choices!(UtcBefore1972, "UTC before 1972", {
+    Erfa => "erfa",
+    Jeod => "jeod",
+});
+
+/// Parses an epoch (as [`parse_epoch_with_eop`]) reading UTC before 1972 as `utc` says.
+pub fn parse_epoch_with_utc(text: &str, eop: Option<&EopTable>, utc: UtcBefore1972) -> Result<Epoch> {
+    Ok(parse::parse_with(text, eop, utc)?.0)
+}
+
 /// Parses an epoch and tells the scale it was written in (for display in that scale).
 pub fn parse_epoch_and_scale(text: &str, eop: Option<&EopTable>) -> Result<(Epoch, Scale)> {
     parse::parse(text, eop)

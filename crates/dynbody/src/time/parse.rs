@@ -6,7 +6,7 @@ use super::scales::{
     self, days_in_month, epoch_from_reading, is_leap_year, mjd_from_civil, reading_from_day_fraction, Scale,
     ScaleTime, MJD_OF_J2000_DAY, NS_PER_DAY, NS_PER_SECOND,
 };
-use super::EopTable;
+use super::{EopTable, UtcBefore1972};
 use crate::error::{Error, Result};
 
 /// 10²⁰: the denominator of the fractions of decimal numbers (days or seconds).
@@ -88,8 +88,19 @@ impl Decimal {
     }
 }
 
+/// MJD of 1972-01-01, the first day of UTC with whole leap seconds.
+const FIRST_LEAP_SECOND_MJD: i64 = 41_317;
+/// JEOD's TAI − UTC before 1972 (s): its table's first entry, 10 s, held for every earlier
+/// date (`models/environment/time/data/src/tai_to_utc.cc`).
+const JEOD_TAI_MINUS_UTC_BEFORE_1972: f64 = 10.0;
+
 /// Parses epoch text; returns the instant and the scale it was written in.
 pub(crate) fn parse(text: &str, eop: Option<&EopTable>) -> Result<(Epoch, Scale)> {
+    parse_with(text, eop, UtcBefore1972::Erfa)
+}
+
+/// [`parse`] with the given reading of UTC before 1972.
+pub(crate) fn parse_with(text: &str, eop: Option<&EopTable>, utc: UtcBefore1972) -> Result<(Epoch, Scale)> {
     let fail = |reason: String| Error::Time {
         what: format!("epoch '{text}'"),
         reason,
@@ -136,7 +147,18 @@ pub(crate) fn parse(text: &str, eop: Option<&EopTable>) -> Result<(Epoch, Scale)
             Reason::Error(error) => restate(error),
         })?
     };
-    let epoch = epoch_from_reading(&reading, eop).map_err(restate)?;
+    let epoch =
+        if utc == UtcBefore1972::Jeod && reading.scale == Scale::Utc && reading.mjd < FIRST_LEAP_SECOND_MJD {
+            // JEOD's table: TAI − UTC = 10 s before 1972-01-01 (the reading is TAI − 10 s).
+            let tai = ScaleTime {
+                scale: Scale::Tai,
+                ..reading
+            };
+            epoch_from_reading(&tai, eop).map_err(restate)?
+                + hifitime::Duration::from_seconds(JEOD_TAI_MINUS_UTC_BEFORE_1972)
+        } else {
+            epoch_from_reading(&reading, eop).map_err(restate)?
+        };
     Ok((epoch, reading.scale))
 }
 

@@ -3,7 +3,9 @@
 
 use super::action_readiness::Requirement;
 use super::World;
-use crate::actions::{ActionKind, ActionReport, BodyAction, Reference, StateInit, StateValues};
+use crate::actions::{
+    ActionKind, ActionReport, BodyAction, ElementsVelocity, Reference, StateInit, StateValues,
+};
 use crate::derived::{lvlh_frame_state, ned_frame_state};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
@@ -268,7 +270,11 @@ impl World {
                 s.set_attitude(*attitude);
                 s.set_ang_vel(*rate, what)?;
             }
-            StateValues::Elements { set, planet_radius } => {
+            StateValues::Elements {
+                set,
+                planet_radius,
+                velocity,
+            } => {
                 let Reference::Frame(name) = &init.reference else {
                     return Err(Error::InvalidValue {
                         what: what(),
@@ -281,7 +287,7 @@ impl World {
                     what: what(),
                     rule: "orbital elements need an environment with the planet".into(),
                 })?;
-                let (planet, _) = env.planet_of_frame(frame).ok_or_else(|| Error::InvalidValue {
+                let (planet, planet_fixed) = env.planet_of_frame(frame).ok_or_else(|| Error::InvalidValue {
                     what: what(),
                     rule: format!("orbital elements are relative to a planet's inertial or planet-fixed frame, and '{name}' is neither"),
                 })?;
@@ -290,6 +296,17 @@ impl World {
                     None => env.radius(planet)?,
                 };
                 let (r, v) = set.to_state(env.mu(planet)?, radius)?;
+                // JEOD's meaning in a planet-fixed frame: (r, v) is the inertial state in
+                // the fixed axes, so the state relative to the rotating frame is
+                // (r, v − ω × r), ω the frame's rate relative to the planet's inertial
+                // frame (fixed axes): composed with the frame it gives Tᵀ v.
+                let v = if planet_fixed && *velocity == ElementsVelocity::Inertial {
+                    // P.pfix is a child of P.inertial: its state is relative to it.
+                    let omega = self.frames.get(frame)?.state().ang_vel;
+                    v - omega.cross(&r)
+                } else {
+                    v
+                };
                 s.set_position(r, what)?;
                 s.set_velocity(v, what)?;
             }

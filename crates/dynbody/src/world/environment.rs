@@ -4,7 +4,7 @@
 use super::World;
 use crate::env::{
     ApparentGravity, BodyGravity, EarthSlowTerms, Environment, EnvironmentSpec, EnvironmentTime,
-    GravityControl, IntegrationOrigin, NodeSnapshot,
+    EphemerisUpdate, GravityControl, IntegrationOrigin, NodeSnapshot,
 };
 use crate::error::{Error, Result};
 use crate::handles::BodyId;
@@ -337,6 +337,17 @@ pub(crate) fn environment_terms(
 pub(crate) type SlowTerms = Option<EarthSlowTerms>;
 
 impl World {
+    /// Chooses when the stages of a step see the planets move: at every stage (the
+    /// default) or held at the step's start (JEOD; see [`EphemerisUpdate`]).
+    pub fn set_ephemeris_update(&mut self, update: EphemerisUpdate) {
+        self.ephemeris_update = update;
+    }
+
+    /// When the stages of a step see the planets move.
+    pub fn ephemeris_update(&self) -> EphemerisUpdate {
+        self.ephemeris_update
+    }
+
     /// Sets how often (s of simulation time, ≥ 0) the slow Earth-orientation terms are
     /// recomputed (see [`Environment::orientation_update_interval`]).
     pub fn set_orientation_update_interval(&mut self, seconds: f64) -> Result<()> {

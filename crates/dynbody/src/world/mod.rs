@@ -42,7 +42,7 @@ use crate::dynamics::{FrameDerivatives, GravityField, RigidBodyModel};
 use crate::error::{Error, Result};
 use crate::frame::{FrameState, FrameTree};
 use crate::handles::{BodyId, FrameId};
-use crate::integ::{Integrator, IntegratorKind, RigidState};
+use crate::integ::{AttitudeIntegration, Integrator, IntegratorKind, RigidState};
 use crate::mass::MassTree;
 use crate::time::{Epoch, SimClock};
 
@@ -61,6 +61,9 @@ pub struct World {
     pub(crate) clock: SimClock,
     /// The integration method of every root body.
     pub(crate) integrator_kind: IntegratorKind,
+    /// How the Runge–Kutta kinds integrate the attitude.
+    #[serde(default)]
+    pub(crate) attitude_integration: AttitudeIntegration,
     /// One integrator (with its history) per root body; rebuilt when missing.
     pub(crate) integrators: SecondaryMap<BodyId, Integrator>,
     /// The World-wide gravity hook (none, uniform, point mass); the planets' gravity is the
@@ -86,6 +89,9 @@ pub struct World {
     pub(crate) user_states: SecondaryMap<BodyId, UserStates>,
     /// The planets, if installed ([`World::set_environment`]).
     pub(crate) environment: Option<crate::env::Environment>,
+    /// When the stages of a step see the planets move.
+    #[serde(default)]
+    pub(crate) ephemeris_update: crate::env::EphemerisUpdate,
     /// Gravity controls per body.
     pub(crate) body_gravity: SecondaryMap<BodyId, crate::env::BodyGravity>,
     /// Environment scratch: slow Earth-orientation terms of the current step.
@@ -128,6 +134,7 @@ impl Default for World {
                 crate::time::TimeScale::TT,
             )),
             integrator_kind: IntegratorKind::Rk4,
+            attitude_integration: AttitudeIntegration::default(),
             integrators: Default::default(),
             gravity: GravityField::None,
             derivatives: Default::default(),
@@ -137,6 +144,7 @@ impl Default for World {
             pending_user_segments: Vec::new(),
             user_states: Default::default(),
             environment: None,
+            ephemeris_update: Default::default(),
             body_gravity: Default::default(),
             environment_slow: Vec::new(),
             environment_snapshot: Vec::new(),
@@ -183,6 +191,18 @@ impl World {
     /// The integration method.
     pub fn integrator(&self) -> IntegratorKind {
         self.integrator_kind
+    }
+
+    /// Chooses how the Runge–Kutta methods integrate the attitude (on the rotation group,
+    /// the default, or by components; see [`AttitudeIntegration`]).
+    pub fn set_attitude_integration(&mut self, attitude: AttitudeIntegration) {
+        self.attitude_integration = attitude;
+        self.integrators.clear();
+    }
+
+    /// How the Runge–Kutta methods integrate the attitude.
+    pub fn attitude_integration(&self) -> AttitudeIntegration {
+        self.attitude_integration
     }
 
     /// Discards multi-step histories (after a discontinuity: an event, an attachment).

@@ -74,8 +74,8 @@ mod rotation;
 
 pub use crate::time::{EopTable, EopValues};
 pub use rotation::{
-    earth_rotation_angle, gmst_2006, EarthOrientation, EarthRotationModel, EarthSlowTerms,
-    EARTH_ROTATION_RATE,
+    earth_rotation_angle, gmst_2006, EarthOrientation, EarthRotationModel, EarthSlowTerms, EopUse,
+    EquationOfEquinoxes, EARTH_ROTATION_RATE,
 };
 
 /// Seconds per day.
