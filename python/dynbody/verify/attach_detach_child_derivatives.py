@@ -3,8 +3,10 @@ SIM_verif_attach_detach (scenario ``scenarios/vv/attach_detach_child_derivatives
 inputs from ``vv/attach_detach.md``): point derivatives computed for child bodies.
 
 veh1 docks to veh2 at 1 s and the pair to veh3 at 2 s (veh1 → veh2 → veh3); effector
-forces and torques switch on and off on each vehicle; the pair leaves veh3 at 15 s and veh1
-leaves veh2 at 45 s (the schedule's "detach veh1 from veh3" and "detach again").
+forces and torques switch on and off on each vehicle; the pair leaves veh3 at 15 s (the
+schedule's "detach veh1 from veh3"). Its "detach again" at 45 s is a no-op in JEOD (veh1 is
+no longer attached to veh3), so veh1 stays veh2's child to the end and the composite masses
+stay 1, 3, 3 kg (checked exactly after 45 s).
 
 At the middle of every load window, every child body's core-body derivatives — acceleration
 and non-gravitational acceleration (inertial axes) and angular acceleration (its own axes) —
@@ -26,7 +28,7 @@ NAME = "attach_detach_child_derivatives"
 DESCRIPTION = "spec Test DynBody_2 (child derivatives): child-body accelerations equal the rigid-body values"
 SCENARIO = "attach_detach_child_derivatives.toml"
 ALL = ("veh1", "veh2", "veh3")
-SAMPLES = (4.0, 8.0, 12.0, 18.0, 22.0, 26.0, 34.0, 38.0, 42.0)
+SAMPLES = (4.0, 8.0, 12.0, 18.0, 22.0, 26.0, 34.0, 38.0, 42.0, 48.0, 52.0, 56.0)
 
 
 def rigid_body_values(world, child):
@@ -81,5 +83,14 @@ def run() -> CaseResult:
                     1e-12,
                 )
             )
+    # After 45 s (no event then): veh1 still veh2's child, composite masses 1, 3, 3 kg.
+    kept = world.parent_body("veh1") == "veh2" and world.parent_body("veh2") is None
+    metrics.append(Metric("after_45s_veh1_still_on_veh2", 1.0 if kept else 0.0, 1.0, kept))
+    masses = [world.composite(b).mass for b in ALL]
+    metrics.append(
+        Metric.at_most(
+            "after_45s_composite_masses_1_3_3", max(abs(m - e) for m, e in zip(masses, (1.0, 3.0, 3.0))), 0.0
+        )
+    )
     sim.run()
     return CaseResult(NAME, metrics)

@@ -11,15 +11,19 @@ Three vehicles in empty space. Expected values are derived here:
 - 20 s, veh1 undocks: no core state changes; momentum conserved.
 - 30 s, veh1's rate set to (0, 1, 0) rad/s on its composite body: every frame of veh1 has it
   (node12's axes are veh1's body axes).
-- 35 s, veh2 held kinematically to veh1's node13 (turned diag(−1, −1, 1)): from then on
-  veh2's node21 stands still in node13 with that orientation; veh1 keeps flying as before;
-  both composites keep their mass properties.
-- 40 s, veh1 held to the inertial frame where it is: nothing moves.
+- 35 s, veh1 held where it is (JEOD attaches it kinematically to its own node13, whose
+  effect is that veh1 is no longer integrated; here it is held to the inertial frame at its
+  current pose): from then on veh1 stands still, veh2 flies on untouched (its velocity
+  unchanged, its position moving linearly: no loads act), both composites keep their mass
+  properties.
+- 40 s, veh1 released and held again to the inertial frame where it is: veh1 stays static,
+  veh2 still flies on.
 - 50 s, veh1 released, then held by node12 at the inertial origin: node12 is at the origin
   at rest.
 
 Limits: 1e-12 relative for the conservation laws, 1e-12 m, m/s, rad/s for
-held and static states (they are set from the frames, not integrated).
+held and static states (they are set from the frames, not integrated), 1e-11 m for veh2's
+integrated free flight (the round-off of ≤ 1,400 steps at ≤ 32 m).
 """
 
 from __future__ import annotations
@@ -126,26 +130,38 @@ def run() -> CaseResult:
     )
     metrics.append(Metric.at_most("rate_override_in_every_frame", worst, 1e-15))
 
-    # 35–40 s: veh2 held to veh1's node13.
+    # 35–40 s: veh1 held in place, veh2 flies on.
     sim.run_until(35.0)
-    v1_35 = world.relative_state("veh1.composite_body", FRAME).velocity
+    v1_frames = ("veh1.composite_body", "veh1.core_body", "veh1.node12")
+    held_at = {f: world.relative_state(f, FRAME) for f in v1_frames}
+    veh2_35 = world.relative_state("veh2.composite_body", FRAME)
     masses = (world.composite("veh1").mass, world.composite("veh2").mass)
-    sim.run_until(39.0)
-    rel = world.relative_state("veh2.node21", "veh1.node13")
-    held = max(
-        float(np.max(np.abs(rel.position))),
-        float(np.max(np.abs(rel.velocity))),
-        float(np.max(np.abs(rel.ang_vel))),
-        float(np.max(np.abs(rel.matrix - np.diag([-1.0, -1.0, 1.0])))),
-    )
-    metrics.append(Metric.at_most("veh2_static_on_veh1_node13", held, 1e-12))
-    metrics.append(
-        Metric.at_most(
-            "veh1_undisturbed_velocity_change",
-            float(np.max(np.abs(world.relative_state("veh1.composite_body", FRAME).velocity - v1_35))),
-            1e-12,
+
+    def veh1_static():
+        worst = 0.0
+        for f, s in held_at.items():
+            a = world.relative_state(f, FRAME)
+            worst = max(
+                worst,
+                float(np.max(np.abs(a.position - s.position))),
+                float(np.max(np.abs(a.matrix - s.matrix))),
+                float(np.max(np.abs(a.velocity))),
+                float(np.max(np.abs(a.ang_vel))),
+            )
+        return worst
+
+    def veh2_undisturbed(t):
+        a = world.relative_state("veh2.composite_body", FRAME)
+        return max(
+            float(np.max(np.abs(a.velocity - veh2_35.velocity))),
+            float(np.max(np.abs(a.position - (veh2_35.position + (t - 35.0) * veh2_35.velocity)))),
         )
-    )
+
+    # veh2's position is integrated (RK4, exact for constant velocity): each of the up to
+    # 1,400 steps rounds a position of ≤ 32 m (ulp 7.1e-15 m), ≤ 1e-11 m in all.
+    sim.run_until(39.0)
+    metrics.append(Metric.at_most("veh1_held_in_place", veh1_static(), 1e-12))
+    metrics.append(Metric.at_most("veh2_flies_on_undisturbed", veh2_undisturbed(39.0), 1e-11))
     metrics.append(
         Metric.at_most(
             "mass_properties_unchanged",
@@ -154,22 +170,10 @@ def run() -> CaseResult:
         )
     )
 
-    # 40–50 s: everything static.
-    sim.run_until(40.0)
-    snapshot = {
-        f: world.relative_state(f, FRAME) for f in ("veh1.composite_body", "veh2.composite_body", "veh1.node12")
-    }
+    # 40–50 s: veh1 held again where it is; veh2 still flies on.
     sim.run_until(49.0)
-    static = 0.0
-    for f, s in snapshot.items():
-        a = world.relative_state(f, FRAME)
-        static = max(
-            static,
-            float(np.max(np.abs(a.position - s.position))),
-            float(np.max(np.abs(a.velocity))),
-            float(np.max(np.abs(a.ang_vel))),
-        )
-    metrics.append(Metric.at_most("static_while_held_to_inertial", static, 1e-12))
+    metrics.append(Metric.at_most("veh1_static_while_held_to_inertial", veh1_static(), 1e-12))
+    metrics.append(Metric.at_most("veh2_still_undisturbed", veh2_undisturbed(49.0), 1e-11))
 
     # 50–60 s: node12 held at the origin.
     sim.run()

@@ -5,7 +5,8 @@ vehicles and numbers of ``scenarios/vv/state_init.toml`` (written by
 A station-like target is initialized by orbital elements (set 2) and an attitude relative
 to Earth.inertial; 25 chasers are initialized in every class: translational, rotational and
 full states of a composite_body, structure or vehicle point relative to Earth.inertial,
-Earth.pfix (a rotating frame: ω × r), the target's frames and docking point, the target's
+Earth.pfix (a rotating frame: ω × r; elements relative to it are, as in JEOD, an inertial
+orbit expressed in its axes), the target's frames and docking point, the target's
 LVLH frame, the NED frame of a site on a WGS-84 and on a spherical Earth, another chaser;
 and orbital element sets 1–6, 10 and 11 (elliptic, near-equatorial, hyperbolic,
 retrograde) relative to Earth.inertial and Earth.pfix. The chasers come first in the file:
@@ -191,6 +192,13 @@ def rebuild(world, init: dict, mu: float):
         e = init["elements"]
         radius = e.get("planet_radius", EARTH_RADIUS)
         position, velocity = state_from_set(e["set"], element_values(e), mu, radius)
+        if init.get("reference") == "Earth.pfix" and e.get("velocity", "inertial") == "inertial":
+            # JEOD's meaning (issue 15, item 5): an inertial orbit expressed in the
+            # planet-fixed axes at the epoch, no ω × r: the inertial state is (Tᵀ r, Tᵀ v),
+            # T = T_inertial_pfix; compare in the fixed axes without the rotation term.
+            pfix = world.relative_state("Earth.pfix", "Earth.inertial")
+            s = world.relative_state(subject, "Earth.inertial")
+            r, v = pfix.matrix @ s.position, pfix.matrix @ s.velocity
         pairs["position"] = (np.array(position), r)
         pairs["velocity"] = (np.array(velocity), v)
     if "position" in init:
