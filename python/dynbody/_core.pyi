@@ -324,6 +324,7 @@ class World:
         translational_dynamics: bool = True,
         rotational_dynamics: bool = True,
         compute_point_derivatives: bool = False,
+        allow_nonphysical_inertia: bool = False,
     ) -> None: ...
     def add_mass_point(
         self,
@@ -790,6 +791,12 @@ class Simulation:
     def event_timing(self) -> Literal["exact", "step_grid"]: ...
     @event_timing.setter
     def event_timing(self, value: Literal["exact", "step_grid"]) -> None: ...
+    @property
+    def on_invalid_event(self) -> Literal["error", "warn"]: ...
+    @on_invalid_event.setter
+    def on_invalid_event(self, value: Literal["error", "warn"]) -> None: ...
+    @property
+    def warnings(self) -> list[str]: ...
     def add_frame_switch(
         self,
         body: str,

@@ -533,3 +533,61 @@ def test_elements_in_a_planet_fixed_frame_mean_an_inertial_orbit_by_default():
                 }
             ]
         )
+
+
+def lvlh_axes(r, v):
+    """JEOD's LVLH axes (rows of T_inertial_lvlh) and rate (LVLH axes), computed here with
+    numpy: ẑ = −r̂, ŷ = −ĥ, x̂ = ŷ × ẑ; ω = (0, −|h|/r², 0)."""
+    h = np.cross(r, v)
+    z = -r / np.linalg.norm(r)
+    y = -h / np.linalg.norm(h)
+    return np.array([np.cross(y, z), y, z]), np.array([0.0, -np.linalg.norm(h) / np.dot(r, r), 0.0])
+
+
+def test_a_body_flies_relative_to_its_own_lvlh_frame():
+    """Issue 15, item 9: the attitude and rate of a body relative to its *own* LVLH frame
+    ("fly LVLH-aligned", JEOD's DynBodyInitLvlhRotState without a reference body). The
+    rotational initializer comes first in the list: it waits for the translational one.
+    Checked against the LVLH axes and rate computed here from the body's inertial state,
+    for the identity (aligned) and for a turned attitude with a rate on top. Tolerance:
+    products of unit vectors built two ways, a few ulp: 1e-14; rates of 1.1e-3 rad/s:
+    1e-17 rad/s."""
+    turn = dynbody.left_quaternion_from_axis_angle([0.0, 1.0, 0.0], 0.4)
+    for quaternion, rate in [([1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0]), (turn, [0.0, 0.0, 2e-3])]:
+        w = make_world()
+        w.apply_actions(
+            [
+                {
+                    "name": "fly_lvlh",
+                    "initialize": {
+                        "body": "target",
+                        "lvlh": {"vehicle": "target", "planet": "Earth"},
+                        "attitude": {"quaternion": quaternion},
+                        "ang_vel": rate,
+                    },
+                },
+                TARGET_ORBIT,
+            ]
+        )
+        s = w.relative_state("target.composite_body", "Earth.inertial")
+        axes, lvlh_rate = lvlh_axes(s.position, s.velocity)
+        relative = dynbody.matrix_from_left_quaternion(quaternion)
+        np.testing.assert_allclose(s.matrix, relative @ axes, rtol=0, atol=1e-14)
+        np.testing.assert_allclose(s.ang_vel, np.asarray(rate) + relative @ lvlh_rate, rtol=0, atol=1e-17)
+    # Setting the position relative to one's own LVLH frame stays an error.
+    w = make_world()
+    with pytest.raises(dynbody.InvalidValueError, match="own LVLH"):
+        w.apply_actions(
+            [
+                TARGET_ORBIT,
+                {
+                    "name": "bad",
+                    "initialize": {
+                        "body": "target",
+                        "lvlh": {"vehicle": "target", "planet": "Earth"},
+                        "position": [0.0, 0.0, 0.0],
+                        "velocity": [0.0, 0.0, 0.0],
+                    },
+                },
+            ]
+        )

@@ -70,6 +70,8 @@ pub struct PropertiesArgs<'a, 'py> {
     pub inertia_about_structure_origin: Option<&'a Bound<'py, PyAny>>,
     pub t_struct_body: Option<&'a Bound<'py, PyAny>>,
     pub body_euler: Option<&'a Bound<'py, PyAny>>,
+    /// Skip the triangle inequality (``allow_nonphysical_inertia``).
+    pub allow_nonphysical_inertia: bool,
 }
 
 impl PropertiesArgs<'_, '_> {
@@ -126,7 +128,12 @@ impl PropertiesArgs<'_, '_> {
             (None, None) => Matrix3::identity(),
         };
         let inertia = match form {
-            InertiaForm::Tensor(i) => InertiaTensor::new(matrix3(i, &field("inertia"))?, label).py()?,
+            InertiaForm::Tensor(i) => InertiaTensor::with_triangle_check(
+                matrix3(i, &field("inertia"))?,
+                label,
+                !self.allow_nonphysical_inertia,
+            )
+            .py()?,
             InertiaForm::Principal(moments) => {
                 let moments = vector3(moments, &field("principal_moments"))?;
                 let moments = finite_vector(field("principal_moments"), moments).py()?;
@@ -138,7 +145,18 @@ impl PropertiesArgs<'_, '_> {
                     }
                     None => Matrix3::identity(),
                 };
-                InertiaTensor::from_principal([moments.x, moments.y, moments.z], &axes, label).py()?
+                if self.allow_nonphysical_inertia {
+                    let diagonal = Matrix3::from_diagonal(&moments);
+                    InertiaTensor::new_allowing_nonphysical(axes.transpose() * diagonal * axes, label).py()?
+                } else {
+                    InertiaTensor::from_principal([moments.x, moments.y, moments.z], &axes, label).py()?
+                }
+            }
+            InertiaForm::AboutStructureOrigin(_) if self.allow_nonphysical_inertia => {
+                return Err(invalid_value(
+                    field("allow_nonphysical_inertia")(),
+                    "applies to inertia or principal_moments, not inertia_about_structure_origin",
+                ));
             }
             InertiaForm::AboutStructureOrigin(origin) => {
                 let i_origin = matrix3(origin, &field("inertia_about_structure_origin"))?;

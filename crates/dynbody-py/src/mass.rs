@@ -193,6 +193,7 @@ impl PyMassTree {
             inertia_about_structure_origin,
             t_struct_body,
             body_euler,
+            allow_nonphysical_inertia: false,
         }
         .build(name)?;
         self.tree.add_body(name, core).py()?;
@@ -229,6 +230,7 @@ impl PyMassTree {
             inertia_about_structure_origin,
             t_struct_body,
             body_euler,
+            allow_nonphysical_inertia: false,
         }
         .build(name)?;
         self.tree.set_core_properties(id, core).py()

@@ -539,6 +539,29 @@ impl PySimulation {
         Ok(())
     }
 
+    /// What a detach event of a body that is not attached (to the parent it names, to any
+    /// parent, or to a frame) does: ``"error"`` (the default: the run stops with the error)
+    /// or ``"warn"`` (it does nothing and its warning is added to ``warnings``, as JEOD with
+    /// ``terminate_on_error = false``). Scenario key ``[simulation] on_invalid_event``.
+    /// Another name raises UnknownNameError.
+    #[getter]
+    fn on_invalid_event(&self) -> &'static str {
+        self.sim.on_invalid_event.name()
+    }
+
+    #[setter]
+    fn set_on_invalid_event(&mut self, value: &str) -> PyResult<()> {
+        self.sim.on_invalid_event = dynbody::sim::OnInvalidEvent::from_name(value).py()?;
+        Ok(())
+    }
+
+    /// The warnings of the events that did nothing (``on_invalid_event = "warn"``), in the
+    /// order they happened: each names the event's index, its time and why.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.sim.warnings.clone()
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Simulation('{}', step {:?} s, duration {:?} s, {} events, {} recorded variables{})",

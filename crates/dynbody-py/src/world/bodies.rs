@@ -21,12 +21,15 @@ impl PyWorld {
     /// Raises UnknownNameError (integration frame, Euler sequence), TopologyError
     /// (integration frame not inertial), DuplicateNameError (body, mass body or one of the
     /// frame names taken), InvalidValueError, NonFiniteError, InvalidInertiaError,
-    /// InvalidMatrixError as :meth:`MassTree.add_body`.
+    /// InvalidMatrixError as :meth:`MassTree.add_body`. ``allow_nonphysical_inertia=True``
+    /// accepts principal moments that break the triangle inequality (no mass distribution
+    /// has them; JEOD does not check: its Apollo example uses 1e5, 2e5, 4e5 slug·ft²), with
+    /// ``inertia`` or ``principal_moments``.
     #[pyo3(signature = (
         name, *, integration_frame, mass, center_of_mass, inertia=None, principal_moments=None,
         principal_axes=None, inertia_about_structure_origin=None, t_struct_body=None, body_euler=None,
         integrated="composite_body", translational_dynamics=true, rotational_dynamics=true,
-        compute_point_derivatives=false
+        compute_point_derivatives=false, allow_nonphysical_inertia=false
     ))]
     #[allow(clippy::too_many_arguments)]
     fn add_body(
@@ -45,6 +48,7 @@ impl PyWorld {
         translational_dynamics: bool,
         rotational_dynamics: bool,
         compute_point_derivatives: bool,
+        allow_nonphysical_inertia: bool,
     ) -> PyResult<()> {
         let frame = self.frame_id(integration_frame)?;
         let options = BodyOptions {
@@ -62,6 +66,7 @@ impl PyWorld {
             inertia_about_structure_origin,
             t_struct_body,
             body_euler,
+            allow_nonphysical_inertia,
         }
         .build(name)?;
         self.world.add_body(name, core, frame, options).py()?;
@@ -115,6 +120,7 @@ impl PyWorld {
             inertia_about_structure_origin,
             t_struct_body,
             body_euler,
+            allow_nonphysical_inertia: false,
         }
         .build(name)?;
         self.world.add_mass_body(name, core).py()?;
@@ -252,6 +258,7 @@ impl PyWorld {
             inertia_about_structure_origin,
             t_struct_body,
             body_euler,
+            allow_nonphysical_inertia: false,
         }
         .build(body)?;
         self.world.set_core_properties(id, core).py()

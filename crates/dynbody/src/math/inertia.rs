@@ -26,6 +26,22 @@ pub struct InertiaTensor(Matrix3);
 impl InertiaTensor {
     /// Validates `matrix` (tensor form) and returns its symmetric part.
     pub fn new(matrix: Matrix3, what: impl Fn() -> String) -> Result<Self> {
+        Self::checked(matrix, what, true)
+    }
+
+    /// As [`Self::new`] without the triangle inequality: symmetric and positive definite,
+    /// but principal moments that no mass distribution has are accepted (to port inputs such
+    /// as JEOD's Apollo example, 1e5, 2e5, 4e5 slug·ft²; `allow_nonphysical_inertia`).
+    pub fn new_allowing_nonphysical(matrix: Matrix3, what: impl Fn() -> String) -> Result<Self> {
+        Self::checked(matrix, what, false)
+    }
+
+    /// [`Self::new`] or [`Self::new_allowing_nonphysical`].
+    pub fn with_triangle_check(matrix: Matrix3, what: impl Fn() -> String, triangle: bool) -> Result<Self> {
+        Self::checked(matrix, what, triangle)
+    }
+
+    fn checked(matrix: Matrix3, what: impl Fn() -> String, triangle: bool) -> Result<Self> {
         Error::check_finite(&what, matrix.as_slice())?;
         let scale = matrix.abs().max();
         let asymmetry = (matrix - matrix.transpose()).abs().max();
@@ -44,7 +60,7 @@ impl InertiaTensor {
             });
         }
         let trace = moments.sum();
-        for n in 0..3 {
+        for n in (0..3).filter(|_| triangle) {
             let others = trace - moments[n];
             if moments[n] - others > INERTIA_RELATIVE_TOLERANCE * trace {
                 return Err(Error::InvalidInertia {

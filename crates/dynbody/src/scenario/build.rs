@@ -373,6 +373,14 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
     let mut simulation = Simulation::new(world, step, duration, events, interval, probes);
     simulation.frame_switches = frame_switches;
     simulation.surface_check = file.simulation.surface_check.unwrap_or(true);
+    if let Some(name) = &file.simulation.on_invalid_event {
+        simulation.on_invalid_event = located(
+            source,
+            "simulation.on_invalid_event",
+            crate::sim::OnInvalidEvent::from_name(name),
+        )
+        .map_err(|e| setting("simulation.on_invalid_event", e))?;
+    }
     simulation.event_timing = match &file.simulation.event_timing {
         Some(name) => located(
             source,

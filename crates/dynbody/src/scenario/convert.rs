@@ -421,6 +421,8 @@ pub(super) struct MassFields<'a> {
     pub inertia_about_structure_origin: Option<[[f64; 3]; 3]>,
     /// `T_struct_body`.
     pub body_axes: Option<&'a AttitudeSpec>,
+    /// Accept principal moments that break the triangle inequality.
+    pub allow_nonphysical_inertia: bool,
 }
 
 impl<'a> MassFields<'a> {
@@ -434,6 +436,7 @@ impl<'a> MassFields<'a> {
             principal_axes: b.principal_axes.as_ref(),
             inertia_about_structure_origin: b.inertia_about_structure_origin,
             body_axes: b.body_axes.as_ref(),
+            allow_nonphysical_inertia: b.allow_nonphysical_inertia.unwrap_or(false),
         }
     }
 
@@ -447,8 +450,14 @@ impl<'a> MassFields<'a> {
             principal_axes: s.principal_axes.as_ref(),
             inertia_about_structure_origin: s.inertia_about_structure_origin,
             body_axes: s.body_axes.as_ref(),
+            allow_nonphysical_inertia: s.allow_nonphysical_inertia.unwrap_or(false),
         }
     }
+}
+
+/// The principal moments, checked finite.
+fn check_finite_moments(moments: [f64; 3], what: impl Fn() -> String) -> Result<()> {
+    Error::check_finite(what, &moments)
 }
 
 /// Core mass properties: `inertia` (about the CoM, body axes), `principal_moments` (with
@@ -468,19 +477,29 @@ pub(super) fn core_properties(source: Origin<'_>, at: &str, m: &MassFields<'_>) 
             "principal_axes is only used together with principal_moments",
         ));
     }
+    let triangle = !m.allow_nonphysical_inertia;
     let inertia = match (m.inertia, m.principal_moments, m.inertia_about_structure_origin) {
-        (Some(i), None, None) => located(source, at, InertiaTensor::new(m3(i), what))?,
-        (None, Some(p), None) => match m.principal_axes {
-            None => located(
+        (Some(i), None, None) => located(source, at, InertiaTensor::with_triangle_check(m3(i), what, triangle))?,
+        (None, Some(p), None) => {
+            located(source, at, check_finite_moments(p, what))?;
+            let diagonal = Matrix3::from_diagonal(&v3(p));
+            // I = Tᵀ diag(moments) T, T = T_body_principal (as InertiaTensor::from_principal).
+            let tensor = match m.principal_axes {
+                None => diagonal,
+                Some(axes) => {
+                    let t = attitude(source, at, axes)?.matrix();
+                    t.transpose() * diagonal * t
+                }
+            };
+            located(source, at, InertiaTensor::with_triangle_check(tensor, what, triangle))?
+        }
+        (None, None, Some(_)) if m.allow_nonphysical_inertia => {
+            return Err(invalid(
                 source,
                 at,
-                InertiaTensor::new(Matrix3::from_diagonal(&v3(p)), what),
-            )?,
-            Some(axes) => {
-                let axes = attitude(source, at, axes)?.matrix();
-                located(source, at, InertiaTensor::from_principal(p, &axes, what))?
-            }
-        },
+                "allow_nonphysical_inertia applies to inertia or principal_moments, not inertia_about_structure_origin",
+            ))
+        }
         (None, None, Some(origin)) => {
             return located(
                 source,

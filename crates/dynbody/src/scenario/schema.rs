@@ -359,6 +359,10 @@ pub struct SimulationSpec {
     /// How a UTC epoch before 1972 is read: `"erfa"` (default: the official UTC of the
     /// time, ERFA's `dat`) or `"jeod"` (TAI − UTC = 10 s, JEOD's table).
     pub utc_before_1972: Option<String>,
+    /// `"error"` (default: a detach event of a body that is not attached stops the run) or
+    /// `"warn"` (it is recorded in the simulation's warnings and does nothing, as JEOD with
+    /// `terminate_on_error = false`).
+    pub on_invalid_event: Option<String>,
     /// `"default"` or `"jeod"`: sets every JEOD-versus-default choice at once (see
     /// `docs/conventions.md`); an explicit key wins.
     pub conventions: Option<String>,
@@ -451,6 +455,9 @@ pub struct BodySpec {
     pub inertia_about_structure_origin: Option<[[f64; 3]; 3]>,
     /// Body axes relative to structure (`T_struct_body`; default aligned).
     pub body_axes: Option<AttitudeSpec>,
+    /// Accept an inertia whose principal moments break the triangle inequality (no mass
+    /// distribution has them; JEOD does not check): default false.
+    pub allow_nonphysical_inertia: Option<bool>,
     /// Mass points.
     #[serde(default)]
     pub points: Vec<PointSpec>,
@@ -585,6 +592,9 @@ pub struct SetMassSpec {
     pub inertia_about_structure_origin: Option<[[f64; 3]; 3]>,
     /// `T_struct_body` (default aligned).
     pub body_axes: Option<AttitudeSpec>,
+    /// Accept an inertia whose principal moments break the triangle inequality (no mass
+    /// distribution has them; JEOD does not check): default false.
+    pub allow_nonphysical_inertia: Option<bool>,
 }
 
 /// A kinematic attachment event.

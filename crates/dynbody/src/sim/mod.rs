@@ -7,6 +7,6 @@ mod step;
 pub use step::StepProgress;
 
 pub use simulation::{
-    Condition, Event, EventTiming, FrameSwitchTrigger, Origins, Probe, Recording, Simulation, SwitchSense,
-    Trigger,
+    Condition, Event, EventTiming, FrameSwitchTrigger, OnInvalidEvent, Origins, Probe, Recording, Simulation,
+    SwitchSense, Trigger,
 };

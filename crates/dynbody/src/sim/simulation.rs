@@ -378,10 +378,31 @@ pub struct Simulation {
     /// When a timed event applies: at its exact time (a step is shortened to end there;
     /// the default) or at the first step boundary at or after it (JEOD).
     pub event_timing: EventTiming,
+    /// What a detach event of a body that is not attached (to the given parent, or to a
+    /// frame) does: stop the run with the error (the default) or record a warning in
+    /// `warnings` and do nothing (JEOD with `terminate_on_error = false`).
+    pub on_invalid_event: OnInvalidEvent,
+    /// The warnings of events that did nothing (`on_invalid_event = Warn`), in order.
+    pub warnings: Vec<String>,
     /// Where `events` and `triggers` come from (for their errors).
     pub origins: Origins,
     next_event: usize,
 }
+
+/// What a detach event of a body that is not attached does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum OnInvalidEvent {
+    /// Stop the run with the error.
+    #[default]
+    Error,
+    /// Record a warning and do nothing.
+    Warn,
+}
+
+crate::error::named_choices!(OnInvalidEvent, "on_invalid_event choice", {
+    Error => "error",
+    Warn => "warn",
+});
 
 /// When a timed event applies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -438,6 +459,8 @@ impl Simulation {
             triggers: Vec::new(),
             surface_check: true,
             event_timing: EventTiming::Exact,
+            on_invalid_event: OnInvalidEvent::Error,
+            warnings: Vec::new(),
             origins: Origins::default(),
             next_event: 0,
         }
@@ -593,8 +616,16 @@ impl Simulation {
                 break;
             }
             let action = action.clone();
-            self.apply_event(action)
-                .map_err(|e| self.origins.wrap("events", self.next_event, now.to_seconds(), e))?;
+            if let Some(warning) = self.event_without_effect(&action)? {
+                self.warnings.push(format!(
+                    "event {} at t = {} s did nothing: {warning}",
+                    self.next_event,
+                    now.to_seconds()
+                ));
+            } else {
+                self.apply_event(action)
+                    .map_err(|e| self.origins.wrap("events", self.next_event, now.to_seconds(), e))?;
+            }
             self.next_event += 1;
             applied = true;
         }
@@ -602,6 +633,36 @@ impl Simulation {
             self.world.reset_integrators();
         }
         Ok(())
+    }
+
+    /// With `on_invalid_event = Warn`: why a detach event would do nothing (the body is not
+    /// attached to the parent it names, to any parent, or to a frame); `None` otherwise.
+    fn event_without_effect(&self, action: &Event) -> Result<Option<String>> {
+        if self.on_invalid_event == OnInvalidEvent::Error {
+            return Ok(None);
+        }
+        let name = |body| self.world.body(body).map(|b| b.name.clone());
+        Ok(match *action {
+            Event::Detach { child, parent } => {
+                let attached = match parent {
+                    Some(p) => self.world.is_attached_to(child, p)?,
+                    None => self.world.body(child)?.parent.is_some(),
+                };
+                match (attached, parent) {
+                    (true, _) => None,
+                    (false, Some(p)) => Some(format!("'{}' is not attached to '{}'", name(child)?, name(p)?)),
+                    (false, None) => Some(format!("'{}' is not attached to a parent", name(child)?)),
+                }
+            }
+            Event::DetachFromFrame(body) => {
+                let root = self.world.root_body(body)?;
+                match self.world.body(root)?.kinematic {
+                    Some(_) => None,
+                    None => Some(format!("'{}' is not attached to a frame", name(body)?)),
+                }
+            }
+            _ => None,
+        })
     }
 
     /// Carries out one action.

@@ -33,8 +33,9 @@ impl World {
     }
 
     /// What `init` needs before it can apply (`None`: nothing, it is ready once its names
-    /// resolve). A reference in the subject's own tree is an error: its state is what is
-    /// being set.
+    /// resolve). A reference in the subject's own tree is an error (its state is what is
+    /// being set), except the LVLH frame of the body's own tree for the attitude and rate,
+    /// which waits for the tree's translational state.
     pub(crate) fn requirement(&self, init: &StateInit) -> Result<Option<Requirement>> {
         let body = self.body_id(&init.body)?;
         let own_root = self.root_body(body)?;
@@ -53,11 +54,21 @@ impl World {
             return Ok(None);
         };
         let root = self.root_body(owner)?;
-        if root == own_root {
+        // A body may fly relative to its own LVLH frame (JEOD's DynBodyInitLvlhRotState with
+        // the subject as its own reference): the attitude and rate only, once its own
+        // tree's translational state is known (the LVLH frame is built from it when the
+        // initialization applies).
+        let own_lvlh = matches!(init.reference, Reference::Lvlh { .. })
+            && StateItems::ATTITUDE
+                .with(StateItems::RATE)
+                .with(init.values.items())
+                == StateItems::ATTITUDE.with(StateItems::RATE);
+        if root == own_root && !own_lvlh {
             return Err(Error::InvalidValue {
                 what: format!("state initialization of body '{}'", init.body),
                 rule: format!(
-                    "its reference '{}' is a frame of the body's own tree, whose state is what is being set",
+                    "its reference '{}' is a frame of the body's own tree, whose state is what is being set \
+                     (only the attitude and rate may be set relative to the body's own LVLH frame)",
                     self.frame_name(frame)
                 ),
             });

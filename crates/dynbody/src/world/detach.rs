@@ -57,6 +57,20 @@ impl World {
     /// detaches; when `other` is a further ancestor, the branch under `other` that carries
     /// `body` detaches (its body whose parent is `other`), as in JEOD's attach/detach runs
     /// ("veh1 detaches specifically from veh3" with veh1 → veh2 → veh3). An error unless
+    /// Whether `other` is an ancestor of `body` (directly or through other bodies).
+    pub fn is_attached_to(&self, body: BodyId, other: BodyId) -> Result<bool> {
+        self.body(body)?;
+        self.body(other)?;
+        let mut cursor = body;
+        while let Some(parent) = self.bodies[cursor].parent {
+            if parent == other {
+                return Ok(true);
+            }
+            cursor = parent;
+        }
+        Ok(false)
+    }
+
     /// `other` is an ancestor of `body`.
     pub fn detach_from(&mut self, body: BodyId, other: BodyId) -> Result<()> {
         let b = self.body(body)?;
