@@ -101,6 +101,15 @@ def _parser() -> argparse.ArgumentParser:
     docs.add_argument("page", metavar="PAGE", nargs="?", help="the page to print (e.g. scenarios, conventions)")
     docs.add_argument("--path", action="store_true", help="print the page's file path (or the pages' directory)")
 
+    data = sub.add_parser("data", help="prepare data files (DE405 from the de405 package as an SPK file)")
+    data_sub = data.add_subparsers(dest="data_command", metavar="DATASET", required=True)
+    de405 = data_sub.add_parser(
+        "de405", help="write JPL DE405 (the ephemeris of JEOD's runs) as an SPK file (needs dynbody[de405])"
+    )
+    de405.add_argument(
+        "--output", "-o", metavar="FILE", default="de405.bsp", help="the SPK file to write (default: de405.bsp)"
+    )
+
     verify = sub.add_parser("verify", help="run verification cases (exit code 1 if one fails)")
     verify.add_argument("cases", nargs="*", metavar="CASE", help="cases to run (default: all)")
     verify.add_argument("--json", action="store_true", help="print the results as JSON")
@@ -307,6 +316,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _examples(args)
         if args.command == "docs":
             return _docs(args)
+        if args.command == "data":
+            from . import de405
+
+            path = de405.write_spk(args.output)
+            print(f"wrote {path} (JPL DE405, 1600-2200 TDB; name it as `ephemeris` in [environment])")
+            return 0
         print(f"dynbody: error: unknown command {args.command!r}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into e.g. `head`: a closed reader is no error
