@@ -120,25 +120,24 @@ fn unknown_names_name_the_entry() {
         message.contains("events[3]") && message.contains("after the end"),
         "{message}"
     );
+    // Accelerations of any body frame are recorded (at each sample's state); a frame that
+    // is no body frame has none.
+    assert!(scenario::load(
+        &EXAMPLE.replace(
+            "\"tug.imu.non_grav_acceleration\"",
+            "\"tug.composite_body.acceleration\""
+        ),
+        "ok.toml"
+    )
+    .is_ok());
     let (_, _, message) = scenario_error(&EXAMPLE.replace(
         "\"tug.imu.non_grav_acceleration\"",
-        "\"tug.composite_body.acceleration\"",
+        "\"space.inertial.acceleration\"",
     ));
-    assert!(
-        message.contains("vehicle points") && message.contains("compute_point_derivatives"),
-        "{message}"
-    );
+    assert!(message.contains("body frames"), "{message}");
     let (_, _, message) = scenario_error(&EXAMPLE.replace("time = 50.0", "time = 61.0"));
     assert!(
         message.contains("events[3]") && message.contains("after the end"),
-        "{message}"
-    );
-    let (_, _, message) = scenario_error(&EXAMPLE.replace(
-        "\"tug.imu.non_grav_acceleration\"",
-        "\"tug.composite_body.acceleration\"",
-    ));
-    assert!(
-        message.contains("vehicle points") && message.contains("compute_point_derivatives"),
         "{message}"
     );
     let (_, _, message) = scenario_error(&EXAMPLE.replace("interval = 1.0", "interval = 0.015"));

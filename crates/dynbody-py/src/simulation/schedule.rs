@@ -79,7 +79,10 @@ fn references(
     for (name, probe) in &sim.probes {
         out.push(SimulationReference {
             user: format!("recording variable '{name}'"),
-            bodies: Vec::new(),
+            bodies: match *probe {
+                Probe::Mass { body, .. } | Probe::Loads { body, .. } => vec![body],
+                _ => Vec::new(),
+            },
             frames: probe_frames(probe),
         });
     }
@@ -133,6 +136,7 @@ fn probe_frames(probe: &Probe) -> Vec<FrameId> {
         | Probe::Euler { frame, reference, .. }
         | Probe::Elements { frame, reference, .. } => vec![frame, reference],
         Probe::Derivative { frame, .. } => vec![frame],
+        Probe::Mass { .. } | Probe::Loads { .. } => Vec::new(),
         Probe::Geodetic { frame, fixed, .. } | Probe::Ned { frame, fixed, .. } => vec![frame, fixed],
         Probe::Lvlh {
             frame,

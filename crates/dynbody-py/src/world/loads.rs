@@ -189,12 +189,21 @@ impl PyWorld {
         Ok(crate::results::PyCollectedLoads::of(&c))
     }
 
-    /// The second derivatives of the body frame ``frame`` computed by the last step, or
-    /// None when the last step computed none for it: before the first step, and for every
-    /// frame that is not a registered vehicle point (the engine computes them for vehicle
-    /// points, spec §3.4.17 — register one at the centre of mass for the body's own) or that
-    /// is a point of an attached body whose ``compute_point_derivatives`` is off. They are
-    /// not recomputed when a state is set between steps. A :class:`FrameDerivatives` of
+    /// Computes the second derivatives of every frame of every body with a full state at
+    /// the current state and loads (after an event, an attachment or a new load they are
+    /// those of the new configuration; a root needs no ``compute_point_derivatives``), for
+    /// ``frame_derivatives``. Held bodies keep theirs. Changes no state. Raises
+    /// EphemerisError (the environment cannot be evaluated).
+    fn update_derivatives(&mut self) -> PyResult<()> {
+        self.world.update_derivatives().py()
+    }
+
+    /// The second derivatives of the body frame ``frame`` computed by the last step (or by
+    /// ``update_derivatives``), or None when none were computed for it: before the first
+    /// step, and for every frame that is not a registered vehicle point (the step computes
+    /// them for vehicle points, spec §3.4.17) or that is a point of an attached body whose
+    /// ``compute_point_derivatives`` is off, unless ``update_derivatives`` ran. They are not
+    /// recomputed when a state is set between steps (call ``update_derivatives``). A :class:`FrameDerivatives` of
     /// float64 arrays of shape (3,): ``acceleration`` (m/s², of the frame's origin relative to the
     /// integration frame, integration-frame axes), ``non_gravitational_acceleration``
     /// (m/s², what an accelerometer there senses, integration-frame axes),

@@ -895,24 +895,41 @@ fn probe(world: &World, source: Origin<'_>, variable: &str) -> Result<Probe> {
             None => frame,
         },
     };
+    let owner = world.body_frame_owner(frame);
     let derivative = |item| -> Result<Probe> {
-        let is_point = world
-            .body_frame_owner(frame)
-            .and_then(|(body, index)| {
-                world
-                    .body(body)
-                    .ok()
-                    .map(|b| (b.frames()[index].kind, b.options().compute_point_derivatives))
-            })
-            .is_some_and(|(kind, all)| all || matches!(kind, crate::body::BodyFrameKind::Point(_)));
-        if !is_point {
+        if owner.is_none() {
             return Err(invalid(
                 source,
                 &at,
-                "accelerations are computed for vehicle points (spec §3.4.17), and for every frame of a body with compute_point_derivatives = true",
+                "accelerations are those of body frames (a body's composite_body, core_body, structure or vehicle points)",
             ));
         }
         Ok(Probe::Derivative { frame, item })
+    };
+    // Mass properties and collected loads: of the body whose composite_body (its composite
+    // properties, the loads collected on it) or core_body (its core properties) is named.
+    let body_property = |make: &dyn Fn(crate::handles::BodyId, bool) -> Probe| -> Result<Probe> {
+        let kind =
+            owner.and_then(|(body, index)| world.body(body).ok().map(|b| (body, b.frames()[index].kind)));
+        match kind {
+            Some((body, crate::body::BodyFrameKind::CompositeBody)) => Ok(make(body, true)),
+            Some((body, crate::body::BodyFrameKind::CoreBody)) => Ok(make(body, false)),
+            _ => Err(invalid(
+                source,
+                &at,
+                "mass properties and collected loads are read from '<body>.composite_body' (composite properties, the loads collected on the body) or '<body>.core_body' (core properties)",
+            )),
+        }
+    };
+    let loads = |item: u8| -> Result<Probe> {
+        if frame_is_core(world, frame) {
+            return Err(invalid(
+                source,
+                &at,
+                "collected loads are read from '<body>.composite_body'",
+            ));
+        }
+        body_property(&|body, _| Probe::Loads { body, item })
     };
     match item {
         "position" => Ok(Probe::State { frame, reference, follow, item: 0 }),
@@ -947,11 +964,30 @@ fn probe(world: &World, source: Origin<'_>, variable: &str) -> Result<Probe> {
                 sequence,
             })
         }
+        "mass" => body_property(&|body, composite| Probe::Mass { body, composite, item: 0 }),
+        "center_of_mass" => body_property(&|body, composite| Probe::Mass { body, composite, item: 1 }),
+        "inertia" => body_property(&|body, composite| Probe::Mass { body, composite, item: 2 }),
+        "effector_force" => loads(0),
+        "environmental_force" => loads(1),
+        "non_transmitted_force" => loads(2),
+        "effector_torque" => loads(3),
+        "environmental_torque" => loads(4),
+        "non_transmitted_torque" => loads(5),
+        "total_force" => loads(6),
+        "total_torque" => loads(7),
         "acceleration" => derivative(0),
         "non_grav_acceleration" => derivative(1),
         "angular_acceleration" => derivative(2),
-        other => Err(invalid(source, &at, &format!("unknown item '{other}' (position, velocity, quaternion, ang_vel, acceleration, non_grav_acceleration, angular_acceleration, euler_<sequence>, orbital_elements, geodetic, ned_velocity, ned_quaternion, ned_ang_vel, lvlh_position, lvlh_velocity, lvlh_quaternion, lvlh_ang_vel)"))),
+        other => Err(invalid(source, &at, &format!("unknown item '{other}' (position, velocity, quaternion, ang_vel, acceleration, non_grav_acceleration, angular_acceleration, mass, center_of_mass, inertia, effector_force, environmental_force, non_transmitted_force, effector_torque, environmental_torque, non_transmitted_torque, total_force, total_torque, euler_<sequence>, orbital_elements, geodetic, ned_velocity, ned_quaternion, ned_ang_vel, lvlh_position, lvlh_velocity, lvlh_quaternion, lvlh_ang_vel)"))),
     }
+}
+
+/// Whether `frame` is a body's core_body frame.
+fn frame_is_core(world: &World, frame: FrameId) -> bool {
+    world
+        .body_frame_owner(frame)
+        .and_then(|(body, index)| world.body(body).ok().map(|b| b.frames()[index].kind))
+        .is_some_and(|kind| matches!(kind, crate::body::BodyFrameKind::CoreBody))
 }
 
 /// The environment, for probes that need planets.

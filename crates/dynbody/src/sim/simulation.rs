@@ -220,6 +220,28 @@ pub enum Probe {
         /// GM, m³/s².
         mu: f64,
     },
+    /// Mass properties of `body`: its composite (`composite`, the body and everything
+    /// attached below it) or its core: mass (0; kg, 1 column), centre of mass (1; m,
+    /// structural frame, 3) or inertia about the centre of mass (2; kg·m², body axes, 9,
+    /// row-major).
+    Mass {
+        /// The body.
+        body: crate::handles::BodyId,
+        /// Composite (true) or core (false).
+        composite: bool,
+        /// Which property.
+        item: u8,
+    },
+    /// The loads collected on `body` (its own and those transmitted from the bodies below
+    /// it; spec eqs. 3.7–3.12), structural frame, about its composite CoM: force (N) of the
+    /// effector (0), environmental (1), non-transmitted (2) category or their total (6);
+    /// torque (N·m) likewise (3, 4, 5; total 7).
+    Loads {
+        /// The body.
+        body: crate::handles::BodyId,
+        /// Which sum.
+        item: u8,
+    },
     /// Geodetic latitude, longitude (rad) and altitude (m) of `frame`'s origin on a planet
     /// of `shape` whose planet-fixed frame is `fixed`.
     Geodetic {
@@ -291,6 +313,11 @@ impl Probe {
             Probe::Geodetic { fixed, .. } | Probe::Ned { fixed, .. } => Some(fixed),
             Probe::Lvlh { vehicle, .. } => Some(vehicle),
             Probe::Derivative { .. } => None,
+            Probe::Mass { body, .. } | Probe::Loads { body, .. } => world
+                .body(body)
+                .ok()
+                .map(|b| b.structure())
+                .filter(|_| matches!(*self, Probe::Loads { .. } | Probe::Mass { item: 1, .. })),
         }
     }
 
@@ -299,6 +326,8 @@ impl Probe {
         match self {
             Probe::State { item: 2, .. } | Probe::Lvlh { item: 2, .. } | Probe::Ned { item: 2, .. } => 4,
             Probe::Elements { .. } => ELEMENT_COLUMNS.len(),
+            Probe::Mass { item: 0, .. } => 1,
+            Probe::Mass { item: 2, .. } => 9,
             _ => 3,
         }
     }
@@ -785,6 +814,15 @@ impl Simulation {
         if self.recording.times.last() == Some(&now.to_seconds()) {
             return Ok(());
         }
+        // Derivatives at the current state and loads (after this instant's events), for
+        // every body frame recorded.
+        if self
+            .probes
+            .iter()
+            .any(|(_, p)| matches!(p, Probe::Derivative { .. }))
+        {
+            self.world.update_derivatives()?;
+        }
         self.recording.times.push(now.to_seconds());
         self.note_reference_frames(now.to_seconds());
         for (_, probe) in &self.probes {
@@ -856,6 +894,37 @@ impl Simulation {
                     let ned = crate::derived::ned_of_point(&shape, &s.position)?;
                     let relative = FrameState::compose(&ned.inverse(), &s);
                     push_item(&mut self.recording.values, &relative, item);
+                }
+                Probe::Mass {
+                    body,
+                    composite,
+                    item,
+                } => {
+                    let mass = self.world.body(body)?.mass();
+                    let node = self.world.mass.get(mass)?;
+                    let p = if composite { node.composite() } else { node.core() };
+                    match item {
+                        0 => self.recording.values.push(p.mass()),
+                        1 => self.recording.values.extend_from_slice(p.position().as_slice()),
+                        _ => {
+                            let i = p.inertia().matrix();
+                            for row in 0..3 {
+                                for column in 0..3 {
+                                    self.recording.values.push(i[(row, column)]);
+                                }
+                            }
+                        }
+                    }
+                }
+                Probe::Loads { body, item } => {
+                    let loads = self.world.collected_loads(body)?;
+                    let v = match item {
+                        0..=2 => loads.force[usize::from(item)],
+                        3..=5 => loads.torque[usize::from(item - 3)],
+                        6 => loads.total_force(),
+                        _ => loads.total_torque(),
+                    };
+                    self.recording.values.extend_from_slice(v.as_slice());
                 }
                 Probe::Derivative { frame, item } => {
                     let d = self.world.frame_derivatives(frame).unwrap_or_default();

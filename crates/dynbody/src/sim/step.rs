@@ -392,8 +392,31 @@ impl World {
     fn compute_pending_point_derivatives(&mut self) {
         for k in 0..self.pending.len() {
             let (root, _, model, _) = self.pending[k].clone();
-            self.compute_point_derivatives(root, &model);
+            self.compute_point_derivatives(root, &model, false);
         }
+    }
+
+    /// Computes the derivatives (acceleration, non-gravitational acceleration, angular
+    /// acceleration; [`World::frame_derivatives`]) of every frame of every integrated body
+    /// at the current state and loads, as the step does for vehicle points: after an event,
+    /// an attachment or a change of loads they are those of the new configuration, and a
+    /// root needs no `compute_point_derivatives`. Bodies without a full state and held
+    /// bodies keep what they had. Changes no state; allocates (not for the step loop).
+    pub fn update_derivatives(&mut self) -> Result<()> {
+        let roots: Vec<BodyId> = self
+            .bodies
+            .iter()
+            .filter(|(_, b)| b.parent.is_none() && b.kinematic.is_none())
+            .map(|(id, _)| id)
+            .collect();
+        for root in roots {
+            if self.integrated_items(root) != StateItems::ALL {
+                continue;
+            }
+            let model = self.rigid_body_model(root)?;
+            self.compute_point_derivatives(root, &model, true);
+        }
+        Ok(())
     }
 
     /// The model of `root`'s integrated frame from its composite mass properties and its
@@ -449,9 +472,10 @@ impl World {
     /// `compute_point_derivatives` flag is set,
     /// from the equations of motion at the committed state. Nothing is evaluated for a tree
     /// without such points.
-    fn compute_point_derivatives(&mut self, root: BodyId, model: &RigidBodyModel) {
+    fn compute_point_derivatives(&mut self, root: BodyId, model: &RigidBodyModel, every_frame: bool) {
         let wanted = |b: &crate::body::DynBody, is_root: bool| {
-            b.options.compute_point_derivatives
+            every_frame
+                || b.options.compute_point_derivatives
                 || (is_root
                     && b.frames
                         .iter()
@@ -484,10 +508,10 @@ impl World {
         let pose_x_inverse: Pose = self.pose_in_root_structure(root, root, integrated).inverse();
         for k in 0..self.bodies[root].tree.len() {
             let body = self.bodies[root].tree[k];
-            if body != root && !self.bodies[body].options.compute_point_derivatives {
+            if body != root && !self.bodies[body].options.compute_point_derivatives && !every_frame {
                 continue;
             }
-            let all_frames = self.bodies[body].options.compute_point_derivatives;
+            let all_frames = self.bodies[body].options.compute_point_derivatives || every_frame;
             for index in 0..self.bodies[body].frames.len() {
                 if !all_frames
                     && !matches!(
