@@ -591,3 +591,59 @@ def test_a_body_flies_relative_to_its_own_lvlh_frame():
                 },
             ]
         )
+
+
+def test_a_ned_frame_that_moves_with_a_vehicle():
+    """Issue 15, item 10: ``ned = { planet, vehicle }`` is the NED frame of a vehicle (origin
+    at its composite CoM, axes north, east, down at its geodetic sub-point, at rest in the
+    planet-fixed frame), as a reference for another body and for the vehicle's own attitude
+    ("fly NED-aligned"). Oracle: the NED axes rebuilt here from the vehicle's planet-fixed
+    position with dynbody's geodetic conversion (checked against an independent
+    implementation in test_frames.py) and ned_transform. Tolerances as in the test above."""
+    w = make_world()
+    w.apply_actions(
+        [
+            {
+                "name": "target_ned_attitude",
+                "initialize": {
+                    "body": "target",
+                    "ned": {"planet": "Earth", "vehicle": "target"},
+                    "attitude": {"quaternion": [1.0, 0.0, 0.0, 0.0]},
+                    "ang_vel": [0.0, 0.0, 0.0],
+                },
+            },
+            {
+                "name": "chaser_in_target_ned",
+                "initialize": {
+                    "body": "chaser",
+                    "ned": {"planet": "Earth", "vehicle": "target"},
+                    "position": [100.0, -20.0, 5.0],
+                    "velocity": [0.0, 0.0, 0.0],
+                },
+            },
+            TARGET_ORBIT,
+        ]
+    )
+    target = w.relative_state("target.composite_body", "Earth.pfix")
+    geodetic = dynbody.geodetic_from_position(target.position)
+    t_pn = dynbody.ned_transform(geodetic[0], geodetic[1])  # T_pfix_NED
+    np.testing.assert_allclose(target.matrix, t_pn, rtol=0, atol=1e-14)  # aligned
+    np.testing.assert_allclose(target.ang_vel, 0.0, rtol=0, atol=1e-18)  # at rest in the NED frame
+    chaser = w.relative_state("chaser.composite_body", "Earth.pfix")
+    np.testing.assert_allclose(chaser.position, target.position + t_pn.T @ [100.0, -20.0, 5.0], rtol=0, atol=1e-8)
+    np.testing.assert_allclose(chaser.velocity, 0.0, rtol=0, atol=1e-11)  # at rest in pfix
+    w = make_world()
+    with pytest.raises(dynbody.InvalidValueError, match="site"):
+        w.apply_actions(
+            [
+                {
+                    "name": "both",
+                    "initialize": {
+                        "body": "chaser",
+                        "ned": {"planet": "Earth", "vehicle": "target", "latitude_deg": 1.0},
+                        "position": [0.0, 0.0, 0.0],
+                        "velocity": [0.0, 0.0, 0.0],
+                    },
+                }
+            ]
+        )

@@ -229,6 +229,7 @@ fn an_action_that_never_becomes_ready_names_what_it_waits_for() {
             Reference::Lvlh {
                 vehicle: "target".into(),
                 planet: "Earth".into(),
+                curvilinear: false,
             },
             StateValues::Translational {
                 position: Vector3::new(-100.0, 0.0, 0.0),
@@ -270,6 +271,7 @@ fn lvlh_initialization_uses_jeod_axes_and_rotation() {
             Reference::Lvlh {
                 vehicle: "target".into(),
                 planet: "Earth".into(),
+                curvilinear: false,
             },
             StateValues::Translational {
                 position: Vector3::new(-500.0, 0.0, 0.0),
@@ -558,6 +560,7 @@ fn waits_are_by_state_item_and_errors_keep_their_kind() {
             Reference::Lvlh {
                 vehicle: "target".into(),
                 planet: "Earth".into(),
+                curvilinear: false,
             },
             full([-100.0, 0.0, 0.0], [0.0; 3], LeftQuaternion::identity(), [0.0; 3]),
         ),

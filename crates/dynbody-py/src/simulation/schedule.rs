@@ -171,7 +171,8 @@ fn action_references(world: &dynbody::world::World, action: &Event) -> (Vec<Body
             let mut frames = Vec::new();
             match &init.reference {
                 dynbody::actions::Reference::Frame(name) => frames.extend(world.frame_id(name).ok()),
-                dynbody::actions::Reference::Lvlh { vehicle, .. } => {
+                dynbody::actions::Reference::Lvlh { vehicle, .. }
+                | dynbody::actions::Reference::VehicleNed { vehicle, .. } => {
                     bodies.extend(world.body_id(vehicle).ok())
                 }
                 dynbody::actions::Reference::Ned { .. } => {}

@@ -96,6 +96,10 @@ pub enum Reference {
         vehicle: String,
         /// The planet it orbits.
         planet: String,
+        /// The values are JEOD's circular curvilinear LVLH coordinates
+        /// ([`crate::derived::curvilinear_from_rectilinear`]), not rectilinear ones.
+        #[serde(default)]
+        curvilinear: bool,
     },
     /// The NED frame (x north, y east, z down) of a geodetic site on `planet`, fixed in its
     /// planet-fixed frame.
@@ -106,6 +110,17 @@ pub enum Reference {
         site: Geodetic,
         /// The planet's shape (`None`: the default of the planet, WGS-84 for the Earth,
         /// else a sphere of its equatorial radius).
+        shape: Option<PlanetShape>,
+    },
+    /// The NED frame of a vehicle (JEOD's `NedDerivedState`): origin at the vehicle's
+    /// composite CoM, axes north, east, down at its geodetic sub-point on `planet`, at rest
+    /// in the planet-fixed frame at this instant ([`crate::derived::ned_of_point`]).
+    VehicleNed {
+        /// The vehicle.
+        vehicle: String,
+        /// The planet (it must have a planet-fixed frame).
+        planet: String,
+        /// The planet's shape (`None`: the planet's default).
         shape: Option<PlanetShape>,
     },
 }

@@ -136,6 +136,76 @@ pub fn lvlh_frame_state_with_acceleration(
     )
 }
 
+/// The turn `θ` (rad) of the local frame at a point of LVLH position `position` (m) relative
+/// to the LVLH axes, about ŷ, for a reference radius `radius` (m): `θ = atan2(x, R − z)`,
+/// and the transformation `T_lvlh_local` whose rows are the local axes
+/// `x̂′ = (cos θ, 0, sin θ)`, `ŷ′ = ŷ`, `ẑ′ = (−sin θ, 0, cos θ)` (ẑ′ towards the planet's
+/// centre, in the reference orbit's plane).
+fn local_turn(theta: f64) -> Matrix3 {
+    let (sine, cosine) = theta.sin_cos();
+    Matrix3::new(cosine, 0.0, sine, 0.0, 1.0, 0.0, -sine, 0.0, cosine)
+}
+
+/// JEOD's circular curvilinear LVLH coordinates (`LvlhType::CircularCurvilinear`) of a state
+/// `rectilinear` relative to an LVLH frame whose origin is `radius` (m, > 0) from the planet's
+/// centre. With `θ = atan2(x, R − z)`: position `(R θ, y, R − √((R − z)² + x²))` (the arc
+/// along the reference circle, the cross-track offset, the height below the reference
+/// circle's radius); velocity, attitude and rate expressed in the local frame turned by `θ`
+/// about ŷ (`v′ = T_lvlh_local v`, `T′ = T · T_lvlh_localᵀ`, the rate unchanged, JEOD without
+/// its optional θ̇ correction). Errors: a radius that is not finite and > 0.
+pub fn curvilinear_from_rectilinear(radius: f64, rectilinear: &FrameState) -> Result<FrameState> {
+    check_radius(radius)?;
+    let r = rectilinear.position;
+    let theta = r.x.atan2(radius - r.z);
+    let turn = local_turn(theta);
+    let mut out = FrameState::identity();
+    let what = || "curvilinear LVLH state".to_string();
+    out.set_position(
+        Vector3::new(radius * theta, r.y, radius - (radius - r.z).hypot(r.x)),
+        what,
+    )?;
+    out.set_velocity(turn * rectilinear.velocity, what)?;
+    out.set_attitude(LeftQuaternion::from_matrix_unchecked(
+        &(rectilinear.matrix() * turn.transpose()),
+    ));
+    out.set_ang_vel(rectilinear.ang_vel, what)?;
+    Ok(out)
+}
+
+/// The inverse of [`curvilinear_from_rectilinear`]: with `θ = x′/R` and `ρ = R − z′`, the
+/// position `(ρ sin θ, y′, R − ρ cos θ)`, the velocity `T_lvlh_localᵀ v′`, the attitude
+/// `T′ · T_lvlh_local`, the rate unchanged. Errors: as [`curvilinear_from_rectilinear`].
+pub fn rectilinear_from_curvilinear(radius: f64, curvilinear: &FrameState) -> Result<FrameState> {
+    check_radius(radius)?;
+    let c = curvilinear.position;
+    let theta = c.x / radius;
+    let rho = radius - c.z;
+    let turn = local_turn(theta);
+    let mut out = FrameState::identity();
+    let what = || "rectilinear LVLH state".to_string();
+    out.set_position(
+        Vector3::new(rho * theta.sin(), c.y, radius - rho * theta.cos()),
+        what,
+    )?;
+    out.set_velocity(turn.transpose() * curvilinear.velocity, what)?;
+    out.set_attitude(LeftQuaternion::from_matrix_unchecked(
+        &(curvilinear.matrix() * turn),
+    ));
+    out.set_ang_vel(curvilinear.ang_vel, what)?;
+    Ok(out)
+}
+
+fn check_radius(radius: f64) -> Result<()> {
+    if radius.is_finite() && radius > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::InvalidValue {
+            what: format!("curvilinear LVLH reference radius {radius} m"),
+            rule: "must be finite and > 0 (the LVLH origin's distance from the planet's centre)".into(),
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

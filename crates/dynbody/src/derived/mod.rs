@@ -26,5 +26,8 @@ pub mod lvlh;
 pub mod ned;
 
 pub use geodetic::{Geodetic, PlanetShape, WGS84_EQUATORIAL_RADIUS, WGS84_FLATTENING};
-pub use lvlh::{lvlh_frame_state, lvlh_frame_state_with_acceleration};
+pub use lvlh::{
+    curvilinear_from_rectilinear, lvlh_frame_state, lvlh_frame_state_with_acceleration,
+    rectilinear_from_curvilinear,
+};
 pub use ned::{ned_frame_state, ned_of_point, ned_transform};

@@ -234,24 +234,31 @@ pub(super) fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// Below this half angle (rad) `sin(φ)/φ` is evaluated as `1 − φ²/6`: the next term of the
-/// series, φ⁴/120 < 1e-18, is below the f64 resolution of 1, and the series avoids 0/0.
-const SMALL_HALF_ANGLE: f64 = 1e-4;
+/// Below this half angle `x` (rad) `cos x` and `sin(x)/x` are evaluated by their Taylor
+/// series to `x⁸` (no `sin`/`cos` calls: the increments of a step are usually far below it,
+/// e.g. x = 5e-4 for 0.1 rad/s at h = 0.01 s). The first neglected terms, `x¹⁰/10!` and
+/// `x¹⁰/11!`, are below 2.7e-20 at x = 0.05: far below the f64 resolution of 1.
+const SERIES_HALF_ANGLE: f64 = 0.05;
 
 /// The exact rotation increment for a constant body rate: the left quaternion
 /// `E(ω Δt) = [cos(|ω|Δt/2), −sin(|ω|Δt/2)·ω̂]` of a frame turned by `|ω|Δt` about `ω̂`, so
 /// that `E ⊗ Q(t)` is the exact solution `Q(t + Δt)` of `Q̇ = [0, −½ω] ⊗ Q` for constant
 /// `ω` (rad/s, body axes; the body axes of `Q(t)` and `Q(t + Δt)` agree on `ω̂`). `dt` in s.
 pub(super) fn rotation_increment(omega: &Vector3, dt: f64) -> Quaternion<f64> {
-    let half = 0.5 * dt * omega.norm();
-    let sinc = if half.abs() < SMALL_HALF_ANGLE {
-        1.0 - half * half / 6.0
+    let half_squared = 0.25 * dt * dt * omega.norm_squared();
+    let (cosine, sinc) = if half_squared < SERIES_HALF_ANGLE * SERIES_HALF_ANGLE {
+        let x2 = half_squared;
+        (
+            1.0 + x2 * (-1.0 / 2.0 + x2 * (1.0 / 24.0 + x2 * (-1.0 / 720.0 + x2 / 40_320.0))),
+            1.0 + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5_040.0 + x2 / 362_880.0))),
+        )
     } else {
-        half.sin() / half
+        let half = half_squared.sqrt();
+        (half.cos(), half.sin() / half)
     };
     // −sin(half)·ω̂ = −(sin(half)/half)·(dt/2)·ω.
     let k = -0.5 * dt * sinc;
-    Quaternion::new(half.cos(), k * omega.x, k * omega.y, k * omega.z)
+    Quaternion::new(cosine, k * omega.x, k * omega.y, k * omega.z)
 }
 
 #[cfg(test)]

@@ -125,16 +125,25 @@ fn check_state_init(world: &World, source: Origin<'_>, at: &str, init: &StateIni
                 located(source, at, set.to_state(mu, radius))?;
             }
         }
-        Reference::Lvlh { vehicle, planet } => {
+        Reference::Lvlh { vehicle, planet, .. } | Reference::VehicleNed { vehicle, planet, .. } => {
             let v = located(source, at, world.body_id(vehicle))?;
-            if v == body {
+            if v == body && !matches!(init.values, StateValues::Rotational { .. }) {
                 return Err(invalid(
                     source,
                     at,
-                    &format!("body '{vehicle}' cannot be initialized relative to its own LVLH frame"),
+                    &format!(
+                        "body '{vehicle}' can set only its attitude and rate (attitude + ang_vel) relative to its own LVLH or NED frame"
+                    ),
                 ));
             }
-            planet_frames(planet)?;
+            let (_, fixed) = planet_frames(planet)?;
+            if matches!(init.reference, Reference::VehicleNed { .. }) && fixed.is_none() {
+                return Err(invalid(
+                    source,
+                    at,
+                    &format!("NED reference on planet '{planet}': the planet has no planet-fixed frame (its rotation is 'none')"),
+                ));
+            }
         }
         Reference::Ned { planet, site, shape } => {
             let (_, fixed) = planet_frames(planet)?;
@@ -1047,6 +1056,10 @@ fn lvlh_probe(
             "the vehicle's integration frame must be a planet's inertial frame",
         ));
     }
+    let (curvilinear, which) = match which.strip_prefix("curvilinear_") {
+        Some(rest) => (true, rest),
+        None => (false, which),
+    };
     let item = match which {
         "position" => 0,
         "velocity" => 1,
@@ -1056,7 +1069,9 @@ fn lvlh_probe(
             return Err(invalid(
                 source,
                 at,
-                &format!("unknown LVLH item '{other}' (position, velocity, quaternion, ang_vel)"),
+                &format!(
+                    "unknown LVLH item '{other}' (position, velocity, quaternion, ang_vel, each also as curvilinear_<item>)"
+                ),
             ))
         }
     };
@@ -1065,5 +1080,6 @@ fn lvlh_probe(
         vehicle: b.composite_body(),
         planet: integration,
         item,
+        curvilinear,
     })
 }

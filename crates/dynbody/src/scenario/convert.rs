@@ -111,6 +111,31 @@ pub(super) fn initializer_actions(
     Ok(actions)
 }
 
+/// The planet shape of a `ned` table (`None`: the planet's default).
+fn ned_shape(n: &NedSpec, source: Origin<'_>, at: &str) -> Result<Option<PlanetShape>> {
+    Ok(match &n.shape {
+        None => None,
+        Some(ShapeSpec::Named(s)) if s == "wgs84" => Some(PlanetShape::wgs84()),
+        Some(ShapeSpec::Named(s)) if s == "spherical" => Some(PlanetShape::Spherical {
+            radius: spherical_radius(&n.planet).ok_or_else(|| {
+                invalid(source, at, &format!("no known radius for planet '{}': give shape = {{ equatorial_radius, flattening = 0.0 }}", n.planet))
+            })?,
+        }),
+        Some(ShapeSpec::Named(other)) => {
+            return Err(invalid(
+                source,
+                at,
+                &format!("shape must be \"wgs84\", \"spherical\", a radius (m) or {{ equatorial_radius, flattening }}, not \"{other}\""),
+            ))
+        }
+        Some(ShapeSpec::Radius(radius)) => Some(located(source, at, PlanetShape::spherical(*radius))?),
+        Some(ShapeSpec::Ellipsoid {
+            equatorial_radius,
+            flattening,
+        }) => Some(located(source, at, PlanetShape::ellipsoid(*equatorial_radius, *flattening))?),
+    })
+}
+
 /// One state initialization.
 pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -> Result<StateInit> {
     let reference = match (&spec.reference, &spec.lvlh, &spec.ned) {
@@ -118,36 +143,34 @@ pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -
         (None, Some(l), None) => Reference::Lvlh {
             vehicle: l.vehicle.clone(),
             planet: l.planet.clone(),
+            curvilinear: l.curvilinear.unwrap_or(false),
         },
-        (None, None, Some(n)) => Reference::Ned {
-            planet: n.planet.clone(),
-            site: Geodetic {
-                latitude: n.latitude_deg.to_radians(),
-                longitude: n.longitude_deg.to_radians(),
-                altitude: n.altitude,
-            },
-            shape: match &n.shape {
-                None => None,
-                Some(ShapeSpec::Named(s)) if s == "wgs84" => Some(PlanetShape::wgs84()),
-                Some(ShapeSpec::Named(s)) if s == "spherical" => Some(PlanetShape::Spherical {
-                    radius: spherical_radius(&n.planet).ok_or_else(|| {
-                        invalid(source, at, &format!("no known radius for planet '{}': give shape = {{ equatorial_radius, flattening = 0.0 }}", n.planet))
-                    })?,
-                }),
-                Some(ShapeSpec::Named(other)) => {
+        (None, None, Some(n)) => {
+            let shape = ned_shape(n, source, at)?;
+            match (&n.vehicle, n.latitude_deg, n.longitude_deg, n.altitude) {
+                (None, Some(latitude), Some(longitude), Some(altitude)) => Reference::Ned {
+                    planet: n.planet.clone(),
+                    site: Geodetic {
+                        latitude: latitude.to_radians(),
+                        longitude: longitude.to_radians(),
+                        altitude,
+                    },
+                    shape,
+                },
+                (Some(vehicle), None, None, None) => Reference::VehicleNed {
+                    vehicle: vehicle.clone(),
+                    planet: n.planet.clone(),
+                    shape,
+                },
+                _ => {
                     return Err(invalid(
                         source,
                         at,
-                        &format!("shape must be \"wgs84\", \"spherical\", a radius (m) or {{ equatorial_radius, flattening }}, not \"{other}\""),
+                        "ned names a site (latitude_deg, longitude_deg, altitude) or a vehicle, not both",
                     ))
                 }
-                Some(ShapeSpec::Radius(radius)) => Some(located(source, at, PlanetShape::spherical(*radius))?),
-                Some(ShapeSpec::Ellipsoid {
-                    equatorial_radius,
-                    flattening,
-                }) => Some(located(source, at, PlanetShape::ellipsoid(*equatorial_radius, *flattening))?),
-            },
-        },
+            }
+        }
         _ => return Err(invalid(source, at, "give exactly one of reference, lvlh, ned")),
     };
     let v3 = Vector3::from;

@@ -131,6 +131,10 @@ pub struct LvlhSpec {
     pub vehicle: String,
     /// The planet it orbits.
     pub planet: String,
+    /// The position and velocity (and attitude) are JEOD's circular curvilinear LVLH
+    /// coordinates: arc length along the reference circle, cross-track, height below it
+    /// (default false: rectilinear).
+    pub curvilinear: Option<bool>,
 }
 
 /// `{ planet = "Earth", latitude_deg, longitude_deg, altitude, shape }`.
@@ -139,12 +143,15 @@ pub struct LvlhSpec {
 pub struct NedSpec {
     /// The planet (with a planet-fixed frame).
     pub planet: String,
-    /// Geodetic latitude, degrees.
-    pub latitude_deg: f64,
-    /// Longitude, degrees east.
-    pub longitude_deg: f64,
-    /// Altitude above the planet's surface, m.
-    pub altitude: f64,
+    /// Geodetic latitude of the site, degrees.
+    pub latitude_deg: Option<f64>,
+    /// Longitude of the site, degrees east.
+    pub longitude_deg: Option<f64>,
+    /// Altitude of the site above the planet's surface, m.
+    pub altitude: Option<f64>,
+    /// Instead of a site: the NED frame that moves with this vehicle (origin at its
+    /// composite CoM, axes at its geodetic sub-point).
+    pub vehicle: Option<String>,
     /// `"wgs84"` (the Earth's default), `"spherical"` (the default elsewhere), a sphere's
     /// radius in m, or `{ equatorial_radius, flattening }`.
     pub shape: Option<ShapeSpec>,

@@ -264,6 +264,9 @@ pub enum Probe {
         planet: FrameId,
         /// Which item.
         item: u8,
+        /// In JEOD's circular curvilinear coordinates
+        /// ([`crate::derived::curvilinear_from_rectilinear`]).
+        curvilinear: bool,
     },
     /// The state of `frame` relative to the NED frame at its own geodetic sub-point on the
     /// planet of `shape` with planet-fixed frame `fixed`: velocity (1: north, east, down,
@@ -877,11 +880,16 @@ impl Simulation {
                     vehicle,
                     planet,
                     item,
+                    curvilinear,
                 } => {
                     let v = self.world.relative_state(vehicle, planet)?;
                     let lvlh = crate::derived::lvlh_frame_state(&v.position, &v.velocity)?;
                     let s = self.world.relative_state(frame, planet)?;
-                    let relative = FrameState::compose(&lvlh.inverse(), &s);
+                    let mut relative = FrameState::compose(&lvlh.inverse(), &s);
+                    if curvilinear {
+                        relative =
+                            crate::derived::curvilinear_from_rectilinear(v.position.norm(), &relative)?;
+                    }
                     push_item(&mut self.recording.values, &relative, item);
                 }
                 Probe::Ned {

@@ -48,6 +48,10 @@ impl World {
                     StateItems::POSITION.with(StateItems::VELOCITY),
                 )
             }
+            Reference::VehicleNed { vehicle, .. } => {
+                let v = self.body_id(vehicle)?;
+                (self.body(v)?.composite_body(), StateItems::POSITION)
+            }
             Reference::Ned { .. } => return Ok(None),
         };
         let Some((owner, _)) = self.body_frame_owner(frame) else {
@@ -58,17 +62,19 @@ impl World {
         // the subject as its own reference): the attitude and rate only, once its own
         // tree's translational state is known (the LVLH frame is built from it when the
         // initialization applies).
-        let own_lvlh = matches!(init.reference, Reference::Lvlh { .. })
-            && StateItems::ATTITUDE
-                .with(StateItems::RATE)
-                .with(init.values.items())
-                == StateItems::ATTITUDE.with(StateItems::RATE);
+        let own_lvlh = matches!(
+            init.reference,
+            Reference::Lvlh { .. } | Reference::VehicleNed { .. }
+        ) && StateItems::ATTITUDE
+            .with(StateItems::RATE)
+            .with(init.values.items())
+            == StateItems::ATTITUDE.with(StateItems::RATE);
         if root == own_root && !own_lvlh {
             return Err(Error::InvalidValue {
                 what: format!("state initialization of body '{}'", init.body),
                 rule: format!(
                     "its reference '{}' is a frame of the body's own tree, whose state is what is being set \
-                     (only the attitude and rate may be set relative to the body's own LVLH frame)",
+                     (only the attitude and rate may be set relative to the body's own LVLH or NED frame)",
                     self.frame_name(frame)
                 ),
             });

@@ -6,9 +6,11 @@ use super::World;
 use crate::actions::{
     ActionKind, ActionReport, BodyAction, ElementsVelocity, Reference, StateInit, StateValues,
 };
+use crate::derived::PlanetShape;
 use crate::derived::{lvlh_frame_state, ned_frame_state};
 use crate::error::{Error, Result};
 use crate::frame::FrameState;
+use crate::handles::FrameId;
 
 impl World {
     /// Applies `actions` in JEOD's staged order (see the module doc of [`crate::actions`]).
@@ -209,7 +211,7 @@ impl World {
         };
         match &init.reference {
             Reference::Frame(name) => self.relative_state(self.frame_id(name)?, integration),
-            Reference::Lvlh { vehicle, planet } => {
+            Reference::Lvlh { vehicle, planet, .. } => {
                 let env = environment()?;
                 let (inertial, _) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
                     kind: "planet",
@@ -224,26 +226,55 @@ impl World {
                 ))
             }
             Reference::Ned { planet, site, shape } => {
-                let env = environment()?;
-                let (_, fixed) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
-                    kind: "planet",
-                    name: planet.clone(),
-                })?;
-                let fixed = fixed.ok_or_else(|| Error::InvalidValue {
-                    what: format!("NED reference on planet '{planet}'"),
-                    rule: "the planet has no planet-fixed frame (its rotation is 'none')".into(),
-                })?;
-                let shape = match shape {
-                    Some(s) => *s,
-                    None => crate::actions::default_shape(env, planet)?,
-                };
+                let (fixed, shape) = self.planet_fixed_and_shape(planet, shape)?;
                 let ned = ned_frame_state(&shape, site)?;
                 Ok(FrameState::compose(
                     &self.relative_state(fixed, integration)?,
                     &ned,
                 ))
             }
+            Reference::VehicleNed {
+                vehicle,
+                planet,
+                shape,
+            } => {
+                let (fixed, shape) = self.planet_fixed_and_shape(planet, shape)?;
+                let v = self.body_id(vehicle)?;
+                let r = self
+                    .relative_state(self.body(v)?.composite_body(), fixed)?
+                    .position;
+                let ned = crate::derived::ned_of_point(&shape, &r)?;
+                Ok(FrameState::compose(
+                    &self.relative_state(fixed, integration)?,
+                    &ned,
+                ))
+            }
         }
+    }
+
+    /// The planet-fixed frame of `planet` and its shape (`shape`, else the planet's default).
+    fn planet_fixed_and_shape(
+        &self,
+        planet: &str,
+        shape: &Option<PlanetShape>,
+    ) -> Result<(FrameId, PlanetShape)> {
+        let env = self.environment().ok_or_else(|| Error::InvalidValue {
+            what: format!("NED reference on planet '{planet}'"),
+            rule: "LVLH and NED references need an environment with the planet".into(),
+        })?;
+        let (_, fixed) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
+            kind: "planet",
+            name: planet.to_string(),
+        })?;
+        let fixed = fixed.ok_or_else(|| Error::InvalidValue {
+            what: format!("NED reference on planet '{planet}'"),
+            rule: "the planet has no planet-fixed frame (its rotation is 'none')".into(),
+        })?;
+        let shape = match shape {
+            Some(s) => *s,
+            None => crate::actions::default_shape(env, planet)?,
+        };
+        Ok((fixed, shape))
     }
 
     /// The subject's state relative to the reference from the values.
@@ -310,6 +341,39 @@ impl World {
                 s.set_position(r, what)?;
                 s.set_velocity(v, what)?;
             }
+        }
+        if let Reference::Lvlh {
+            vehicle,
+            planet,
+            curvilinear: true,
+        } = &init.reference
+        {
+            if !matches!(
+                init.values,
+                StateValues::Translational { .. } | StateValues::Full { .. }
+            ) {
+                return Err(Error::InvalidValue {
+                    what: what(),
+                    rule: "curvilinear LVLH coordinates need the position (translational or full values)"
+                        .into(),
+                });
+            }
+            // The reference radius: the LVLH origin's (the vehicle's composite CoM's)
+            // distance from the planet's centre.
+            let env = self.environment().ok_or_else(|| Error::InvalidValue {
+                what: what(),
+                rule: "LVLH references need an environment with the planet".into(),
+            })?;
+            let (inertial, _) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
+                kind: "planet",
+                name: planet.clone(),
+            })?;
+            let v = self.body_id(vehicle)?;
+            let radius = self
+                .relative_state(self.body(v)?.composite_body(), inertial)?
+                .position
+                .norm();
+            s = crate::derived::rectilinear_from_curvilinear(radius, &s)?;
         }
         Ok(s)
     }
