@@ -647,3 +647,38 @@ def test_a_ned_frame_that_moves_with_a_vehicle():
                 }
             ]
         )
+
+
+def test_an_lvlh_frame_built_on_a_vehicle_point():
+    """Issue 15, item 10: ``lvlh = { vehicle, planet, point }`` puts the LVLH origin at a
+    vehicle point (JEOD's LVLH frame built on a vehicle point): its axes and rate follow the
+    point's own inertial position and velocity. Oracle: ``lvlh_axes`` above from the
+    point's state; tolerances as there (positions 1e-8 m)."""
+    w = make_world()
+    w.add_mass_point("target", "dock", position=[0.0, 0.0, 10.0])
+    w.register_vehicle_point("target", "dock")
+    w.apply_actions(
+        [
+            TARGET_ORBIT,
+            TARGET_ATTITUDE,
+            {
+                "name": "chaser_at_dock",
+                "initialize": {
+                    "body": "chaser",
+                    "lvlh": {"vehicle": "target", "planet": "Earth", "point": "dock"},
+                    "position": [-30.0, 1.0, 2.0],
+                    "velocity": [0.1, 0.0, 0.0],
+                },
+            },
+        ]
+    )
+    dock = w.relative_state("target.dock", "Earth.inertial")
+    axes, rate = lvlh_axes(dock.position, dock.velocity)
+    chaser = w.relative_state("chaser.composite_body", "Earth.inertial")
+    r = np.array([-30.0, 1.0, 2.0])
+    np.testing.assert_allclose(chaser.position, dock.position + axes.T @ r, rtol=0, atol=1e-8)
+    v = axes.T @ (np.array([0.1, 0.0, 0.0]) + np.cross(rate, r))
+    np.testing.assert_allclose(chaser.velocity, dock.velocity + v, rtol=0, atol=1e-11)
+    # Not the composite CoM's LVLH: the dock is 10 m off it.
+    comp = w.relative_state("target.composite_body", "Earth.inertial")
+    assert np.linalg.norm(dock.position - comp.position) > 9.0

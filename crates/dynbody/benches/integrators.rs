@@ -5,7 +5,9 @@
 //! least work any RK4 step of this state can do). `make bench` prints the ratio.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use dynbody::integ::{Dynamics, Integrator, IntegratorKind, RigidDerivative, RigidState};
+use dynbody::integ::{
+    AttitudeIntegration, Dynamics, Integrator, IntegratorKind, RigidDerivative, RigidState,
+};
 use dynbody::math::{LeftQuaternion, Vector3};
 use dynbody::Result;
 use std::hint::black_box;
@@ -145,6 +147,16 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let mut s = black_box(s0);
             integ
+                .step(black_box(0.0), black_box(H), &mut s, &mut [], &mut dynamics)
+                .unwrap();
+            black_box(s)
+        })
+    });
+    let mut components = Integrator::with_attitude(IntegratorKind::Rk4, 0, AttitudeIntegration::Components);
+    group.bench_function("engine_rk4_step_components", |b| {
+        b.iter(|| {
+            let mut s = black_box(s0);
+            components
                 .step(black_box(0.0), black_box(H), &mut s, &mut [], &mut dynamics)
                 .unwrap();
             black_box(s)

@@ -230,6 +230,7 @@ fn an_action_that_never_becomes_ready_names_what_it_waits_for() {
                 vehicle: "target".into(),
                 planet: "Earth".into(),
                 curvilinear: false,
+                point: None,
             },
             StateValues::Translational {
                 position: Vector3::new(-100.0, 0.0, 0.0),
@@ -272,6 +273,7 @@ fn lvlh_initialization_uses_jeod_axes_and_rotation() {
                 vehicle: "target".into(),
                 planet: "Earth".into(),
                 curvilinear: false,
+                point: None,
             },
             StateValues::Translational {
                 position: Vector3::new(-500.0, 0.0, 0.0),
@@ -561,6 +563,7 @@ fn waits_are_by_state_item_and_errors_keep_their_kind() {
                 vehicle: "target".into(),
                 planet: "Earth".into(),
                 curvilinear: false,
+                point: None,
             },
             full([-100.0, 0.0, 0.0], [0.0; 3], LeftQuaternion::identity(), [0.0; 3]),
         ),

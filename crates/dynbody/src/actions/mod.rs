@@ -100,6 +100,10 @@ pub enum Reference {
         /// ([`crate::derived::curvilinear_from_rectilinear`]), not rectilinear ones.
         #[serde(default)]
         curvilinear: bool,
+        /// The LVLH origin: this body frame of the vehicle (a vehicle point, `structure`,
+        /// …; JEOD's LVLH frame built on a vehicle point) instead of its composite CoM.
+        #[serde(default)]
+        point: Option<String>,
     },
     /// The NED frame (x north, y east, z down) of a geodetic site on `planet`, fixed in its
     /// planet-fixed frame.

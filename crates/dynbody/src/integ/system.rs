@@ -202,10 +202,18 @@ pub(super) fn evaluate_on_group<D: Dynamics + ?Sized>(
     dx: &mut [f64],
 ) -> Result<()> {
     let theta = rotation_vector_at(y);
+    // E(θ) ⊗ Q₀ is of unit norm to round-off (both factors are): no renormalization. The
+    // first stage (θ = 0) is Q₀ itself. A non-finite θ gives a non-finite attitude, which
+    // the step's final check reports.
+    let attitude = if theta == Vector3::zeros() {
+        *q0
+    } else {
+        rotation_increment(&theta, 1.0) * q0
+    };
     let state = RigidState {
         position: vector_at(y, POS),
         velocity: vector_at(y, VEL),
-        attitude: stage_attitude(&(rotation_increment(&theta, 1.0) * q0))?,
+        attitude: Unit::new_unchecked(attitude),
         ang_vel: vector_at(y, OMEGA),
     };
     let d = call(dynamics, t, &state, x, dx)?;

@@ -144,6 +144,7 @@ pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -
             vehicle: l.vehicle.clone(),
             planet: l.planet.clone(),
             curvilinear: l.curvilinear.unwrap_or(false),
+            point: l.point.clone(),
         },
         (None, None, Some(n)) => {
             let shape = ned_shape(n, source, at)?;

@@ -135,6 +135,9 @@ pub struct LvlhSpec {
     /// coordinates: arc length along the reference circle, cross-track, height below it
     /// (default false: rectilinear).
     pub curvilinear: Option<bool>,
+    /// The LVLH origin: this frame of the vehicle (a vehicle point such as `"dock"`, or
+    /// `"structure"`) instead of its composite CoM (default).
+    pub point: Option<String>,
 }
 
 /// `{ planet = "Earth", latitude_deg, longitude_deg, altitude, shape }`.

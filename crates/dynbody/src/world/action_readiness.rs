@@ -41,13 +41,10 @@ impl World {
         let own_root = self.root_body(body)?;
         let (frame, items) = match &init.reference {
             Reference::Frame(name) => (self.frame_id(name)?, StateItems::ALL),
-            Reference::Lvlh { vehicle, .. } => {
-                let v = self.body_id(vehicle)?;
-                (
-                    self.body(v)?.composite_body(),
-                    StateItems::POSITION.with(StateItems::VELOCITY),
-                )
-            }
+            Reference::Lvlh { vehicle, point, .. } => (
+                self.lvlh_origin(vehicle, point)?,
+                StateItems::POSITION.with(StateItems::VELOCITY),
+            ),
             Reference::VehicleNed { vehicle, .. } => {
                 let v = self.body_id(vehicle)?;
                 (self.body(v)?.composite_body(), StateItems::POSITION)

@@ -211,14 +211,18 @@ impl World {
         };
         match &init.reference {
             Reference::Frame(name) => self.relative_state(self.frame_id(name)?, integration),
-            Reference::Lvlh { vehicle, planet, .. } => {
+            Reference::Lvlh {
+                vehicle,
+                planet,
+                point,
+                ..
+            } => {
                 let env = environment()?;
                 let (inertial, _) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
                     kind: "planet",
                     name: planet.clone(),
                 })?;
-                let v = self.body_id(vehicle)?;
-                let s = self.relative_state(self.body(v)?.composite_body(), inertial)?;
+                let s = self.relative_state(self.lvlh_origin(vehicle, point)?, inertial)?;
                 let lvlh = lvlh_frame_state(&s.position, &s.velocity)?;
                 Ok(FrameState::compose(
                     &self.relative_state(inertial, integration)?,
@@ -249,6 +253,16 @@ impl World {
                     &ned,
                 ))
             }
+        }
+    }
+
+    /// The origin of `vehicle`'s LVLH frame: the body frame `point` of its tree (short or
+    /// full name), else its composite body frame.
+    pub(crate) fn lvlh_origin(&self, vehicle: &str, point: &Option<String>) -> Result<FrameId> {
+        let v = self.body_id(vehicle)?;
+        match point {
+            Some(name) => self.resolve_body_frame(v, name),
+            None => Ok(self.body(v)?.composite_body()),
         }
     }
 
@@ -346,6 +360,7 @@ impl World {
             vehicle,
             planet,
             curvilinear: true,
+            point,
         } = &init.reference
         {
             if !matches!(
@@ -368,9 +383,8 @@ impl World {
                 kind: "planet",
                 name: planet.clone(),
             })?;
-            let v = self.body_id(vehicle)?;
             let radius = self
-                .relative_state(self.body(v)?.composite_body(), inertial)?
+                .relative_state(self.lvlh_origin(vehicle, point)?, inertial)?
                 .position
                 .norm();
             s = crate::derived::rectilinear_from_curvilinear(radius, &s)?;
