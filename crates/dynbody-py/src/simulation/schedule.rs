@@ -152,7 +152,9 @@ fn probe_frames(probe: &Probe) -> Vec<FrameId> {
 fn action_references(world: &dynbody::world::World, action: &Event) -> (Vec<BodyId>, Vec<FrameId>) {
     match action {
         Event::SetLoad(id, _) | Event::SetLoadActive(id, _) => (vec![id.body], Vec::new()),
-        Event::Attach { child, parent, .. } => (vec![*child, *parent], Vec::new()),
+        Event::Attach { child, parent, .. } | Event::Reattach { child, parent, .. } => {
+            (vec![*child, *parent], Vec::new())
+        }
         Event::Detach { child, parent } => (std::iter::once(*child).chain(*parent).collect(), Vec::new()),
         Event::AttachToFrame {
             body,

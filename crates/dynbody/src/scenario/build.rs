@@ -655,6 +655,7 @@ fn event_actions(world: &World, source: Origin<'_>, at: &str, e: &EventSpec) -> 
         e.set_load.is_some(),
         e.set_state.is_some(),
         e.attach.is_some(),
+        e.reattach.is_some(),
         e.detach.is_some(),
         e.attach_to_frame.is_some(),
         e.detach_from_frame.is_some(),
@@ -667,7 +668,7 @@ fn event_actions(world: &World, source: Origin<'_>, at: &str, e: &EventSpec) -> 
         return Err(invalid(
             source,
             &at,
-            "give exactly one of set_load, set_state, attach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame, initialize, set_mass",
+            "give exactly one of set_load, set_state, attach, reattach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame, initialize, set_mass",
         ));
     }
     if let Some(spec) = &e.initialize {
@@ -761,7 +762,12 @@ fn event_actions(world: &World, source: Origin<'_>, at: &str, e: &EventSpec) -> 
         out.push(Event::DetachFromFrame(body));
         return Ok(out);
     }
-    if let Some(a) = &e.attach {
+    let (attach, reattach) = match (&e.attach, &e.reattach) {
+        (Some(a), None) => (Some(a), false),
+        (None, Some(a)) => (Some(a), true),
+        _ => (None, false),
+    };
+    if let Some(a) = attach {
         if e.set_load.is_some() || e.set_state.is_some() || e.detach.is_some() {
             return Err(invalid(
                 source,
@@ -787,10 +793,18 @@ fn event_actions(world: &World, source: Origin<'_>, at: &str, e: &EventSpec) -> 
             check_point(world, source, &at, child, child_point)?;
             check_point(world, source, &at, parent, parent_point)?;
         }
-        out.push(Event::Attach {
-            child,
-            parent,
-            geometry,
+        out.push(if reattach {
+            Event::Reattach {
+                child,
+                parent,
+                geometry,
+            }
+        } else {
+            Event::Attach {
+                child,
+                parent,
+                geometry,
+            }
         });
         return Ok(out);
     }

@@ -562,6 +562,9 @@ pub struct EventSpec {
     pub set_state: Option<StateSpec>,
     /// Attach two bodies (in flight: momentum conserved).
     pub attach: Option<AttachmentSpec>,
+    /// Move an attached child to a new place on its parent (JEOD's `BodyReattach`: the same
+    /// keys as `attach`, the parent its current one; momentum conserved).
+    pub reattach: Option<AttachmentSpec>,
     /// Detach a body from its parent (`{ child = "..." }`, optionally `parent = "..."`).
     pub detach: Option<DetachSpec>,
     /// Hold a body's tree rigidly to a frame (kinematic attachment).

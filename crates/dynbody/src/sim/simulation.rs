@@ -25,6 +25,16 @@ pub enum Event {
         /// Where.
         geometry: OwnedGeometry,
     },
+    /// Move the attached `child` to a new place on its `parent` (JEOD's `BodyReattach`;
+    /// momentum conserved, [`World::reattach`]).
+    Reattach {
+        /// The child.
+        child: BodyId,
+        /// Its parent.
+        parent: BodyId,
+        /// The new place.
+        geometry: OwnedGeometry,
+    },
     /// Detach `child` (from `parent` when given).
     Detach {
         /// The child.
@@ -716,6 +726,11 @@ impl Simulation {
                 parent,
                 geometry,
             } => self.world.attach(child, parent, geometry.as_geometry())?,
+            Event::Reattach {
+                child,
+                parent,
+                geometry,
+            } => self.world.reattach(child, parent, geometry.as_geometry())?,
             Event::Detach { child, parent } => match parent {
                 Some(p) => self.world.detach_from(child, p)?,
                 None => self.world.detach(child)?,

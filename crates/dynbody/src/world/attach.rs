@@ -31,6 +31,29 @@ impl World {
         )
     }
 
+    /// JEOD's `BodyReattach`: moves the attached `child` to a new place on its `parent`
+    /// (`geometry`: mated points or an explicit pose), keeping it attached. Carried out as a
+    /// detachment (no state changes, spec §3.3.1) and an attachment at the new place
+    /// (momentum conserved: eqs. 3.1–3.6), in one transaction: on any error nothing
+    /// changes. Errors: `child` is not attached to `parent` ([`Error::InvalidValue`]), and
+    /// those of [`Self::attach`].
+    pub fn reattach(&mut self, child: BodyId, parent: BodyId, geometry: AttachGeometry) -> Result<()> {
+        let (child_name, parent_name) = (self.body_name_or_handle(child), self.body_name_or_handle(parent));
+        self.transaction(
+            || format!("reattachment of '{child_name}' to '{parent_name}'"),
+            |world| {
+                if world.body(child)?.parent != Some(parent) {
+                    return Err(Error::InvalidValue {
+                        what: format!("reattachment of '{child_name}' to '{parent_name}'"),
+                        rule: format!("'{child_name}' must be attached directly to '{parent_name}'"),
+                    });
+                }
+                world.detach_in_transaction(child)?;
+                world.attach_in_transaction(child, parent, geometry)
+            },
+        )
+    }
+
     fn attach_in_transaction(
         &mut self,
         child: BodyId,

@@ -19,7 +19,7 @@ impl World {
         )
     }
 
-    fn detach_in_transaction(&mut self, child: BodyId) -> Result<()> {
+    pub(super) fn detach_in_transaction(&mut self, child: BodyId) -> Result<()> {
         let b = self.body(child)?;
         let Some(parent) = b.parent else {
             return Err(Error::NotAttached {
