@@ -150,3 +150,23 @@ def test_ephemeris_update_per_step_holds_the_planets_over_a_step(tmp_path):
         ends[update] = sim.world.relative_state("sat.composite_body", "Earth.inertial").position
     gap = float(np.linalg.norm(ends["per_stage"] - ends["per_step"]))
     assert 0.0 < gap < 1e-4, gap
+
+
+def test_jeod_conventions_leave_out_the_pole_offsets(tmp_path):
+    """JEOD's RNP takes polar motion and UT1 from its tables, no celestial-pole offsets: with
+    ``conventions = "jeod"`` and an EOP table the Earth is ``EarthOrientation("iau76_80",
+    eop, pole_offsets=False, equation_of_equinoxes="iau1982")``; ``pole_offsets = true``
+    brings them back. Same function, same date: 1e-15."""
+    eop = dynbody.EopTable("finals2000A.all")
+    planets = '[[environment.planets]]\nname = "Earth"\neop = "finals2000A.all"\n{extra}'
+    for extra, offsets in [("", False), ("pole_offsets = true", True)]:
+        sim = scenario(
+            tmp_path,
+            'epoch = "2020-06-01T00:00:00 TT"\nconventions = "jeod"',
+            planets=planets.format(extra=extra),
+        )
+        t = sim.world.relative_state("Earth.pfix", "Earth.inertial").matrix
+        expected, _ = dynbody.EarthOrientation(
+            "iau76_80", eop, pole_offsets=offsets, equation_of_equinoxes="iau1982"
+        ).matrix(2459001.5, 0.0)
+        assert np.max(np.abs(t - expected)) <= 1e-15, extra

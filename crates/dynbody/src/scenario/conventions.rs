@@ -63,6 +63,13 @@ impl Conventions {
         }
     }
 
+    /// Whether the Earth uses the EOP table's celestial-pole offsets when a scenario does
+    /// not say (JEOD's RNP has no nutation corrections: its EOP input is polar motion and
+    /// UT1 only).
+    pub const fn pole_offsets(self) -> bool {
+        matches!(self, Conventions::Default)
+    }
+
     /// When the stages see the planets move.
     pub const fn ephemeris_update(self) -> EphemerisUpdate {
         match self {

@@ -125,7 +125,7 @@ pub(super) fn build_environment(
         };
         let eop_use = EopUse {
             polar_motion: p.polar_motion.unwrap_or(true),
-            pole_offsets: p.pole_offsets.unwrap_or(true),
+            pole_offsets: p.pole_offsets.unwrap_or(conventions.pole_offsets()),
         };
         let equinoxes = match &p.equation_of_equinoxes {
             Some(name) => EquationOfEquinoxes::from_name(name).map_err(|e| located(&at, e))?,

@@ -264,7 +264,8 @@ pub struct PlanetFileSpec {
     pub eop: Option<String>,
     /// Use the table's polar motion (default true; needs `eop`).
     pub polar_motion: Option<bool>,
-    /// Use the table's celestial-pole offsets (default true; needs `eop`).
+    /// Use the table's celestial-pole offsets (default true, false with `conventions =
+    /// "jeod"`; needs `eop`).
     pub pole_offsets: Option<bool>,
     /// The `"iau76_80"` model's equation of the equinoxes: `"iau1994"` (default, with the
     /// complementary terms) or `"iau1982"` (`Δψ cos ε`, JEOD's; the default with
