@@ -363,11 +363,26 @@ def test_malformed_actions_are_rejected_before_anything_changes():
             [
                 {
                     "name": "x",
-                    "initialize": {"body": "target", "reference": "Earth.inertial", "position": [1.0, 2.0, 3.0]},
+                    "initialize": {"body": "target", "reference": "Earth.inertial"},
                 }
             ],
             InvalidValueError,
-            "give position and velocity",
+            "give any of position, velocity, attitude, ang_vel",
+        ),
+        (
+            [
+                {
+                    "name": "x",
+                    "initialize": {
+                        "body": "target",
+                        "reference": "Earth.inertial",
+                        "elements": ELEMENTS,
+                        "attitude": {"quaternion": [1, 0, 0, 0]},
+                    },
+                }
+            ],
+            InvalidValueError,
+            "elements give the position and velocity",
         ),
         (
             [

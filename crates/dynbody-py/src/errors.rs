@@ -120,7 +120,8 @@ fn kind_of(err: &dynbody::Error) -> Kind {
         | E::FrameNotOfBody { .. }
         | E::NotInertial { .. }
         | E::DynBodyUnderMassBody { .. }
-        | E::InUse { .. } => Kind::Topology,
+        | E::InUse { .. }
+        | E::HasVehiclePoint { .. } => Kind::Topology,
         E::IncompleteState { .. } => Kind::IncompleteState,
         E::Time { .. } => Kind::Time,
         E::DataFile { .. } => Kind::DataFile,

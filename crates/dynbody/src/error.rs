@@ -185,6 +185,16 @@ pub enum Error {
         first_child: String,
     },
 
+    /// A pure mass body cannot be detached while a DynBody's vehicle point stands for one
+    /// of its mass points (or those of a mass body below it): the frame would lose its place.
+    #[error("cannot detach mass body '{mass_body}': vehicle point '{frame}' stands for one of its points (remove the vehicle point first)")]
+    HasVehiclePoint {
+        /// The mass body.
+        mass_body: String,
+        /// The vehicle point's frame.
+        frame: String,
+    },
+
     /// A body has no mass point of this name.
     #[error("{kind} '{body}' has no mass point '{point}'")]
     UnknownPoint {

@@ -55,12 +55,12 @@ fn state(name: &str, body: &str, subject: &str, reference: Reference, values: St
 }
 
 fn full(position: [f64; 3], velocity: [f64; 3], attitude: LeftQuaternion, rate: [f64; 3]) -> StateValues {
-    StateValues::Full {
-        position: Vector3::from(position),
-        velocity: Vector3::from(velocity),
+    StateValues::full(
+        Vector3::from(position),
+        Vector3::from(velocity),
         attitude,
-        rate: Vector3::from(rate),
-    }
+        Vector3::from(rate),
+    )
 }
 
 /// The target on an orbit, spinning; a chaser relative to the target's point; a third body
@@ -217,10 +217,7 @@ fn an_action_that_never_becomes_ready_names_what_it_waits_for() {
             "target",
             "composite_body",
             Reference::Frame("Earth.inertial".into()),
-            StateValues::Rotational {
-                attitude: LeftQuaternion::identity(),
-                rate: Vector3::zeros(),
-            },
+            StateValues::rotational(LeftQuaternion::identity(), Vector3::zeros()),
         ),
         state(
             "chaser_lvlh",
@@ -232,10 +229,7 @@ fn an_action_that_never_becomes_ready_names_what_it_waits_for() {
                 curvilinear: false,
                 point: None,
             },
-            StateValues::Translational {
-                position: Vector3::new(-100.0, 0.0, 0.0),
-                velocity: Vector3::zeros(),
-            },
+            StateValues::translational(Vector3::new(-100.0, 0.0, 0.0), Vector3::zeros()),
         ),
     ];
     let e = w.apply_actions(&actions).unwrap_err();
@@ -275,10 +269,7 @@ fn lvlh_initialization_uses_jeod_axes_and_rotation() {
                 curvilinear: false,
                 point: None,
             },
-            StateValues::Translational {
-                position: Vector3::new(-500.0, 0.0, 0.0),
-                velocity: Vector3::zeros(),
-            },
+            StateValues::translational(Vector3::new(-500.0, 0.0, 0.0), Vector3::zeros()),
         ),
         state(
             "target",
@@ -346,10 +337,7 @@ fn elements_in_a_planet_fixed_frame_inertial_or_relative() {
                 "sat",
                 "composite_body",
                 Reference::Frame("Earth.inertial".into()),
-                StateValues::Rotational {
-                    attitude: LeftQuaternion::identity(),
-                    rate: Vector3::zeros(),
-                },
+                StateValues::rotational(LeftQuaternion::identity(), Vector3::zeros()),
             ),
         ])
         .unwrap();
@@ -572,10 +560,7 @@ fn waits_are_by_state_item_and_errors_keep_their_kind() {
             "target",
             "composite_body",
             Reference::Frame("chaser.composite_body".into()),
-            StateValues::Rotational {
-                attitude: LeftQuaternion::identity(),
-                rate: Vector3::zeros(),
-            },
+            StateValues::rotational(LeftQuaternion::identity(), Vector3::zeros()),
         ),
     ];
     let e = w.apply_actions(&actions).unwrap_err();

@@ -380,15 +380,13 @@ position"#,
         ),
         (
             base.replace(
-                r#"ang_vel = [0.0, 0.0, 0.0]
-
-[[initializers]]
-name = "target_orbit""#,
-                r#"
-[[initializers]]
-name = "target_orbit""#,
+                r#"name = "target_orbit"
+body = "target""#,
+                r#"name = "target_orbit"
+body = "target"
+ang_vel = [0.0, 0.0, 0.0]"#,
             ),
-            "give position and velocity",
+            "elements give the position and velocity",
         ),
         (
             base.replace("euler_yaw_pitch_roll\"", "euler_sideways\""),

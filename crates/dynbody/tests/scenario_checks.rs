@@ -235,7 +235,7 @@ fn item8_initialize_events_are_checked_at_build_time() {
     );
     assert_event_refused(
         &init(&format!("lvlh = {{ vehicle = \"b\", planet = \"Earth\" }}, {pv}")),
-        &["body 'b' can set only its attitude and rate (attitude + ang_vel) relative to its own LVLH or NED frame"],
+        &["body 'b' can set only its attitude and rate (attitude, ang_vel or both) relative to its own LVLH or NED frame"],
     );
     assert_event_refused(
         &init(&format!("lvlh = {{ vehicle = \"a\", planet = \"Earth\" }}, {pv}")),

@@ -216,15 +216,56 @@ impl PyWorld {
     }
 
     /// Registers the mass point ``point`` of ``body`` as a vehicle point: a new body frame
-    /// ``<body>.<point>`` (returned) at the point's pose. If the body's tree already has
-    /// initialized state, the new frame receives every item the integrated frame knows.
+    /// ``<body>.<point>`` (returned) at the point's pose. With ``mass_body``, the point is
+    /// one of that pure mass body's, which must hang on ``body`` (directly or through other
+    /// pure mass bodies); the frame is ``<body>.<mass_body>.<point>`` and follows the mass
+    /// body's pose; while it exists the mass body cannot be detached. If the body's tree
+    /// already has initialized state, the new frame receives every item the integrated frame
+    /// knows.
     ///
-    /// Raises UnknownNameError (body, point), DuplicateNameError (already registered, or a
-    /// frame of that name exists).
-    fn register_vehicle_point(&mut self, body: &str, point: &str) -> PyResult<String> {
+    /// Raises UnknownNameError (body, mass body, point), DuplicateNameError (already
+    /// registered, or a frame of that name exists), InvalidValueError (the mass body does
+    /// not hang on the body, or is a DynBody's mass).
+    #[pyo3(signature = (body, point, *, mass_body=None))]
+    fn register_vehicle_point(
+        &mut self,
+        body: &str,
+        point: &str,
+        mass_body: Option<&str>,
+    ) -> PyResult<String> {
         let id = self.body_id(body)?;
-        let frame = self.world.register_vehicle_point(id, point).py()?;
+        let frame = match mass_body {
+            None => self.world.register_vehicle_point(id, point).py()?,
+            Some(m) => {
+                let mass = self.world.mass().id(m).py()?;
+                self.world.register_mass_body_point(id, mass, point).py()?
+            }
+        };
         self.frame_name(frame)
+    }
+
+    /// Removes the vehicle point ``frame`` (a full frame name) of its body; its other frames
+    /// keep their state. Raises InvalidValueError when ``frame`` is not a body frame,
+    /// TopologyError when it is not a vehicle point, while a frame hangs under it, a
+    /// kinematic hold refers to it, or (for the World of a :class:`Simulation`) the
+    /// recording, a pending event or trigger does. Nothing changes on error.
+    fn remove_vehicle_point(&mut self, frame: &str) -> PyResult<()> {
+        let id = self.frame_id(frame)?;
+        let Some((body, _)) = self.world.body_frame_owner(id) else {
+            return Err(crate::errors::to_py(dynbody::Error::InvalidValue {
+                what: format!("frame '{frame}'"),
+                rule: "it is not a body frame, so not a vehicle point".into(),
+            }));
+        };
+        if let Some(r) = self.simulation_references.iter().find(|r| r.frames.contains(&id)) {
+            return Err(crate::errors::to_py(dynbody::Error::InUse {
+                kind: "vehicle point",
+                name: frame.to_owned(),
+                user: format!("{} of the simulation", r.user),
+                detail: String::new(),
+            }));
+        }
+        self.world.remove_vehicle_point(body, id).py()
     }
 
     /// Replaces the core mass properties of ``body`` (a run-time mass change; keyword forms

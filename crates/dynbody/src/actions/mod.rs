@@ -24,7 +24,11 @@
 //! geodetic site. The state relative to the body's integration frame I follows by
 //! composition with R's state relative to I (`FrameState::compose`, which carries R's motion:
 //! `v = v_R + T_IRᵀ (v_SR + ω_R × r_SR)` and `ω_S = ω_SR + T_RS ω_R`), so states given in
-//! rotating frames are handled exactly. Orbital elements (JEOD's sets 1–6, 10, 11) give the
+//! rotating frames are handled exactly. A [`StateValues::Items`] gives any subset of the four
+//! items (JEOD's `set_items`): the subject's current state relative to R takes the given
+//! items, is composed into I, and only the given items are set (JEOD's
+//! `DynBodyInit::apply_user_inputs`); a velocity alone needs the subject's position and a
+//! rate alone its attitude ([`GivenItems::subject_needs`]). Orbital elements (JEOD's sets 1–6, 10, 11) give the
 //! position and velocity of the subject relative to a planet's inertial or planet-fixed frame
 //! (in that frame's axes at the initialization time).
 
@@ -132,32 +136,10 @@ pub enum Reference {
 /// The values of a state initialization.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StateValues {
-    /// Position (m, reference axes) and velocity (m/s, derivative in the reference frame).
-    Translational {
-        /// Position.
-        position: Vector3,
-        /// Velocity.
-        velocity: Vector3,
-    },
-    /// Attitude `T_reference_subject` and angular velocity relative to the reference
-    /// (rad/s, subject axes).
-    Rotational {
-        /// Attitude.
-        attitude: LeftQuaternion,
-        /// Angular velocity.
-        rate: Vector3,
-    },
-    /// Both.
-    Full {
-        /// Position.
-        position: Vector3,
-        /// Velocity.
-        velocity: Vector3,
-        /// Attitude.
-        attitude: LeftQuaternion,
-        /// Angular velocity.
-        rate: Vector3,
-    },
+    /// Any non-empty subset of the four state items (JEOD's `set_items`: position only,
+    /// velocity only, attitude only, rate only, or any combination), relative to the
+    /// reference. The items not given keep the subject's current state.
+    Items(GivenItems),
     /// Orbital elements of the subject relative to a planet whose inertial or planet-fixed
     /// frame is the reference (which must be a [`Reference::Frame`]).
     Elements {
@@ -193,16 +175,90 @@ crate::error::named_choices!(ElementsVelocity, "elements velocity", {
 });
 
 impl StateValues {
+    /// Position and velocity.
+    pub fn translational(position: Vector3, velocity: Vector3) -> StateValues {
+        StateValues::Items(GivenItems {
+            position: Some(position),
+            velocity: Some(velocity),
+            ..GivenItems::default()
+        })
+    }
+
+    /// Attitude and angular velocity.
+    pub fn rotational(attitude: LeftQuaternion, rate: Vector3) -> StateValues {
+        StateValues::Items(GivenItems {
+            attitude: Some(attitude),
+            rate: Some(rate),
+            ..GivenItems::default()
+        })
+    }
+
+    /// All four items.
+    pub fn full(
+        position: Vector3,
+        velocity: Vector3,
+        attitude: LeftQuaternion,
+        rate: Vector3,
+    ) -> StateValues {
+        StateValues::Items(GivenItems {
+            position: Some(position),
+            velocity: Some(velocity),
+            attitude: Some(attitude),
+            rate: Some(rate),
+        })
+    }
+
     /// The state items it sets.
     pub fn items(&self) -> crate::body::StateItems {
-        use crate::body::StateItems;
         match self {
-            StateValues::Translational { .. } | StateValues::Elements { .. } => {
-                StateItems::POSITION.with(StateItems::VELOCITY)
-            }
-            StateValues::Rotational { .. } => StateItems::ATTITUDE.with(StateItems::RATE),
-            StateValues::Full { .. } => StateItems::ALL,
+            StateValues::Items(given) => given.items(),
+            StateValues::Elements { .. } => crate::body::StateItems::TRANSLATIONAL,
         }
+    }
+}
+
+/// The items a state initialization gives (`None`: not set by it), each relative to the
+/// reference R in the conventions of `docs/conventions.md`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GivenItems {
+    /// Position of the subject's origin (m, R's axes).
+    pub position: Option<Vector3>,
+    /// Velocity of the subject's origin as seen in R (m/s, R's axes).
+    pub velocity: Option<Vector3>,
+    /// Attitude `T_R_subject`.
+    pub attitude: Option<LeftQuaternion>,
+    /// Angular velocity relative to R (rad/s, subject axes).
+    pub rate: Option<Vector3>,
+}
+
+impl GivenItems {
+    /// The state items given.
+    pub fn items(&self) -> crate::body::StateItems {
+        use crate::body::StateItems;
+        [
+            (self.position.is_some(), StateItems::POSITION),
+            (self.velocity.is_some(), StateItems::VELOCITY),
+            (self.attitude.is_some(), StateItems::ATTITUDE),
+            (self.rate.is_some(), StateItems::RATE),
+        ]
+        .into_iter()
+        .filter(|(given, _)| *given)
+        .fold(StateItems::NONE, |all, (_, item)| all.with(item))
+    }
+
+    /// What the subject must already know for these items to be computed (JEOD's
+    /// `DynBodyInit::is_ready`): its position for a velocity given alone (the reference's
+    /// rotation carries `ω × r`), its attitude for a rate given alone (`T_R_subject ω_R`).
+    pub fn subject_needs(&self) -> crate::body::StateItems {
+        use crate::body::StateItems;
+        let mut needs = StateItems::NONE;
+        if self.velocity.is_some() && self.position.is_none() {
+            needs = needs.with(StateItems::POSITION);
+        }
+        if self.rate.is_some() && self.attitude.is_none() {
+            needs = needs.with(StateItems::ATTITUDE);
+        }
+        needs
     }
 }
 

@@ -76,6 +76,25 @@ pub enum BodyFrameKind {
     CompositeBody,
     /// The mass point at this index of the body's mass node.
     Point(usize),
+    /// The mass point at index `point` of the pure mass body `mass`, which hangs on the
+    /// body's own mass node, directly or through other pure mass bodies (a payload's port
+    /// as a vehicle point, DynBody_8.1).
+    MassBodyPoint {
+        /// The pure mass body.
+        mass: crate::handles::MassId,
+        /// The index of the point among its mass points.
+        point: usize,
+    },
+}
+
+impl BodyFrameKind {
+    /// True for a vehicle point (a mass point of the body or of a pure mass body on it).
+    pub fn is_vehicle_point(self) -> bool {
+        matches!(
+            self,
+            BodyFrameKind::Point(_) | BodyFrameKind::MassBodyPoint { .. }
+        )
+    }
 }
 
 /// A body frame: a reference frame plus the mass point it stands for and its initialized

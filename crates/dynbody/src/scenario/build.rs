@@ -127,12 +127,12 @@ fn check_state_init(world: &World, source: Origin<'_>, at: &str, init: &StateIni
         }
         Reference::Lvlh { vehicle, planet, .. } | Reference::VehicleNed { vehicle, planet, .. } => {
             let v = located(source, at, world.body_id(vehicle))?;
-            if v == body && !matches!(init.values, StateValues::Rotational { .. }) {
+            if v == body && !crate::body::StateItems::ROTATIONAL.contains(init.values.items()) {
                 return Err(invalid(
                     source,
                     at,
                     &format!(
-                        "body '{vehicle}' can set only its attitude and rate (attitude + ang_vel) relative to its own LVLH or NED frame"
+                        "body '{vehicle}' can set only its attitude and rate (attitude, ang_vel or both) relative to its own LVLH or NED frame"
                     ),
                 ));
             }

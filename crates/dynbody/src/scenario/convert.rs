@@ -5,7 +5,9 @@
 use super::locate::Locator;
 use super::origin::Origin;
 use super::schema::*;
-use crate::actions::{ActionKind, BodyAction, ElementsVelocity, Reference, StateInit, StateValues};
+use crate::actions::{
+    ActionKind, BodyAction, ElementsVelocity, GivenItems, Reference, StateInit, StateValues,
+};
 use crate::body::OwnedGeometry;
 use crate::derived::{Geodetic, PlanetShape};
 use crate::error::{Error, Result};
@@ -175,22 +177,39 @@ pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -
         _ => return Err(invalid(source, at, "give exactly one of reference, lvlh, ned")),
     };
     let v3 = Vector3::from;
-    let values = match (spec.position, spec.velocity, &spec.attitude, spec.ang_vel, &spec.elements) {
-        (Some(p), Some(v), None, None, None) => StateValues::Translational {
-            position: v3(p),
-            velocity: v3(v),
-        },
-        (None, None, Some(a), Some(w), None) => StateValues::Rotational {
-            attitude: attitude(source, at, a)?,
-            rate: v3(w),
-        },
-        (Some(p), Some(v), Some(a), Some(w), None) => StateValues::Full {
-            position: v3(p),
-            velocity: v3(v),
-            attitude: attitude(source, at, a)?,
-            rate: v3(w),
-        },
-        (None, None, None, None, Some(e)) => {
+    let values = match &spec.elements {
+        None => {
+            let given = GivenItems {
+                position: spec.position.map(v3),
+                velocity: spec.velocity.map(v3),
+                attitude: spec
+                    .attitude
+                    .as_ref()
+                    .map(|a| attitude(source, at, a))
+                    .transpose()?,
+                rate: spec.ang_vel.map(v3),
+            };
+            if given.items().is_empty() {
+                return Err(invalid(
+                    source,
+                    at,
+                    "give any of position, velocity, attitude, ang_vel (the items set; the others keep the subject's state), or elements",
+                ));
+            }
+            StateValues::Items(given)
+        }
+        Some(e) => {
+            if spec.position.is_some()
+                || spec.velocity.is_some()
+                || spec.attitude.is_some()
+                || spec.ang_vel.is_some()
+            {
+                return Err(invalid(
+                    source,
+                    at,
+                    "elements give the position and velocity: give them without position, velocity, attitude or ang_vel (another initializer can set the attitude)",
+                ));
+            }
             if !matches!(reference, Reference::Frame(_)) {
                 return Err(invalid(
                     source,
@@ -202,17 +221,14 @@ pub(super) fn state_init(spec: &InitializerSpec, source: Origin<'_>, at: &str) -
                 set: element_set(e, source, at)?,
                 planet_radius: e.planet_radius,
                 velocity: match &e.velocity {
-                    Some(name) => located(source, &format!("{at}.elements.velocity"), ElementsVelocity::from_name(name))?,
+                    Some(name) => located(
+                        source,
+                        &format!("{at}.elements.velocity"),
+                        ElementsVelocity::from_name(name),
+                    )?,
                     None => ElementsVelocity::default(),
                 },
             }
-        }
-        _ => {
-            return Err(invalid(
-                source,
-                at,
-                "give position and velocity (translational), attitude and ang_vel (rotational), all four (full), or elements",
-            ))
         }
     };
     Ok(StateInit {

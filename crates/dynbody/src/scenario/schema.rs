@@ -77,8 +77,9 @@ pub struct DistanceConditionSpec {
 
 /// `[[initializers]]`: the state of a body frame relative to a reference (JEOD
 /// `DynBodyInit*`). Give exactly one reference (`reference`, `lvlh` or `ned`) and the values:
-/// `position` + `velocity` (translational), `attitude` + `ang_vel` (rotational), all four
-/// (full), or `elements` (with a planet's inertial or planet-fixed frame as `reference`).
+/// any non-empty subset of `position`, `velocity`, `attitude`, `ang_vel` (JEOD's
+/// `set_items`; the others keep the subject's state), or `elements` (with a planet's
+/// inertial or planet-fixed frame as `reference`).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitializerSpec {

@@ -476,10 +476,7 @@ impl World {
         let wanted = |b: &crate::body::DynBody, is_root: bool| {
             every_frame
                 || b.options.compute_point_derivatives
-                || (is_root
-                    && b.frames
-                        .iter()
-                        .any(|f| matches!(f.kind, crate::body::BodyFrameKind::Point(_))))
+                || (is_root && b.frames.iter().any(|f| f.kind.is_vehicle_point()))
         };
         let any = self.bodies[root]
             .tree
@@ -513,12 +510,7 @@ impl World {
             }
             let all_frames = self.bodies[body].options.compute_point_derivatives || every_frame;
             for index in 0..self.bodies[body].frames.len() {
-                if !all_frames
-                    && !matches!(
-                        self.bodies[body].frames[index].kind,
-                        crate::body::BodyFrameKind::Point(_)
-                    )
-                {
+                if !all_frames && !self.bodies[body].frames[index].kind.is_vehicle_point() {
                     continue;
                 }
                 let offset = pose_x_inverse.then(&self.pose_in_root_structure(root, body, index));

@@ -6,6 +6,7 @@ use super::World;
 use crate::actions::{
     ActionKind, ActionReport, BodyAction, ElementsVelocity, Reference, StateInit, StateValues,
 };
+use crate::body::StateItems;
 use crate::derived::PlanetShape;
 use crate::derived::{lvlh_frame_state, ned_frame_state};
 use crate::error::{Error, Result};
@@ -74,14 +75,10 @@ impl World {
             let mut still = Vec::new();
             let mut applied_any = false;
             for (name, init) in pending {
-                let requirement = self.requirement(init).map_err(|e| Error::InAction {
+                let ready = self.ready(init).map_err(|e| Error::InAction {
                     action: name.to_string(),
                     error: Box::new(e),
                 })?;
-                let ready = match &requirement {
-                    Some(r) => self.requirement_met(r)?,
-                    None => true,
-                };
                 if ready {
                     self.apply_state_init(init).map_err(|e| Error::InAction {
                         action: name.to_string(),
@@ -104,35 +101,37 @@ impl World {
     /// The error for actions none of which is ready: a cycle among them if there is one,
     /// else each with what it waits for.
     fn stuck_actions_error(&self, pending: &[(&str, &StateInit)]) -> Result<Error> {
-        // Who waits for whom: an action waits for the actions that set state in the tree
-        // its reference belongs to.
-        let mut requirements: Vec<Requirement> = Vec::with_capacity(pending.len());
+        // What each action still misses: (requirement, the items of it not known yet).
+        let mut unmet: Vec<Vec<(Requirement, StateItems)>> = Vec::with_capacity(pending.len());
         for (_, init) in pending {
-            match self.requirement(init)? {
-                Some(r) => requirements.push(r),
-                None => {
-                    return Err(Error::InvalidValue {
-                        what: "body actions".into(),
-                        rule: "an action without requirement was not applied (internal inconsistency)".into(),
-                    })
+            let mut missing = Vec::new();
+            for r in self.requirements(init)? {
+                let lacking = r.items.without(self.initialized_items(r.frame)?);
+                if !lacking.is_empty() {
+                    missing.push((r, lacking));
                 }
             }
+            if missing.is_empty() {
+                return Err(Error::InvalidValue {
+                    what: "body actions".into(),
+                    rule: "an action whose requirements hold was not applied (internal inconsistency)".into(),
+                });
+            }
+            unmet.push(missing);
         }
         let mut roots = Vec::with_capacity(pending.len());
         for (_, init) in pending {
             roots.push(self.root_body(self.body_id(&init.body)?)?);
         }
-        // Action j provides for action k when it sets, in the tree k waits for, an item k
-        // still misses (a rotation-only action does not provide a position).
-        let mut missing = Vec::with_capacity(pending.len());
-        for r in &requirements {
-            missing.push(r.items.without(self.initialized_items(r.frame)?));
-        }
+        // Action j provides for action k when it sets, in a tree k waits for, an item k
+        // still misses there (a rotation-only action does not provide a position).
         let providers = |k: usize| -> Vec<usize> {
             (0..pending.len())
                 .filter(|&j| {
                     let provided = pending[j].1.values.items();
-                    roots[j] == requirements[k].root && provided.without(missing[k]) != provided
+                    unmet[k]
+                        .iter()
+                        .any(|(r, lacking)| roots[j] == r.root && provided.without(*lacking) != provided)
                 })
                 .collect()
         };
@@ -175,25 +174,26 @@ impl World {
                 }
             }
         }
-        let waiting: Vec<String> = pending
-            .iter()
-            .zip(&requirements)
-            .map(|((name, _), r)| {
-                let known = self
-                    .initialized_items(r.frame)
-                    .unwrap_or(crate::body::StateItems::NONE);
-                format!(
-                    "'{name}' waits for {} of '{}' (known: {}), which no action sets",
-                    r.items.without(known),
+        let mut waiting = Vec::with_capacity(n);
+        for ((name, _), missing) in pending.iter().zip(&unmet) {
+            let mut parts = Vec::with_capacity(missing.len());
+            for (r, lacking) in missing {
+                let known = self.initialized_items(r.frame)?;
+                parts.push(format!(
+                    "{lacking} of '{}' (known: {})",
                     self.frame_name(r.frame),
                     if known.is_empty() {
                         "nothing".to_string()
                     } else {
                         known.to_string()
                     }
-                )
-            })
-            .collect();
+                ));
+            }
+            waiting.push(format!(
+                "'{name}' waits for {}, which no action sets",
+                parts.join(" and ")
+            ));
+        }
         Ok(Error::ActionsNotReady {
             waiting: waiting.join("; "),
         })
@@ -203,12 +203,6 @@ impl World {
     fn reference_state(&self, init: &StateInit) -> Result<FrameState> {
         let body = self.body_id(&init.body)?;
         let integration = self.body(body)?.integration_frame();
-        let environment = || {
-            self.environment().ok_or_else(|| Error::InvalidValue {
-                what: format!("state initialization of body '{}'", init.body),
-                rule: "LVLH and NED references need an environment with the planet".into(),
-            })
-        };
         match &init.reference {
             Reference::Frame(name) => self.relative_state(self.frame_id(name)?, integration),
             Reference::Lvlh {
@@ -217,11 +211,7 @@ impl World {
                 point,
                 ..
             } => {
-                let env = environment()?;
-                let (inertial, _) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
-                    kind: "planet",
-                    name: planet.clone(),
-                })?;
+                let inertial = self.planet_inertial_frame(planet)?;
                 let s = self.relative_state(self.lvlh_origin(vehicle, point)?, inertial)?;
                 let lvlh = lvlh_frame_state(&s.position, &s.velocity)?;
                 Ok(FrameState::compose(
@@ -266,6 +256,20 @@ impl World {
         }
     }
 
+    /// The inertial frame of `planet` (LVLH references need an environment with it).
+    fn planet_inertial_frame(&self, planet: &str) -> Result<FrameId> {
+        let env = self.environment().ok_or_else(|| Error::InvalidValue {
+            what: format!("LVLH reference about planet '{planet}'"),
+            rule: "LVLH and NED references need an environment with the planet".into(),
+        })?;
+        env.frames_of(planet)
+            .map(|(inertial, _)| inertial)
+            .ok_or_else(|| Error::UnknownName {
+                kind: "planet",
+                name: planet.to_string(),
+            })
+    }
+
     /// The planet-fixed frame of `planet` and its shape (`shape`, else the planet's default).
     fn planet_fixed_and_shape(
         &self,
@@ -291,29 +295,61 @@ impl World {
         Ok((fixed, shape))
     }
 
-    /// The subject's state relative to the reference from the values.
-    fn subject_in_reference(&self, init: &StateInit) -> Result<FrameState> {
+    /// The subject's state relative to the reference: its current state relative to the
+    /// reference (`current`) with the given items laid over it (JEOD's
+    /// `DynBodyInit::apply_user_inputs`), or the state of the orbital elements.
+    fn subject_in_reference(&self, init: &StateInit, current: &FrameState) -> Result<FrameState> {
         let what = || format!("state initialization of body '{}'", init.body);
-        let mut s = FrameState::identity();
-        match &init.values {
-            StateValues::Translational { position, velocity } => {
-                s.set_position(*position, what)?;
-                s.set_velocity(*velocity, what)?;
-            }
-            StateValues::Rotational { attitude, rate } => {
-                s.set_attitude(*attitude);
-                s.set_ang_vel(*rate, what)?;
-            }
-            StateValues::Full {
-                position,
-                velocity,
-                attitude,
-                rate,
+        // Curvilinear LVLH values are laid over the current state in curvilinear
+        // coordinates, whose reference radius is the LVLH origin's distance from the
+        // planet's centre.
+        let curvilinear_radius = match &init.reference {
+            Reference::Lvlh {
+                vehicle,
+                planet,
+                curvilinear: true,
+                point,
             } => {
-                s.set_position(*position, what)?;
-                s.set_velocity(*velocity, what)?;
-                s.set_attitude(*attitude);
-                s.set_ang_vel(*rate, what)?;
+                if !init.values.items().contains(StateItems::POSITION) {
+                    return Err(Error::InvalidValue {
+                        what: what(),
+                        rule: "curvilinear LVLH coordinates need the position among the given items (the local frame turns with it)"
+                            .into(),
+                    });
+                }
+                let inertial = self.planet_inertial_frame(planet)?;
+                Some(
+                    self.relative_state(self.lvlh_origin(vehicle, point)?, inertial)?
+                        .position
+                        .norm(),
+                )
+            }
+            _ => None,
+        };
+        let mut s = match curvilinear_radius {
+            Some(radius) => crate::derived::curvilinear_from_rectilinear(radius, current)?,
+            None => *current,
+        };
+        match &init.values {
+            StateValues::Items(given) => {
+                if given.items().is_empty() {
+                    return Err(Error::InvalidValue {
+                        what: what(),
+                        rule: "it gives no state item (give any of position, velocity, attitude, ang_vel, or elements)".into(),
+                    });
+                }
+                if let Some(p) = given.position {
+                    s.set_position(p, what)?;
+                }
+                if let Some(v) = given.velocity {
+                    s.set_velocity(v, what)?;
+                }
+                if let Some(q) = given.attitude {
+                    s.set_attitude(q);
+                }
+                if let Some(w) = given.rate {
+                    s.set_ang_vel(w, what)?;
+                }
             }
             StateValues::Elements {
                 set,
@@ -356,37 +392,7 @@ impl World {
                 s.set_velocity(v, what)?;
             }
         }
-        if let Reference::Lvlh {
-            vehicle,
-            planet,
-            curvilinear: true,
-            point,
-        } = &init.reference
-        {
-            if !matches!(
-                init.values,
-                StateValues::Translational { .. } | StateValues::Full { .. }
-            ) {
-                return Err(Error::InvalidValue {
-                    what: what(),
-                    rule: "curvilinear LVLH coordinates need the position (translational or full values)"
-                        .into(),
-                });
-            }
-            // The reference radius: the LVLH origin's (the vehicle's composite CoM's)
-            // distance from the planet's centre.
-            let env = self.environment().ok_or_else(|| Error::InvalidValue {
-                what: what(),
-                rule: "LVLH references need an environment with the planet".into(),
-            })?;
-            let (inertial, _) = env.frames_of(planet).ok_or_else(|| Error::UnknownName {
-                kind: "planet",
-                name: planet.clone(),
-            })?;
-            let radius = self
-                .relative_state(self.lvlh_origin(vehicle, point)?, inertial)?
-                .position
-                .norm();
+        if let Some(radius) = curvilinear_radius {
             s = crate::derived::rectilinear_from_curvilinear(radius, &s)?;
         }
         Ok(s)
@@ -396,13 +402,14 @@ impl World {
     /// reference), after checking that its reference has the state it needs; changes
     /// nothing on error.
     pub fn initialize_now(&mut self, init: &StateInit) -> Result<()> {
-        if let Some(r) = self.requirement(init)? {
+        for r in self.requirements(init)? {
             if !self.requirement_met(&r)? {
+                let known = self.initialized_items(r.frame)?;
                 return Err(Error::ActionsNotReady {
                     waiting: format!(
                         "the initialization of body '{}' waits for {} of '{}'",
                         init.body,
-                        r.items,
+                        r.items.without(known),
                         self.frame_name(r.frame)
                     ),
                 });
@@ -420,7 +427,9 @@ impl World {
         let body = self.body_id(&init.body)?;
         let subject = self.resolve_body_frame(body, &init.subject)?;
         let reference = self.reference_state(init)?;
-        let relative = self.subject_in_reference(init)?;
+        let integration = self.body(body)?.integration_frame();
+        let current = FrameState::compose(&reference.inverse(), &self.relative_state(subject, integration)?);
+        let relative = self.subject_in_reference(init, &current)?;
         let state = FrameState::compose(&reference, &relative);
         self.set_state(body, init.values.items(), &state, subject)?;
         self.propagate_state_in_place(body)?;

@@ -122,15 +122,26 @@ impl World {
             });
         }
         let frame_name = format!("{}.{point}", b.name);
-        let integration_frame = b.integration_frame;
+        self.add_body_frame(body, &frame_name, BodyFrameKind::Point(index))
+    }
+
+    /// Adds a body frame of `kind` to `body` under its integration frame; a tree with
+    /// state gives it every item its integrated frame knows.
+    pub(crate) fn add_body_frame(
+        &mut self,
+        body: BodyId,
+        frame_name: &str,
+        kind: BodyFrameKind,
+    ) -> Result<FrameId> {
+        let integration_frame = self.body(body)?.integration_frame;
         let frame = self
             .frames
-            .add_frame(&frame_name, Some(integration_frame), false)?;
+            .add_frame(frame_name, Some(integration_frame), false)?;
         let b = &mut self.bodies[body];
         self.body_frame_owner.insert(frame, (body, b.frames.len()));
         b.frames.push(BodyFrame {
             frame,
-            kind: BodyFrameKind::Point(index),
+            kind,
             items: StateItems::NONE,
         });
         let root = self.root_body(body)?;
@@ -140,6 +151,74 @@ impl World {
             self.propagate_items_from_integrated(root, known);
         }
         Ok(frame)
+    }
+
+    /// Removes the vehicle point `frame` of `body` (one registered from a mass point of the
+    /// body or of a pure mass body on it); the body's other frames keep their state.
+    /// Rules, checked before anything changes: it is a vehicle point of `body`, and no frame
+    /// hangs under it and no kinematic hold refers to it.
+    pub fn remove_vehicle_point(&mut self, body: BodyId, frame: FrameId) -> Result<()> {
+        let name = self.frame_name(frame);
+        self.transaction(
+            || format!("removal of vehicle point '{name}'"),
+            |world| world.remove_vehicle_point_in_transaction(body, frame),
+        )
+    }
+
+    fn remove_vehicle_point_in_transaction(&mut self, body: BodyId, frame: FrameId) -> Result<()> {
+        let b = self.body(body)?;
+        let index = match self.body_frame_owner.get(frame) {
+            Some(&(owner, index)) if owner == body && b.frames[index].kind.is_vehicle_point() => index,
+            _ => {
+                return Err(Error::FrameNotOfBody {
+                    frame: self.frame_name(frame),
+                    body: b.name.clone(),
+                    reason: "it is not a vehicle point of the body".into(),
+                })
+            }
+        };
+        let f = self.frames.get(frame)?;
+        if let Some(&child) = f.children().first() {
+            return Err(Error::HasChildren {
+                kind: "vehicle point",
+                name: f.name().to_string(),
+                count: f.children().len(),
+                first_child: self.frames.name(child)?.to_string(),
+            });
+        }
+        if let Some((_, held)) = self
+            .bodies
+            .iter()
+            .find(|(_, b)| b.kinematic.is_some_and(|k| k.reference == frame))
+        {
+            return Err(Error::InUse {
+                kind: "vehicle point",
+                name: self.frame_name(frame),
+                user: format!("the kinematic hold of body '{}'", held.name),
+                detail: String::new(),
+            });
+        }
+        let root = self.root_body(body)?;
+        // Items set at the point but not yet propagated go to the rest of the tree first.
+        self.propagate_pending(root)?;
+        if self.bodies[root].sources.contains(&Some(frame)) {
+            return Err(Error::InUse {
+                kind: "vehicle point",
+                name: self.frame_name(frame),
+                user: format!("the state of body '{}'", self.bodies[root].name),
+                detail: " (an item set at it waits for its prerequisites: set them first)".into(),
+            });
+        }
+        self.frames.remove_frame(frame)?;
+        self.body_frame_owner.remove(frame);
+        self.derivatives.remove(frame);
+        let b = &mut self.bodies[body];
+        b.frames.remove(index);
+        for (k, later) in b.frames.iter().enumerate().skip(index) {
+            self.body_frame_owner.insert(later.frame, (body, k));
+        }
+        self.bodies[root].frame_offsets = None;
+        Ok(())
     }
 
     /// Replaces a body's core mass properties (a run-time mass change). Composites update;

@@ -5,8 +5,9 @@
 //! `remove_mass_body`).
 
 use super::World;
+use crate::body::BodyFrameKind;
 use crate::error::{Error, Result};
-use crate::handles::{BodyId, MassId};
+use crate::handles::{BodyId, FrameId, MassId};
 use crate::mass::{MassPoint, MassProperties};
 use crate::math::Pose;
 
@@ -87,6 +88,12 @@ impl World {
 
     fn detach_mass_body_in_transaction(&mut self, mass: MassId) -> Result<()> {
         self.check_pure(mass)?;
+        if let Some(frame) = self.vehicle_point_below(mass)? {
+            return Err(Error::HasVehiclePoint {
+                mass_body: self.mass.get(mass)?.name().to_string(),
+                frame: self.frame_name(frame),
+            });
+        }
         let parent = self.mass.get(mass)?.parent().ok_or_else(|| Error::NotAttached {
             kind: "mass body",
             name: self
@@ -107,6 +114,90 @@ impl World {
     pub fn remove_mass_body(&mut self, mass: MassId) -> Result<()> {
         self.check_pure(mass)?;
         self.mass.remove_body(mass)
+    }
+
+    /// Registers the mass point `point` of the pure mass body `mass_body` as a vehicle point
+    /// of `body`: a body frame `<body>.<mass body>.<point>` (DynBody_8.1: a payload's port, a
+    /// tank's sensor). The mass body must hang on `body`'s own mass, directly or through
+    /// other pure mass bodies (not on another DynBody attached to it: register the point on
+    /// that one). The frame follows the mass body's pose on the body; while it exists, the
+    /// mass body (and any pure mass body it hangs through) cannot be detached. If the body's
+    /// tree has initialized state, the frame receives every item the integrated frame knows.
+    pub fn register_mass_body_point(
+        &mut self,
+        body: BodyId,
+        mass_body: MassId,
+        point: &str,
+    ) -> Result<FrameId> {
+        let name = self.body_name_or_handle(body);
+        self.transaction(
+            || format!("vehicle point '{name}' of a mass body's point '{point}'"),
+            |world| world.register_mass_body_point_in_transaction(body, mass_body, point),
+        )
+    }
+
+    fn register_mass_body_point_in_transaction(
+        &mut self,
+        body: BodyId,
+        mass_body: MassId,
+        point: &str,
+    ) -> Result<FrameId> {
+        self.check_pure(mass_body)?;
+        let own_mass = self.body(body)?.mass;
+        let payload = self.mass.get(mass_body)?;
+        let payload_name = payload.name().to_string();
+        payload.point(point)?;
+        let index = payload
+            .points()
+            .iter()
+            .position(|p| p.name() == point)
+            .unwrap_or_default();
+        // The chain from the mass body up to the body's mass: pure mass bodies only.
+        let mut cursor = payload.parent();
+        loop {
+            match cursor {
+                Some(m) if m == own_mass => break,
+                Some(m) if self.mass.get(m)?.owner().is_none() => cursor = self.mass.get(m)?.parent(),
+                _ => {
+                    return Err(Error::InvalidValue {
+                        what: format!("vehicle point '{point}' of mass body '{payload_name}' on body '{}'", self.body(body)?.name),
+                        rule: "the mass body must hang on the body's own mass, directly or through other pure mass bodies (attach it first, or register the point on the DynBody it hangs on)".into(),
+                    })
+                }
+            }
+        }
+        let kind = BodyFrameKind::MassBodyPoint {
+            mass: mass_body,
+            point: index,
+        };
+        let b = self.body(body)?;
+        let frame_name = format!("{}.{payload_name}.{point}", b.name);
+        if b.frames.iter().any(|f| f.kind == kind) {
+            return Err(Error::DuplicateName {
+                kind: "vehicle point",
+                name: frame_name,
+            });
+        }
+        self.add_body_frame(body, &frame_name, kind)
+    }
+
+    /// A vehicle point of any DynBody standing for a mass point of `mass` or of a pure
+    /// mass body below it.
+    fn vehicle_point_below(&self, mass: MassId) -> Result<Option<FrameId>> {
+        for (_, b) in self.bodies.iter() {
+            for f in &b.frames {
+                if let BodyFrameKind::MassBodyPoint { mass: payload, .. } = f.kind {
+                    let mut cursor = Some(payload);
+                    while let Some(m) = cursor {
+                        if m == mass {
+                            return Ok(Some(f.frame));
+                        }
+                        cursor = self.mass.get(m)?.parent();
+                    }
+                }
+            }
+        }
+        Ok(None)
     }
 
     fn check_pure(&self, mass: MassId) -> Result<()> {

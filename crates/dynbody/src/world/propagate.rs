@@ -167,6 +167,21 @@ impl World {
                 Some(p) => *p.pose(),
                 None => Pose::identity(),
             },
+            BodyFrameKind::MassBodyPoint { mass, point } => {
+                // The mass body hangs on the body's mass: its structure's pose in the
+                // root's structure, then the point's pose in it.
+                let Ok(payload) = self.mass.get(mass) else {
+                    return structure_in_root;
+                };
+                let payload_in_root = self
+                    .mass
+                    .structure_pose_in(mass, self.bodies[root].mass)
+                    .unwrap_or_default();
+                return match payload.points().get(point) {
+                    Some(p) => payload_in_root.then(p.pose()),
+                    None => payload_in_root,
+                };
+            }
         };
         structure_in_root.then(&local)
     }
