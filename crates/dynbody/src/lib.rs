@@ -52,6 +52,7 @@ pub mod derived;
 pub mod dynamics;
 pub mod env;
 pub mod error;
+pub mod forces;
 pub mod frame;
 pub mod handles;
 pub mod integ;

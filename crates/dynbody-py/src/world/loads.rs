@@ -27,6 +27,49 @@ impl PyWorld {
         dynbody::scenario::call::add_load(&mut self.world, &spec, "load").py()
     }
 
+    /// Adds an aerodynamic drag model spelled as a ``[[drag]]`` entry of a scenario file: a
+    /// dict (or keyword arguments) with ``body``, ``name`` (unique among the body's loads and
+    /// models), ``planet`` (default ``"Earth"``), ``atmosphere`` (``"exponential"``, Vallado's
+    /// table, the default), ``category`` (default ``"environmental"``), and either ``area``
+    /// (m²) with ``drag_coefficient`` (a cannonball, the force through the composite CoM) or
+    /// ``plates``: a list of ``{area, normal, drag_coefficient, center_of_pressure}`` (m², a
+    /// unit outward normal and m in the structural frame; a plate meets the flow on its
+    /// outward face, so off-centre plates give a torque). The air co-rotates with the
+    /// planet; the drag is evaluated at every integrator stage. ``active`` (default true).
+    ///
+    /// Raises UnknownNameError (body, planet, atmosphere), DuplicateNameError,
+    /// InvalidValueError (an unknown or missing key; area ≤ 0, negative coefficient,
+    /// non-unit normal, no environment), NonFiniteError. Nothing changes on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn add_drag(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: dynbody::scenario::DragSpec = crate::spec::dict_or_kwargs(py, spec, fields, "drag")?;
+        dynbody::scenario::call::add_drag(&mut self.world, &spec, "drag").py()
+    }
+
+    /// Switches the load model ``name`` of ``body`` (e.g. a drag model) on or off. Raises
+    /// UnknownNameError.
+    fn set_load_model_active(&mut self, body: &str, name: &str, active: bool) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        self.world.set_load_model_active(id, name, active).py()
+    }
+
+    /// The names of ``body``'s load models, in the order they were added.
+    fn load_models(&self, body: &str) -> PyResult<Vec<String>> {
+        let id = self.body_id(body)?;
+        Ok(self
+            .world
+            .load_models(id)
+            .py()?
+            .iter()
+            .map(|m| m.name.clone())
+            .collect())
+    }
+
     /// Adds the force ``name`` (N, ``body``'s structural frame, acting through the body's
     /// composite centre of mass; shape (3,)) to ``body``, active. ``category``:
     /// ``"effector"`` (default) or ``"environmental"`` (both transmitted to the body this

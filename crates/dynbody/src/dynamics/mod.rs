@@ -67,8 +67,10 @@ pub struct Accelerations {
 pub struct EnvironmentTerms {
     /// Apparent gravitational acceleration of the composite CoM, m/s², integration-frame axes.
     pub gravity: Vector3,
-    /// Extra torque about the composite CoM (gravity gradient), N·m, X axes.
+    /// Extra torque about the composite CoM (gravity gradient, load models), N·m, X axes.
     pub torque: Vector3,
+    /// Extra force (load models evaluated at the stage), N, X axes.
+    pub force: Vector3,
 }
 
 impl RigidBodyModel {
@@ -113,7 +115,7 @@ impl RigidBodyModel {
             };
         }
         let c = &self.center_of_mass;
-        let non_gravitational_at_com = t_ix.tr_mul(&self.force) / self.mass;
+        let non_gravitational_at_com = t_ix.tr_mul(&(self.force + environment.force)) / self.mass;
         // A composite-integrated body has c = 0: no rigid-body terms, gravity at X's origin.
         let at_origin = *c == Vector3::zeros();
         let hook = match self.gravity {

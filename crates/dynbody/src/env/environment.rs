@@ -326,7 +326,7 @@ impl Environment {
     }
 
     /// The node index of a planet.
-    pub(crate) fn planet_index(&self, name: &str) -> Result<usize> {
+    pub fn planet_index(&self, name: &str) -> Result<usize> {
         self.nodes
             .iter()
             .position(|n| n.kind == NodeKind::Planet && n.name == name)

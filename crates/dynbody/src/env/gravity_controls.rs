@@ -246,6 +246,40 @@ impl Environment {
         }
     }
 
+    /// Node `k` relative to the integration frame `origin` at the snapshot's instant, in the
+    /// integration frame's axes: the position (m) and velocity (m/s) of its centre relative
+    /// to the frame's origin, `T_integration_fixed` (v_fixed = T v), and the fixed frame's
+    /// rotation rate (rad/s, fixed axes). For the models that need a planet at a stage.
+    pub(crate) fn node_relative(
+        &self,
+        k: usize,
+        origin: &IntegrationOrigin,
+        snapshot: &[NodeSnapshot],
+    ) -> (Vector3, Vector3, Matrix3, Vector3) {
+        let s = snapshot.get(k).copied().unwrap_or_default();
+        let (position, velocity) = if origin.node == Some(k) {
+            (-origin.offset, Vector3::zeros())
+        } else {
+            let origin_velocity = origin
+                .node
+                .and_then(|m| snapshot.get(m))
+                .map_or(Vector3::zeros(), |o| o.velocity);
+            (
+                s.position - Self::origin_position(origin, snapshot),
+                s.velocity - origin_velocity,
+            )
+        };
+        match &origin.turned {
+            Some(t) => (
+                t * position,
+                t * velocity,
+                s.to_fixed * t.transpose(),
+                s.fixed_rate,
+            ),
+            None => (position, velocity, s.to_fixed, s.fixed_rate),
+        }
+    }
+
     /// Gravitational acceleration of the integration frame's origin by the active sources
     /// (point masses; see the module doc).
     fn origin_acceleration(

@@ -343,6 +343,10 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
         add_load(&mut world, source, &format!("loads[{i}]"), l)
             .map_err(|e| locator.locate(e, &format!("loads[{i}]")))?;
     }
+    for (i, d) in file.drag.iter().enumerate() {
+        add_drag(&mut world, source, &format!("drag[{i}]"), d)
+            .map_err(|e| locator.locate(e, &format!("drag[{i}]")))?;
+    }
 
     // Events, with their entry and line, in time order (stable: file order at equal times).
     let mut scheduled = Vec::new();
@@ -553,6 +557,55 @@ pub(super) fn add_load(world: &mut World, source: Origin<'_>, entry: &str, l: &L
     let id = located(source, &at, world.add_load(body, &l.name, category, load))?;
     if l.active == Some(false) {
         located(source, &at, world.set_load_active(id, false))?;
+    }
+    Ok(())
+}
+
+/// A `[[drag]]` entry, added to its body.
+pub(super) fn add_drag(world: &mut World, source: Origin<'_>, entry: &str, d: &DragSpec) -> Result<()> {
+    use crate::forces::{Atmosphere, Drag, DragShape, ModelKind, Plate};
+    let at = format!("{entry} '{}.{}'", d.body, d.name);
+    let body = located(source, &at, world.body_id(&d.body))?;
+    let category = match &d.category {
+        Some(c) => located(source, &at, LoadCategory::from_name(c))?,
+        None => LoadCategory::Environmental,
+    };
+    let atmosphere = match &d.atmosphere {
+        Some(a) => located(source, &at, Atmosphere::from_name(a))?,
+        None => Atmosphere::Exponential,
+    };
+    let shape = match (d.area, d.drag_coefficient, &d.plates) {
+        (Some(area), Some(drag_coefficient), None) => DragShape::Cannonball {
+            area,
+            drag_coefficient,
+        },
+        (None, None, Some(plates)) => DragShape::Plates(
+            plates
+                .iter()
+                .map(|p| Plate {
+                    area: p.area,
+                    normal: v3(p.normal),
+                    drag_coefficient: p.drag_coefficient,
+                    center_of_pressure: v3(p.center_of_pressure),
+                })
+                .collect(),
+        ),
+        _ => {
+            return Err(invalid(
+                source,
+                &at,
+                "give area and drag_coefficient (a cannonball), or plates",
+            ))
+        }
+    };
+    let model = ModelKind::Drag(Drag {
+        planet: d.planet.clone().unwrap_or_else(|| "Earth".into()),
+        atmosphere,
+        shape,
+    });
+    located(source, &at, world.add_load_model(body, &d.name, category, model))?;
+    if d.active == Some(false) {
+        located(source, &at, world.set_load_model_active(body, &d.name, false))?;
     }
     Ok(())
 }

@@ -28,6 +28,9 @@ pub struct ScenarioFile {
     /// Loads, all starting at the given value.
     #[serde(default)]
     pub loads: Vec<LoadSpec>,
+    /// Aerodynamic drag models, evaluated at every integrator stage.
+    #[serde(default)]
+    pub drag: Vec<DragSpec>,
     /// Timed events.
     #[serde(default)]
     pub events: Vec<EventSpec>,
@@ -549,6 +552,45 @@ pub struct LoadSpec {
     pub point: Option<[f64; 3]>,
     /// Default true.
     pub active: Option<bool>,
+}
+
+/// `[[drag]]`: aerodynamic drag of a body in a planet's co-rotating atmosphere, evaluated at
+/// every integrator stage: a cannonball (`area`, `drag_coefficient`) or flat `plates`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragSpec {
+    /// The body.
+    pub body: String,
+    /// Unique among the body's loads and models.
+    pub name: String,
+    /// The planet whose atmosphere it is (default `"Earth"`).
+    pub planet: Option<String>,
+    /// `"exponential"` (Vallado's table; the default).
+    pub atmosphere: Option<String>,
+    /// `"environmental"` (default), `"effector"` or `"non_transmitted"`.
+    pub category: Option<String>,
+    /// Cannonball: area, m².
+    pub area: Option<f64>,
+    /// Cannonball: drag coefficient.
+    pub drag_coefficient: Option<f64>,
+    /// Flat plates instead of a cannonball.
+    pub plates: Option<Vec<PlateSpec>>,
+    /// Default true.
+    pub active: Option<bool>,
+}
+
+/// One flat plate of a `[[drag]]` model.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlateSpec {
+    /// Area, m².
+    pub area: f64,
+    /// Outward unit normal, structural frame.
+    pub normal: [f64; 3],
+    /// Drag coefficient.
+    pub drag_coefficient: f64,
+    /// Centre of pressure, m, structural frame.
+    pub center_of_pressure: [f64; 3],
 }
 
 /// `[[events]]`: at `time`, one action.

@@ -14,11 +14,14 @@ use crate::env::{
     BodyGravity, Environment, EnvironmentTime, EphemerisUpdate, IntegrationOrigin, NodeSnapshot,
 };
 use crate::error::{Error, Result};
+use crate::forces::{FrameAtStage, LoadModel, ModelEntry, ModelInput, PlanetAtStage};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
+use crate::loads::Load;
 use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
 use crate::time::Duration;
 use crate::world::environment::SlowTerms;
+use crate::world::StageModel;
 use crate::world::World;
 use std::ops::Range;
 
@@ -34,6 +37,8 @@ struct BodyEnvironment<'a> {
     start_elapsed: f64,
     /// Every stage sees the planets at the step's start (`EphemerisUpdate::PerStep`).
     held_at_start: bool,
+    /// The nodes the load models need (positions and rotations).
+    model_nodes: u64,
     slow: &'a [SlowTerms],
     snapshot: &'a mut [NodeSnapshot],
 }
@@ -56,8 +61,8 @@ impl BodyEnvironment<'_> {
         self.environment.snapshot(
             &time,
             self.slow,
-            self.positions,
-            self.gravity.rotation_mask(),
+            self.positions | self.model_nodes,
+            self.gravity.rotation_mask() | self.model_nodes,
             self.snapshot,
         )?;
         crate::world::environment::environment_terms(
@@ -100,6 +105,82 @@ struct BodyDynamics<'a> {
     model: &'a RigidBodyModel,
     user: TreeUserStates<'a>,
     environment: Option<BodyEnvironment<'a>>,
+    models: StageModels<'a>,
+}
+
+/// The load models of one tree at the stages.
+struct StageModels<'a> {
+    entries: &'a [StageModel],
+    models: &'a slotmap::SecondaryMap<BodyId, Vec<ModelEntry>>,
+}
+
+impl StageModels<'_> {
+    /// The total force (N, X axes) and torque about the composite CoM (N·m, X axes) of the
+    /// models at stage time `t` with the integrated frame X at `state` (`t_ix` its
+    /// attitude), the planets as in `planets` (the environment, the integration frame's
+    /// place in it, and the stage's snapshot). Each model's body frame is its structural
+    /// frame S, fixed in X: `r_S = r + T_IXᵀ p`, `v_S = v + T_IXᵀ (ω × p)`, `T_IS = T_XS T_IX`,
+    /// `ω_S = T_XS ω`; its load in S is carried to X and to the composite CoM `c` as the
+    /// collection of set loads does (a force acts through its body's composite CoM).
+    fn loads(
+        &self,
+        t: f64,
+        state: &RigidState,
+        t_ix: &Matrix3,
+        c: &Vector3,
+        planets: Option<(&Environment, &IntegrationOrigin, &[NodeSnapshot])>,
+    ) -> Result<(Vector3, Vector3)> {
+        let mut force = Vector3::zeros();
+        let mut torque = Vector3::zeros();
+        for e in self.entries {
+            let Some(entry) = self.models.get(e.body).and_then(|m| m.get(e.index)) else {
+                continue;
+            };
+            let body = FrameAtStage {
+                position: state.position + t_ix.tr_mul(&e.origin),
+                velocity: state.velocity + t_ix.tr_mul(&state.ang_vel.cross(&e.origin)),
+                attitude: e.t_xs * t_ix,
+                ang_vel: e.t_xs * state.ang_vel,
+            };
+            let planet = match (entry.planet, planets) {
+                (Some((node, shape)), Some((environment, origin, snapshot))) => {
+                    let (position, velocity, to_fixed, fixed_rate) =
+                        environment.node_relative(node, origin, snapshot);
+                    Some(PlanetAtStage {
+                        position,
+                        velocity,
+                        to_fixed,
+                        fixed_rate,
+                        shape,
+                    })
+                }
+                _ => None,
+            };
+            let load = entry.model.evaluate(&ModelInput {
+                time: t,
+                body,
+                planet: planet.as_ref(),
+            })?;
+            match load {
+                Load::Force(f) => {
+                    let f = e.t_xs.tr_mul(&f);
+                    force += f;
+                    torque += (e.center_of_mass - c).cross(&f);
+                }
+                Load::Torque(tau) => torque += e.t_xs.tr_mul(&tau),
+                Load::Wrench {
+                    force: f,
+                    torque: tau,
+                    point,
+                } => {
+                    let f = e.t_xs.tr_mul(&f);
+                    force += f;
+                    torque += e.t_xs.tr_mul(&tau) + (e.origin + e.t_xs.tr_mul(&point) - c).cross(&f);
+                }
+            }
+        }
+        Ok((force, torque))
+    }
 }
 
 impl Dynamics for BodyDynamics<'_> {
@@ -112,10 +193,21 @@ impl Dynamics for BodyDynamics<'_> {
     ) -> Result<RigidDerivative> {
         self.user.derivative(t, state, extra, extra_derivative);
         let t_ix = *state.attitude.to_rotation_matrix().matrix();
-        let terms = match &mut self.environment {
+        let mut terms = match &mut self.environment {
             Some(e) => e.terms(self.model, t, &state.position, &t_ix)?.0,
             None => EnvironmentTerms::default(),
         };
+        if !self.models.entries.is_empty() {
+            let planets = self
+                .environment
+                .as_ref()
+                .map(|e| (e.environment, &e.origin, &*e.snapshot));
+            let (force, torque) = self
+                .models
+                .loads(t, state, &t_ix, &self.model.center_of_mass, planets)?;
+            terms.force += force;
+            terms.torque += torque;
+        }
         let a = self
             .model
             .accelerations_with(&state.position, &t_ix, &state.ang_vel, &terms);
@@ -220,7 +312,12 @@ impl World {
     fn integrate_root(&mut self, root: BodyId, h: f64, step_start: Option<EnvironmentTime>) -> Result<()> {
         let t = self.clock.elapsed_seconds();
         let model = self.rigid_body_model(root)?;
-        let origin = self.integration_origin(root)?;
+        let models_need_planets = self.gather_stage_models(root);
+        let origin = match self.integration_origin(root)? {
+            Some(o) => Some(o),
+            None if models_need_planets => self.integration_origin_in_environment(root)?,
+            None => None,
+        };
         let frame = self.bodies[root].frames[self.integrated_index(root)].frame;
         let s = *self.frames.get(frame)?.state();
         let mut state = RigidState {
@@ -242,8 +339,15 @@ impl World {
                 })?
             }
         };
-        let environment = match (origin, &self.environment, self.body_gravity.get(root), step_start) {
-            (Some(origin), Some(environment), Some(gravity), Some(step_start)) => Some(BodyEnvironment {
+        let gravity = self.body_gravity.get(root).unwrap_or(&self.no_gravity);
+        let model_nodes = self
+            .stage_models
+            .iter()
+            .filter_map(|e| self.load_models.get(e.body)?.get(e.index)?.planet)
+            .filter(|(node, _)| *node < 64)
+            .fold(0u64, |mask, (node, _)| mask | (1u64 << node));
+        let environment = match (origin, &self.environment, step_start) {
+            (Some(origin), Some(environment), Some(step_start)) => Some(BodyEnvironment {
                 environment,
                 gravity,
                 origin,
@@ -251,6 +355,7 @@ impl World {
                 start: step_start,
                 start_elapsed: t,
                 held_at_start: self.ephemeris_update == EphemerisUpdate::PerStep,
+                model_nodes,
                 slow: &self.environment_slow,
                 snapshot: &mut self.environment_snapshot,
             }),
@@ -271,6 +376,10 @@ impl World {
                     model: &model,
                     user,
                     environment,
+                    models: StageModels {
+                        entries: &self.stage_models,
+                        models: &self.load_models,
+                    },
                 },
             )
             .map_err(|error| Error::InBody {
@@ -495,11 +604,40 @@ impl World {
         // Environment terms at the committed state; the planets are at the step's end. (The
         // last stage evaluated gravity near this point, so an evaluation error here is not
         // expected; if one occurs the derivatives are left out rather than half-committed.)
-        let (terms, environment_gradient) = match self.environment_terms_now(root, model, &s.position, &t_ix)
-        {
-            Ok(x) => x,
-            Err(_) => return,
-        };
+        let (mut terms, environment_gradient) =
+            match self.environment_terms_now(root, model, &s.position, &t_ix) {
+                Ok(x) => x,
+                Err(_) => return,
+            };
+        // The load models at the committed state (the planets at the step's end).
+        self.gather_stage_models(root);
+        if !self.stage_models.is_empty() {
+            let Ok(origin) = self.integration_origin_in_environment(root) else {
+                return;
+            };
+            let planets = match (&self.environment, &origin) {
+                (Some(e), Some(o)) => Some((e, o, &self.environment_snapshot[..])),
+                _ => None,
+            };
+            let models = StageModels {
+                entries: &self.stage_models,
+                models: &self.load_models,
+            };
+            let state = RigidState {
+                position: s.position,
+                velocity: s.velocity,
+                attitude: *s.attitude().as_unit_quaternion(),
+                ang_vel: s.ang_vel,
+            };
+            let t = self.clock.elapsed_seconds();
+            match models.loads(t, &state, &t_ix, &model.center_of_mass, planets) {
+                Ok((force, torque)) => {
+                    terms.force += force;
+                    terms.torque += torque;
+                }
+                Err(_) => return,
+            }
+        }
         let acc: Accelerations = model.accelerations_with(&s.position, &t_ix, &s.ang_vel, &terms);
         let gradient = model.gravity.gradient(&r_cm) + environment_gradient;
         let pose_x_inverse: Pose = self.pose_in_root_structure(root, root, integrated).inverse();

@@ -124,12 +124,24 @@ impl World {
     /// has active gravity controls (`None`: no environment gravity acts on it). Errors when
     /// the integration frame is not connected to the environment's root.
     pub(crate) fn integration_origin(&self, root: BodyId) -> Result<Option<IntegrationOrigin>> {
-        let (Some(environment), Some(gravity)) = (&self.environment, self.body_gravity.get(root)) else {
+        let Some(gravity) = self.body_gravity.get(root) else {
             return Ok(None);
         };
         if !gravity.any_active() {
             return Ok(None);
         }
+        self.integration_origin_in_environment(root)
+    }
+
+    /// Where `root`'s integration frame sits among the environment's nodes, whatever its
+    /// gravity (`None`: no environment).
+    pub(crate) fn integration_origin_in_environment(
+        &self,
+        root: BodyId,
+    ) -> Result<Option<IntegrationOrigin>> {
+        let Some(environment) = &self.environment else {
+            return Ok(None);
+        };
         let integration = self.bodies[root].integration_frame;
         // The nearest ancestor (or self) that is a node frame or the root.
         let mut cursor = Some(integration);
@@ -328,6 +340,7 @@ pub(crate) fn environment_terms(
         crate::dynamics::EnvironmentTerms {
             gravity: g.acceleration,
             torque,
+            force: Vector3::zeros(),
         },
         g.gradient,
     ))

@@ -22,6 +22,7 @@ mod detach;
 pub(crate) mod environment;
 mod frame_switch;
 mod kinematic;
+mod load_models;
 mod loads;
 mod mass_bodies;
 mod propagate;
@@ -30,6 +31,7 @@ mod set_state;
 mod transaction;
 mod user_states;
 
+pub(crate) use load_models::StageModel;
 pub use user_states::{UserStateDerivative, UserStates};
 
 use std::collections::HashMap;
@@ -94,6 +96,15 @@ pub struct World {
     pub(crate) ephemeris_update: crate::env::EphemerisUpdate,
     /// Gravity controls per body.
     pub(crate) body_gravity: SecondaryMap<BodyId, crate::env::BodyGravity>,
+    /// Load models per body ([`crate::forces`]), evaluated at every stage.
+    #[serde(default)]
+    pub(crate) load_models: SecondaryMap<BodyId, Vec<crate::forces::ModelEntry>>,
+    /// Step scratch: the active models of the tree being integrated.
+    #[serde(skip)]
+    pub(crate) stage_models: Vec<load_models::StageModel>,
+    /// No gravity controls: the environment of a body with load models but no gravity.
+    #[serde(skip)]
+    pub(crate) no_gravity: crate::env::BodyGravity,
     /// Environment scratch: slow Earth-orientation terms of the current step.
     #[serde(skip)]
     pub(crate) environment_slow: Vec<environment::SlowTerms>,
@@ -146,6 +157,9 @@ impl Default for World {
             environment: None,
             ephemeris_update: Default::default(),
             body_gravity: Default::default(),
+            load_models: Default::default(),
+            stage_models: Vec::new(),
+            no_gravity: Default::default(),
             environment_slow: Vec::new(),
             environment_snapshot: Vec::new(),
             environment_slow_time: None,

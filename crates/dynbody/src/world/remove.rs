@@ -62,6 +62,7 @@ impl World {
         self.integrators.remove(body);
         self.user_states.remove(body);
         self.body_gravity.remove(body);
+        self.load_models.remove(body);
         let name = self.bodies[body].name.clone();
         self.body_names.remove(&name);
         self.bodies.remove(body);

@@ -1,0 +1,119 @@
+//! Load models: forces and torques that depend on the state and are evaluated at every
+//! integrator stage (spec §4.2.1: JEOD collects the effector and environment loads at every
+//! derivative evaluation), as opposed to the set values of [`crate::loads`], which stay
+//! constant over a step.
+//!
+//! A model is a [`LoadModel`]: given the stage's time and the state of its body's structural
+//! frame (and of the planets it asked for), it returns a [`Load`] in that frame — a force
+//! through the body's composite CoM, a torque, or a wrench at a point — which is collected
+//! with the rules of [`crate::loads`] (its category decides whether a child transmits it to
+//! its parent). Evaluation allocates nothing. The built-in models are [`ModelKind`]s:
+//! aerodynamic drag on a cannonball or on flat plates ([`drag`]) in an atmosphere that
+//! co-rotates with its planet ([`atmosphere`]).
+
+pub mod atmosphere;
+pub mod drag;
+
+use serde::{Deserialize, Serialize};
+
+pub use atmosphere::Atmosphere;
+pub use drag::{Drag, DragShape, Plate};
+
+use crate::derived::PlanetShape;
+use crate::error::Result;
+use crate::loads::{Load, LoadCategory};
+use crate::math::{Matrix3, Vector3};
+
+/// The state of a body's structural frame S at a stage, relative to the body's integration
+/// frame I.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameAtStage {
+    /// Position of S's origin, m, I axes.
+    pub position: Vector3,
+    /// Velocity of S's origin, m/s, I axes.
+    pub velocity: Vector3,
+    /// `T_I_S` (v_S = T v_I).
+    pub attitude: Matrix3,
+    /// Angular velocity of S relative to I, rad/s, S axes.
+    pub ang_vel: Vector3,
+}
+
+/// A planet at a stage, relative to the integration frame I (axes of I).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanetAtStage {
+    /// Position of the planet's centre relative to I's origin, m, I axes.
+    pub position: Vector3,
+    /// Its velocity, m/s, I axes.
+    pub velocity: Vector3,
+    /// `T_I_fixed`: planet-fixed axes from I axes (v_fixed = T v_I).
+    pub to_fixed: Matrix3,
+    /// Angular velocity of the planet-fixed frame relative to the planet's inertial frame,
+    /// rad/s, planet-fixed axes.
+    pub fixed_rate: Vector3,
+    /// The planet's reference surface (heights are measured above it).
+    pub shape: PlanetShape,
+}
+
+/// What a model sees at a stage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelInput<'a> {
+    /// Stage time, s since the start of the simulation.
+    pub time: f64,
+    /// The body's structural frame.
+    pub body: FrameAtStage,
+    /// The planet the model named, if any.
+    pub planet: Option<&'a PlanetAtStage>,
+}
+
+/// A state-dependent load on one body, evaluated at every integrator stage.
+pub trait LoadModel {
+    /// The load (in the body's structural frame) at this stage. It must not allocate.
+    fn evaluate(&self, input: &ModelInput<'_>) -> Result<Load>;
+}
+
+/// The built-in models.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum ModelKind {
+    /// Aerodynamic drag (and, for off-centre plates, torque).
+    Drag(Drag),
+}
+
+impl ModelKind {
+    /// The planet the model needs, by name.
+    pub fn planet(&self) -> Option<&str> {
+        match self {
+            ModelKind::Drag(d) => Some(&d.planet),
+        }
+    }
+
+    /// `"drag"`.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ModelKind::Drag(_) => "drag",
+        }
+    }
+}
+
+impl LoadModel for ModelKind {
+    fn evaluate(&self, input: &ModelInput<'_>) -> Result<Load> {
+        match self {
+            ModelKind::Drag(d) => d.evaluate(input),
+        }
+    }
+}
+
+/// One model on one body: its name (unique among the body's loads and models), category,
+/// active flag, and the environment node of its planet (resolved when it is added).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelEntry {
+    /// Unique within the body, together with its loads.
+    pub name: String,
+    /// Collection category.
+    pub category: LoadCategory,
+    /// Inactive models are not evaluated.
+    pub active: bool,
+    /// The model.
+    pub model: ModelKind,
+    /// The environment node of the model's planet and its shape.
+    pub(crate) planet: Option<(usize, PlanetShape)>,
+}
