@@ -72,6 +72,13 @@ def test_plates_give_the_force_and_the_torque_r_cross_f():
     tau_scale = np.linalg.norm(torque)
     np.testing.assert_allclose(MOMENTS * d.angular_acceleration, torque, rtol=0, atol=1e-12 * tau_scale)
     assert tau_scale > 1e-5
+    # The collected loads (what `<body>.composite_body.environmental_force` records) hold the
+    # model's force and torque in its category.
+    c = w.collected_loads("sat")
+    np.testing.assert_allclose(c.environmental.force, force, rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(c.environmental.torque, torque, rtol=0, atol=1e-12 * tau_scale)
+    np.testing.assert_array_equal(c.effector.force, np.zeros(3))
+    np.testing.assert_allclose(c.total_force, force, rtol=0, atol=1e-12 * scale)
 
 
 def test_a_cannonball_pulls_through_the_com_against_the_relative_flow():

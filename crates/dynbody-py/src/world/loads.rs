@@ -51,6 +51,29 @@ impl PyWorld {
         dynbody::scenario::call::add_drag(&mut self.world, &spec, "drag").py()
     }
 
+    /// Adds a solar radiation pressure model spelled as a ``[[solar_radiation]]`` entry: a
+    /// dict (or keyword arguments) with ``body``, ``name``, ``occulters`` (planets whose
+    /// conical umbra and penumbra shadow the body; default the Earth and the Moon, those
+    /// installed), ``category`` (default ``"environmental"``), and either ``area`` (m²) with
+    /// ``coefficient`` (C_R, 0 to 2; a cannonball) or ``plates``: a list of ``{area, normal,
+    /// specular, diffuse, center_of_pressure}`` (reflectivities ≥ 0 summing to ≤ 1; the
+    /// rest is absorbed). The pressure is 1361 W/m² / c at 1 AU, scaled by the inverse square
+    /// of the distance from the Sun, which must be installed. ``active`` (default true).
+    ///
+    /// Raises UnknownNameError (body, Sun, occulter), DuplicateNameError, InvalidValueError
+    /// (an unknown or missing key; a bad parameter). Nothing changes on error.
+    #[pyo3(signature = (spec=None, **fields))]
+    fn add_solar_radiation(
+        &mut self,
+        py: Python<'_>,
+        spec: Option<&Bound<'_, PyAny>>,
+        fields: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<()> {
+        let spec: dynbody::scenario::SolarRadiationSpec =
+            crate::spec::dict_or_kwargs(py, spec, fields, "solar_radiation")?;
+        dynbody::scenario::call::add_solar_radiation(&mut self.world, &spec, "solar_radiation").py()
+    }
+
     /// Switches the load model ``name`` of ``body`` (e.g. a drag model) on or off. Raises
     /// UnknownNameError.
     fn set_load_model_active(&mut self, body: &str, name: &str, active: bool) -> PyResult<()> {

@@ -116,7 +116,7 @@ impl Drag {
 
 impl LoadModel for Drag {
     fn evaluate(&self, input: &ModelInput<'_>) -> Result<Load> {
-        let planet = input.planet.ok_or_else(|| Error::InvalidValue {
+        let planet = input.planets.first().ok_or_else(|| Error::InvalidValue {
             what: format!("drag in the atmosphere of '{}'", self.planet),
             rule: "the planet's state is not available at this stage (internal inconsistency)".into(),
         })?;

@@ -9,15 +9,18 @@
 //! with the rules of [`crate::loads`] (its category decides whether a child transmits it to
 //! its parent). Evaluation allocates nothing. The built-in models are [`ModelKind`]s:
 //! aerodynamic drag on a cannonball or on flat plates ([`drag`]) in an atmosphere that
-//! co-rotates with its planet ([`atmosphere`]).
+//! co-rotates with its planet ([`atmosphere`]), and solar radiation pressure with conical
+//! shadows ([`radiation`]).
 
 pub mod atmosphere;
 pub mod drag;
+pub mod radiation;
 
 use serde::{Deserialize, Serialize};
 
 pub use atmosphere::Atmosphere;
 pub use drag::{Drag, DragShape, Plate};
+pub use radiation::{RadiationShape, ReflectingPlate, SolarRadiation, SUN_RADIUS};
 
 use crate::derived::PlanetShape;
 use crate::error::Result;
@@ -61,8 +64,23 @@ pub struct ModelInput<'a> {
     pub time: f64,
     /// The body's structural frame.
     pub body: FrameAtStage,
-    /// The planet the model named, if any.
-    pub planet: Option<&'a PlanetAtStage>,
+    /// The planets the model named ([`ModelKind::planets`]), in its order.
+    pub planets: &'a [PlanetAtStage],
+}
+
+/// Largest number of planets one model may name.
+pub const MAX_MODEL_PLANETS: usize = 4;
+
+impl PlanetAtStage {
+    /// A placeholder (a planet at the origin, at rest, not rotating, a unit sphere) for
+    /// scratch arrays.
+    pub const PLACEHOLDER: PlanetAtStage = PlanetAtStage {
+        position: Vector3::new(0.0, 0.0, 0.0),
+        velocity: Vector3::new(0.0, 0.0, 0.0),
+        to_fixed: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+        fixed_rate: Vector3::new(0.0, 0.0, 0.0),
+        shape: PlanetShape::Spherical { radius: 1.0 },
+    };
 }
 
 /// A state-dependent load on one body, evaluated at every integrator stage.
@@ -76,20 +94,35 @@ pub trait LoadModel {
 pub enum ModelKind {
     /// Aerodynamic drag (and, for off-centre plates, torque).
     Drag(Drag),
+    /// Solar radiation pressure with conical shadows.
+    SolarRadiation(SolarRadiation),
 }
 
 impl ModelKind {
-    /// The planet the model needs, by name.
-    pub fn planet(&self) -> Option<&str> {
+    /// The planets the model needs, by name (at most [`MAX_MODEL_PLANETS`]), in the order
+    /// [`ModelInput::planets`] gives them.
+    pub fn planets(&self) -> Vec<&str> {
         match self {
-            ModelKind::Drag(d) => Some(&d.planet),
+            ModelKind::Drag(d) => vec![d.planet.as_str()],
+            ModelKind::SolarRadiation(r) => std::iter::once("Sun")
+                .chain(r.occulters.iter().map(String::as_str))
+                .collect(),
         }
     }
 
-    /// `"drag"`.
+    /// `"drag"`, `"solar radiation"`.
     pub fn kind(&self) -> &'static str {
         match self {
             ModelKind::Drag(_) => "drag",
+            ModelKind::SolarRadiation(_) => "solar radiation",
+        }
+    }
+
+    /// Checks the parameters (a typed error naming `what` and the rule).
+    pub fn validate(&self, what: &str) -> Result<()> {
+        match self {
+            ModelKind::Drag(d) => d.validate(what),
+            ModelKind::SolarRadiation(r) => r.validate(what),
         }
     }
 }
@@ -98,12 +131,13 @@ impl LoadModel for ModelKind {
     fn evaluate(&self, input: &ModelInput<'_>) -> Result<Load> {
         match self {
             ModelKind::Drag(d) => d.evaluate(input),
+            ModelKind::SolarRadiation(r) => r.evaluate(input),
         }
     }
 }
 
 /// One model on one body: its name (unique among the body's loads and models), category,
-/// active flag, and the environment node of its planet (resolved when it is added).
+/// active flag, and the environment nodes of its planets (resolved when it is added).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModelEntry {
     /// Unique within the body, together with its loads.
@@ -114,6 +148,6 @@ pub struct ModelEntry {
     pub active: bool,
     /// The model.
     pub model: ModelKind,
-    /// The environment node of the model's planet and its shape.
-    pub(crate) planet: Option<(usize, PlanetShape)>,
+    /// The environment nodes of the model's planets and their shapes.
+    pub(crate) planets: Vec<(usize, PlanetShape)>,
 }

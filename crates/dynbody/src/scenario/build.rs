@@ -347,6 +347,10 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
         add_drag(&mut world, source, &format!("drag[{i}]"), d)
             .map_err(|e| locator.locate(e, &format!("drag[{i}]")))?;
     }
+    for (i, r) in file.solar_radiation.iter().enumerate() {
+        add_solar_radiation(&mut world, source, &format!("solar_radiation[{i}]"), r)
+            .map_err(|e| locator.locate(e, &format!("solar_radiation[{i}]")))?;
+    }
 
     // Events, with their entry and line, in time order (stable: file order at equal times).
     let mut scheduled = Vec::new();
@@ -606,6 +610,58 @@ pub(super) fn add_drag(world: &mut World, source: Origin<'_>, entry: &str, d: &D
     located(source, &at, world.add_load_model(body, &d.name, category, model))?;
     if d.active == Some(false) {
         located(source, &at, world.set_load_model_active(body, &d.name, false))?;
+    }
+    Ok(())
+}
+
+/// A `[[solar_radiation]]` entry, added to its body.
+pub(super) fn add_solar_radiation(
+    world: &mut World,
+    source: Origin<'_>,
+    entry: &str,
+    r: &SolarRadiationSpec,
+) -> Result<()> {
+    use crate::forces::{ModelKind, RadiationShape, ReflectingPlate, SolarRadiation};
+    let at = format!("{entry} '{}.{}'", r.body, r.name);
+    let body = located(source, &at, world.body_id(&r.body))?;
+    let category = match &r.category {
+        Some(c) => located(source, &at, LoadCategory::from_name(c))?,
+        None => LoadCategory::Environmental,
+    };
+    let shape = match (r.area, r.coefficient, &r.plates) {
+        (Some(area), Some(coefficient), None) => RadiationShape::Cannonball { area, coefficient },
+        (None, None, Some(plates)) => RadiationShape::Plates(
+            plates
+                .iter()
+                .map(|p| ReflectingPlate {
+                    area: p.area,
+                    normal: v3(p.normal),
+                    specular: p.specular,
+                    diffuse: p.diffuse,
+                    center_of_pressure: v3(p.center_of_pressure),
+                })
+                .collect(),
+        ),
+        _ => {
+            return Err(invalid(
+                source,
+                &at,
+                "give area and coefficient (a cannonball), or plates",
+            ))
+        }
+    };
+    let occulters = match &r.occulters {
+        Some(list) => list.clone(),
+        None => ["Earth", "Moon"]
+            .into_iter()
+            .filter(|p| world.environment().is_some_and(|e| e.planet_index(p).is_ok()))
+            .map(String::from)
+            .collect(),
+    };
+    let model = ModelKind::SolarRadiation(SolarRadiation { occulters, shape });
+    located(source, &at, world.add_load_model(body, &r.name, category, model))?;
+    if r.active == Some(false) {
+        located(source, &at, world.set_load_model_active(body, &r.name, false))?;
     }
     Ok(())
 }

@@ -75,6 +75,15 @@ pub fn add_drag(world: &mut World, spec: &DragSpec, what: &str) -> Result<()> {
     )
 }
 
+/// Adds a solar radiation pressure model (a `[[solar_radiation]]` entry) to its body;
+/// `what` names it in errors.
+pub fn add_solar_radiation(world: &mut World, spec: &SolarRadiationSpec, what: &str) -> Result<()> {
+    world.transaction(
+        || what.to_string(),
+        |world| build::add_solar_radiation(world, Origin::Call, what, spec),
+    )
+}
+
 /// The scheduled actions of an event (an `[[events]]` entry; a `set_load` with `active`
 /// gives two), checked against `world` as it is now, for a run of `duration`; `what` names
 /// it in errors. Give them to [`Simulation::add_events`].

@@ -31,6 +31,9 @@ pub struct ScenarioFile {
     /// Aerodynamic drag models, evaluated at every integrator stage.
     #[serde(default)]
     pub drag: Vec<DragSpec>,
+    /// Solar radiation pressure models, evaluated at every integrator stage.
+    #[serde(default)]
+    pub solar_radiation: Vec<SolarRadiationSpec>,
     /// Timed events.
     #[serde(default)]
     pub events: Vec<EventSpec>,
@@ -577,6 +580,46 @@ pub struct DragSpec {
     pub plates: Option<Vec<PlateSpec>>,
     /// Default true.
     pub active: Option<bool>,
+}
+
+/// `[[solar_radiation]]`: solar radiation pressure on a body, shadowed by the `occulters`
+/// (conical umbra and penumbra), evaluated at every integrator stage: a cannonball (`area`,
+/// `coefficient`) or flat `plates`. Needs the Sun among the planets.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolarRadiationSpec {
+    /// The body.
+    pub body: String,
+    /// Unique among the body's loads and models.
+    pub name: String,
+    /// The occulting bodies (default: the Earth and the Moon, those installed).
+    pub occulters: Option<Vec<String>>,
+    /// `"environmental"` (default), `"effector"` or `"non_transmitted"`.
+    pub category: Option<String>,
+    /// Cannonball: area, m².
+    pub area: Option<f64>,
+    /// Cannonball: radiation pressure coefficient C_R (1 absorbing … 2 mirror).
+    pub coefficient: Option<f64>,
+    /// Flat plates instead of a cannonball.
+    pub plates: Option<Vec<ReflectingPlateSpec>>,
+    /// Default true.
+    pub active: Option<bool>,
+}
+
+/// One flat plate of a `[[solar_radiation]]` model.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReflectingPlateSpec {
+    /// Area, m².
+    pub area: f64,
+    /// Outward unit normal, structural frame.
+    pub normal: [f64; 3],
+    /// Specular reflectivity.
+    pub specular: f64,
+    /// Diffuse reflectivity.
+    pub diffuse: f64,
+    /// Centre of pressure, m, structural frame.
+    pub center_of_pressure: [f64; 3],
 }
 
 /// One flat plate of a `[[drag]]` model.

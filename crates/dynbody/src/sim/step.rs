@@ -14,15 +14,15 @@ use crate::env::{
     BodyGravity, Environment, EnvironmentTime, EphemerisUpdate, IntegrationOrigin, NodeSnapshot,
 };
 use crate::error::{Error, Result};
-use crate::forces::{FrameAtStage, LoadModel, ModelEntry, ModelInput, PlanetAtStage};
+use crate::forces::{FrameAtStage, LoadModel, ModelEntry, ModelInput, PlanetAtStage, MAX_MODEL_PLANETS};
 use crate::handles::BodyId;
 use crate::integ::{Dynamics, Integrator, RigidDerivative, RigidState};
 use crate::loads::Load;
 use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
 use crate::time::Duration;
 use crate::world::environment::SlowTerms;
-use crate::world::StageModel;
 use crate::world::World;
+use crate::world::{planets_at_stage, StageModel};
 use std::ops::Range;
 
 /// The environment as one root body sees it during a step.
@@ -142,24 +142,17 @@ impl StageModels<'_> {
                 attitude: e.t_xs * t_ix,
                 ang_vel: e.t_xs * state.ang_vel,
             };
-            let planet = match (entry.planet, planets) {
-                (Some((node, shape)), Some((environment, origin, snapshot))) => {
-                    let (position, velocity, to_fixed, fixed_rate) =
-                        environment.node_relative(node, origin, snapshot);
-                    Some(PlanetAtStage {
-                        position,
-                        velocity,
-                        to_fixed,
-                        fixed_rate,
-                        shape,
-                    })
-                }
-                _ => None,
-            };
+            let mut buffer = [PlanetAtStage::PLACEHOLDER; MAX_MODEL_PLANETS];
+            let n = planets_at_stage(
+                entry,
+                planets.map(|(e, o, _)| (e, o)),
+                planets.map_or(&[], |(_, _, s)| s),
+                &mut buffer,
+            );
             let load = entry.model.evaluate(&ModelInput {
                 time: t,
                 body,
-                planet: planet.as_ref(),
+                planets: &buffer[..n],
             })?;
             match load {
                 Load::Force(f) => {
@@ -343,7 +336,8 @@ impl World {
         let model_nodes = self
             .stage_models
             .iter()
-            .filter_map(|e| self.load_models.get(e.body)?.get(e.index)?.planet)
+            .filter_map(|e| self.load_models.get(e.body)?.get(e.index))
+            .flat_map(|m| m.planets.iter())
             .filter(|(node, _)| *node < 64)
             .fold(0u64, |mask, (node, _)| mask | (1u64 << node));
         let environment = match (origin, &self.environment, step_start) {

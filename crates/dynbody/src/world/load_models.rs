@@ -48,20 +48,33 @@ impl World {
                 name: format!("{}.{name}", b.name),
             });
         }
-        match &model {
-            ModelKind::Drag(d) => d.validate(&label)?,
+        model.validate(&label)?;
+        let mut planets = Vec::new();
+        for planet in model.planets() {
+            let env = self.environment().ok_or_else(|| Error::InvalidValue {
+                what: label.clone(),
+                rule: format!("it needs an environment with the planet '{planet}' (set_environment)"),
+            })?;
+            let node = env.planet_index(planet)?;
+            let shape = if crate::env::naif_id(planet) == Some(10) {
+                crate::derived::PlanetShape::Spherical {
+                    radius: crate::forces::SUN_RADIUS,
+                }
+            } else {
+                crate::actions::default_shape(env, planet)?
+            };
+            planets.push((node, shape));
         }
-        let planet = match model.planet() {
-            None => None,
-            Some(planet) => {
-                let env = self.environment().ok_or_else(|| Error::InvalidValue {
-                    what: label.clone(),
-                    rule: format!("it needs an environment with the planet '{planet}' (set_environment)"),
-                })?;
-                let node = env.planet_index(planet)?;
-                Some((node, crate::actions::default_shape(env, planet)?))
-            }
-        };
+        if planets.len() > crate::forces::MAX_MODEL_PLANETS {
+            return Err(Error::InvalidValue {
+                what: label,
+                rule: format!(
+                    "it names {} planets; at most {}",
+                    planets.len(),
+                    crate::forces::MAX_MODEL_PLANETS
+                ),
+            });
+        }
         if !self.load_models.contains_key(body) {
             self.load_models.insert(body, Vec::new());
         }
@@ -71,7 +84,7 @@ impl World {
                 category,
                 active: true,
                 model,
-                planet,
+                planets,
             });
         }
         Ok(())
@@ -98,6 +111,63 @@ impl World {
         Ok(self.load_models.get(body).map_or(&[], |m| m.as_slice()))
     }
 
+    /// The loads of the active models of `root`'s tree at the current state (each body's
+    /// structural frame relative to the root's integration frame) and the planets as they
+    /// are now: `(body, category, load in the body's structural frame)`. Allocates (for
+    /// queries and recordings, not the step).
+    pub(crate) fn model_loads_now(
+        &self,
+        root: BodyId,
+    ) -> Result<Vec<(BodyId, LoadCategory, crate::loads::Load)>> {
+        let mut out = Vec::new();
+        if self.load_models.is_empty() {
+            return Ok(out);
+        }
+        let integration = self.bodies[root].integration_frame;
+        let origin = self.integration_origin_in_environment(root)?;
+        for &body in &self.bodies[root].tree {
+            let Some(models) = self.load_models.get(body) else {
+                continue;
+            };
+            if !models.iter().any(|m| m.active) {
+                continue;
+            }
+            if !self.bodies[body].frames[crate::body::STRUCTURE]
+                .items
+                .contains(crate::body::StateItems::ALL)
+            {
+                continue;
+            }
+            let s = self.relative_state(self.bodies[body].structure(), integration)?;
+            let frame = crate::forces::FrameAtStage {
+                position: s.position,
+                velocity: s.velocity,
+                attitude: *s.matrix(),
+                ang_vel: s.ang_vel,
+            };
+            for m in models.iter().filter(|m| m.active) {
+                let mut buffer =
+                    [crate::forces::PlanetAtStage::PLACEHOLDER; crate::forces::MAX_MODEL_PLANETS];
+                let n = planets_at_stage(
+                    m,
+                    self.environment.as_ref().zip(origin.as_ref()),
+                    &self.environment_snapshot,
+                    &mut buffer,
+                );
+                let load = crate::forces::LoadModel::evaluate(
+                    &m.model,
+                    &crate::forces::ModelInput {
+                        time: self.clock.elapsed_seconds(),
+                        body: frame,
+                        planets: &buffer[..n],
+                    },
+                )?;
+                out.push((body, m.category, load));
+            }
+        }
+        Ok(out)
+    }
+
     /// Fills the scratch `stage_models` with the active models of `root`'s tree that act on
     /// the root: all of the root's own, and those of attached bodies whose category is
     /// transmitted (spec §3.1.1.8). Returns whether any of them needs a planet.
@@ -121,7 +191,7 @@ impl World {
                 if !m.active || (body != root && m.category == LoadCategory::NonTransmitted) {
                     continue;
                 }
-                needs_planet |= m.planet.is_some();
+                needs_planet |= !m.planets.is_empty();
                 self.stage_models.push(StageModel {
                     body,
                     index,
@@ -133,4 +203,31 @@ impl World {
         }
         needs_planet
     }
+}
+
+/// Fills `buffer` with the planets of `entry` relative to the integration frame (`place`:
+/// the environment and the integration frame's place in it; `None`: no environment, no
+/// planets) as in `snapshot`; returns how many.
+pub(crate) fn planets_at_stage(
+    entry: &ModelEntry,
+    place: Option<(&crate::env::Environment, &crate::env::IntegrationOrigin)>,
+    snapshot: &[crate::env::NodeSnapshot],
+    buffer: &mut [crate::forces::PlanetAtStage; crate::forces::MAX_MODEL_PLANETS],
+) -> usize {
+    let Some((environment, origin)) = place else {
+        return 0;
+    };
+    let mut n = 0;
+    for (slot, &(node, shape)) in buffer.iter_mut().zip(&entry.planets) {
+        let (position, velocity, to_fixed, fixed_rate) = environment.node_relative(node, origin, snapshot);
+        *slot = crate::forces::PlanetAtStage {
+            position,
+            velocity,
+            to_fixed,
+            fixed_rate,
+            shape,
+        };
+        n += 1;
+    }
+    n
 }

@@ -81,9 +81,12 @@ impl World {
     /// Collects the loads of `body`'s whole tree now and returns `body`'s sums (per
     /// category, structural frame, torques about its composite CoM, children's transmitted
     /// loads included).
+    /// The load models of the tree (evaluated at the current state and planets) are
+    /// included, each in its category, as if it were a set load of its body.
     pub fn collected_loads(&mut self, body: BodyId) -> Result<CollectedLoads> {
         let root = self.root_body(body)?;
-        self.collect_loads(root);
+        let models = self.model_loads_now(root)?;
+        self.collect_loads_with(root, &models);
         Ok(self.bodies[body].collected)
     }
 
@@ -101,9 +104,19 @@ impl World {
     /// [`CollectedLoads`]; returns the root's. Allocation-free (the tree's pre-order list is
     /// walked backwards, so children come before parents).
     pub(crate) fn collect_loads(&mut self, root: BodyId) -> CollectedLoads {
+        self.collect_loads_with(root, &[])
+    }
+
+    /// [`Self::collect_loads`] with extra loads `(body, category, load)` counted as active
+    /// loads of their bodies (the load models' values at one state).
+    pub(crate) fn collect_loads_with(
+        &mut self,
+        root: BodyId,
+        extra: &[(BodyId, LoadCategory, Load)],
+    ) -> CollectedLoads {
         for k in (0..self.bodies[root].tree.len()).rev() {
             let body = self.bodies[root].tree[k];
-            let collected = self.collect_own_and_children(body);
+            let collected = self.collect_own_and_children(body, extra);
             self.bodies[body].collected = collected;
         }
         self.bodies[root].collected
@@ -111,16 +124,30 @@ impl World {
 
     /// One body's sums: its own active loads about its composite CoM, plus the transmitted
     /// categories of its (already collected) children, eqs. 3.7 and 3.10.
-    fn collect_own_and_children(&self, body: BodyId) -> CollectedLoads {
+    fn collect_own_and_children(
+        &self,
+        body: BodyId,
+        extra: &[(BodyId, LoadCategory, Load)],
+    ) -> CollectedLoads {
         let b = &self.bodies[body];
         let Ok(node) = self.mass.get(b.mass) else {
             return CollectedLoads::default();
         };
         let com = *node.composite().position();
         let mut sums = CollectedLoads::default();
-        for l in b.loads.loads.iter().filter(|l| l.active) {
-            let c = l.category.index();
-            match l.load {
+        let own = b
+            .loads
+            .loads
+            .iter()
+            .filter(|l| l.active)
+            .map(|l| (l.category, l.load));
+        let models = extra
+            .iter()
+            .filter(|(b, _, _)| *b == body)
+            .map(|(_, c, l)| (*c, *l));
+        for (category, load) in own.chain(models) {
+            let c = category.index();
+            match load {
                 Load::Force(f) => sums.force[c] += f,
                 Load::Torque(t) => sums.torque[c] += t,
                 Load::Wrench { force, torque, point } => {

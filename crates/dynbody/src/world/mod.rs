@@ -31,7 +31,7 @@ mod set_state;
 mod transaction;
 mod user_states;
 
-pub(crate) use load_models::StageModel;
+pub(crate) use load_models::{planets_at_stage, StageModel};
 pub use user_states::{UserStateDerivative, UserStates};
 
 use std::collections::HashMap;
