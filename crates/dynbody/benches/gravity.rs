@@ -13,6 +13,10 @@
 //!   moved every step), against a hand-written RK4 loop of the same physics on raw arrays
 //!   that calls the same ephemeris, Earth-rotation and field routines directly. Needs
 //!   `DYNBODY_DE421` (set by `make bench`); without it this group is skipped with a note.
+//!   The same with cannonball drag (Vallado's exponential atmosphere, co-rotating) and
+//!   solar radiation pressure (conical shadows of the Earth and the Moon) as load models,
+//!   against the hand-written loop with the same two terms (calling the same density,
+//!   geodetic-height and shadow routines).
 
 #![allow(clippy::needless_range_loop)] // the textbook baseline indexes P̄nm by (n, m) as the formulas do
 
@@ -21,12 +25,16 @@ use std::sync::Arc;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use dynbody::body::{BodyOptions, StateItems};
+use dynbody::derived::PlanetShape;
 use dynbody::env::spk::{Chain, SpkFile, TdbSeconds};
 use dynbody::env::{
     EarthOrientation, EarthRotationModel, EarthSlowTerms, EnvironmentSpec, EphemerisSource, GravityControl,
     PlanetRotation, PlanetSpec, SharedSpk, SphericalHarmonicField,
 };
+use dynbody::forces::radiation::{shadow_fraction, ASTRONOMICAL_UNIT, SOLAR_FLUX_AT_1_AU, SPEED_OF_LIGHT};
+use dynbody::forces::{Atmosphere, Drag, DragShape, ModelKind, RadiationShape, SolarRadiation};
 use dynbody::frame::FrameState;
+use dynbody::loads::LoadCategory;
 use dynbody::mass::MassProperties;
 use dynbody::math::{LeftQuaternion, Matrix3, Vector3};
 use dynbody::time::{duration_from_seconds, parse_epoch};
@@ -166,6 +174,9 @@ struct Raw<'a> {
     mu_sun: f64,
     mu_moon: f64,
     inertia: [f64; 3],
+    /// Cannonball drag (C_D A / m, m²/kg) and radiation (C_R A / m) per unit mass; 0: off.
+    drag: f64,
+    radiation: f64,
 }
 
 #[derive(Clone, Copy)]
@@ -182,18 +193,32 @@ impl Raw<'_> {
         let (earth, _) = self.spk.chain_state(&self.earth, t).unwrap();
         let (moon, _) = self.spk.chain_state(&self.moon, t).unwrap();
         let (sun, _) = self.spk.chain_state(&self.sun, t).unwrap();
-        let (to_fixed, _) = self.orientation.transform(slow, 2_451_545.0, tt_jd2);
-        let fixed = self
-            .field
-            .evaluate(&(to_fixed * s.r), 8, 8, false)
-            .unwrap()
-            .acceleration;
+        let (to_fixed, rate) = self.orientation.transform(slow, 2_451_545.0, tt_jd2);
+        let r_fixed = to_fixed * s.r;
+        let fixed = self.field.evaluate(&r_fixed, 8, 8, false).unwrap().acceleration;
         let third = |mu: f64, body: Vector3| {
             let d = s.r - (body - earth);
             let e = earth - body;
             -d * (mu / d.norm().powi(3)) + e * (mu / e.norm().powi(3))
         };
-        let a = to_fixed.tr_mul(&fixed) + third(self.mu_sun, sun) + third(self.mu_moon, moon);
+        let mut a = to_fixed.tr_mul(&fixed) + third(self.mu_sun, sun) + third(self.mu_moon, moon);
+        if self.drag > 0.0 {
+            let v_rel = s.v - to_fixed.tr_mul(&rate).cross(&s.r);
+            let height = PlanetShape::wgs84()
+                .position_to_geodetic(&r_fixed)
+                .unwrap()
+                .altitude;
+            let rho = Atmosphere::Exponential.density(height);
+            a -= v_rel * (0.5 * rho * self.drag * v_rel.norm());
+        }
+        if self.radiation > 0.0 {
+            let to_sun = (sun - earth) - s.r;
+            let d = to_sun.norm();
+            let nu = shadow_fraction(&to_sun, &(-s.r), 6_378_137.0)
+                * shadow_fraction(&to_sun, &((moon - earth) - s.r), 1_737_400.0);
+            let p = nu * SOLAR_FLUX_AT_1_AU / SPEED_OF_LIGHT * (ASTRONOMICAL_UNIT / d).powi(2);
+            a -= to_sun * (p * self.radiation / d);
+        }
         let w = s.w;
         let l = Vector3::new(
             self.inertia[0] * w.x,
@@ -254,6 +279,10 @@ impl Raw<'_> {
         *s = o;
     }
 }
+
+/// Drag (C_D A / m) and radiation (C_R A / m) of the benchmark body, m²/kg.
+const DRAG_PER_MASS: f64 = 2.2 * 2.0 / 500.0;
+const RADIATION_PER_MASS: f64 = 1.5 * 2.0 / 500.0;
 
 fn leo_world(spk: Arc<SpkFile>, field: SphericalHarmonicField) -> World {
     let mut w = World::new();
@@ -330,6 +359,8 @@ fn leo_bench(c: &mut Criterion) {
         mu_sun: dynbody::env::default_mu("Sun").unwrap(),
         mu_moon: dynbody::env::default_mu("Moon").unwrap(),
         inertia: [100.0, 200.0, 300.0],
+        drag: 0.0,
+        radiation: 0.0,
     };
     let epoch = parse_epoch("2026-01-01T00:00:00 TT").unwrap();
     let mut t = TdbSeconds::from_epoch(&epoch);
@@ -342,8 +373,64 @@ fn leo_bench(c: &mut Criterion) {
         q: [1.0, 0.0, 0.0, 0.0],
         w: Vector3::new(0.01, 0.002, -0.005),
     };
+    let s0 = s;
     let mut steps = 0u32;
     group.bench_function("baseline_hand_written_rk4_same_physics", |b| {
+        b.iter(|| {
+            if steps % SLOW_INTERVAL_STEPS == 0 {
+                slow = orientation.slow_terms(2_451_545.0, tt_jd2).unwrap();
+            }
+            raw.step(black_box(&mut s), t, tt_jd2, &slow);
+            t = t.plus_seconds(H);
+            tt_jd2 += H / 86_400.0;
+            steps += 1;
+        })
+    });
+
+    // The same with cannonball drag (exponential atmosphere) and radiation pressure
+    // (conical shadows of the Earth and the Moon) as load models.
+    let mut w = leo_world(spk.clone(), field.clone());
+    let b = w.body_id("sat").unwrap();
+    w.add_load_model(
+        b,
+        "drag",
+        LoadCategory::Environmental,
+        ModelKind::Drag(Drag {
+            planet: "Earth".into(),
+            atmosphere: Atmosphere::Exponential,
+            shape: DragShape::Cannonball {
+                area: 2.0,
+                drag_coefficient: 2.2,
+            },
+        }),
+    )
+    .unwrap();
+    w.add_load_model(
+        b,
+        "srp",
+        LoadCategory::Environmental,
+        ModelKind::SolarRadiation(SolarRadiation {
+            occulters: vec!["Earth".into(), "Moon".into()],
+            shape: RadiationShape::Cannonball {
+                area: 2.0,
+                coefficient: 1.5,
+            },
+        }),
+    )
+    .unwrap();
+    group.bench_function("engine_8x8_sun_moon_drag_srp_rk4", |b| {
+        b.iter(|| w.step(black_box(step)).unwrap())
+    });
+    let raw = Raw {
+        drag: DRAG_PER_MASS,
+        radiation: RADIATION_PER_MASS,
+        ..raw
+    };
+    let mut s = s0;
+    let mut t = TdbSeconds::from_epoch(&epoch);
+    let mut tt_jd2 = (epoch - parse_epoch("2000-01-01T12:00:00 TT").unwrap()).to_seconds() / 86_400.0;
+    let mut steps = 0u32;
+    group.bench_function("baseline_hand_written_drag_srp", |b| {
         b.iter(|| {
             if steps % SLOW_INTERVAL_STEPS == 0 {
                 slow = orientation.slow_terms(2_451_545.0, tt_jd2).unwrap();

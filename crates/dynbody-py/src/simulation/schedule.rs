@@ -203,7 +203,9 @@ impl PySimulation {
         self.applied_now = result.is_ok();
         self.finished = done && result.is_ok();
         self.refresh_references(py)?;
-        result.py()
+        // An exception raised by a Python callable (a load function, user states) is
+        // re-raised as itself.
+        result.map_err(|e| self.world.bind(py).borrow().step_error(e))
     }
 }
 

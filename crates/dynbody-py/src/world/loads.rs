@@ -74,6 +74,94 @@ impl PyWorld {
         dynbody::scenario::call::add_solar_radiation(&mut self.world, &spec, "solar_radiation").py()
     }
 
+    /// Adds a load model given as a Python callable, evaluated at every integrator stage:
+    /// ``function(t, position, velocity, matrix, ang_vel)`` gets the stage time (s since the
+    /// start) and the state of ``body``'s structural frame relative to its integration frame
+    /// (position m and velocity m/s as 3-tuples in integration-frame axes, ``matrix`` the
+    /// attitude T_integration_structure as a tuple of three row tuples, ``ang_vel`` rad/s in
+    /// structural axes; wrap them with ``numpy.asarray`` as needed) and returns ``(force,
+    /// torque)``: N and N·m in the structural frame, the force through the body's composite
+    /// CoM, or at ``point`` (m, structural frame) when given. ``category`` as for
+    /// ``add_force``. One call costs about 1 µs of Python overhead (1.1 µs measured by
+    /// ``make bench`` on a 2-core machine), four per RK4 step.
+    ///
+    /// An exception raised by ``function`` (or a result that is not two triples of finite
+    /// floats) stops the step with the state unchanged and is re-raised from ``step`` /
+    /// ``run``. Raises UnknownNameError, DuplicateNameError, InvalidValueError now.
+    #[pyo3(signature = (body, name, function, *, category="effector", point=None))]
+    fn add_load_function(
+        &mut self,
+        body: &str,
+        name: &str,
+        function: Py<PyAny>,
+        category: &str,
+        point: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        let id = self.body_id(body)?;
+        let category = category_arg(category)?;
+        let point = point.map(|p| vector3(p, &|| "point".to_string())).transpose()?;
+        if let Some(p) = &point {
+            dynbody::Error::check_finite(|| format!("load function '{body}.{name}' point"), p.as_slice())
+                .py()?;
+        }
+        let stash = self.user_state_error.clone();
+        let label = format!("load function '{body}.{name}'");
+        let f: dynbody::forces::LoadFunction = Arc::new(move |input| {
+            Python::attach(|py| {
+                let b = &input.body;
+                let m = &b.attitude;
+                let call = || -> PyResult<(Vector3, Vector3)> {
+                    let out = function.call1(
+                        py,
+                        (
+                            input.time,
+                            (b.position.x, b.position.y, b.position.z),
+                            (b.velocity.x, b.velocity.y, b.velocity.z),
+                            (
+                                (m[(0, 0)], m[(0, 1)], m[(0, 2)]),
+                                (m[(1, 0)], m[(1, 1)], m[(1, 2)]),
+                                (m[(2, 0)], m[(2, 1)], m[(2, 2)]),
+                            ),
+                            (b.ang_vel.x, b.ang_vel.y, b.ang_vel.z),
+                        ),
+                    )?;
+                    let (force, torque): ([f64; 3], [f64; 3]) = out.extract(py).map_err(|_| {
+                        invalid_value(
+                            format!("the result of {label}"),
+                            "must be (force, torque), two sequences of three floats".to_string(),
+                        )
+                    })?;
+                    Ok((Vector3::from(force), Vector3::from(torque)))
+                };
+                match call() {
+                    Ok((force, torque)) => Ok(match point {
+                        None if torque == Vector3::zeros() => Load::Force(force),
+                        None => Load::Wrench {
+                            force,
+                            torque,
+                            point: Vector3::zeros(),
+                        },
+                        Some(point) => Load::Wrench { force, torque, point },
+                    }),
+                    Err(e) => {
+                        if let Ok(mut slot) = stash.lock() {
+                            slot.get_or_insert(e);
+                        }
+                        Err(dynbody::Error::InvalidValue {
+                            what: label.clone(),
+                            rule: "the Python function raised an exception".into(),
+                        })
+                    }
+                }
+            })
+        });
+        let model = dynbody::forces::ModelKind::Function(dynbody::forces::FunctionModel {
+            function: Some(f),
+            planets: Vec::new(),
+        });
+        self.world.add_load_model(id, name, category, model).py()
+    }
+
     /// Switches the load model ``name`` of ``body`` (e.g. a drag model) on or off. Raises
     /// UnknownNameError.
     fn set_load_model_active(&mut self, body: &str, name: &str, active: bool) -> PyResult<()> {
@@ -251,7 +339,7 @@ impl PyWorld {
     /// the tree. Raises UnknownNameError.
     fn collected_loads(&mut self, body: &str) -> PyResult<crate::results::PyCollectedLoads> {
         let id = self.body_id(body)?;
-        let c = self.world.collected_loads(id).py()?;
+        let c = self.world.collected_loads(id).map_err(|e| self.step_error(e))?;
         Ok(crate::results::PyCollectedLoads::of(&c))
     }
 
@@ -261,7 +349,7 @@ impl PyWorld {
     /// ``frame_derivatives``. Held bodies keep theirs. Changes no state. Raises
     /// EphemerisError (the environment cannot be evaluated).
     fn update_derivatives(&mut self) -> PyResult<()> {
-        self.world.update_derivatives().py()
+        self.world.update_derivatives().map_err(|e| self.step_error(e))
     }
 
     /// The second derivatives of the body frame ``frame`` computed by the last step (or by

@@ -237,7 +237,7 @@ impl PyWorld {
     }
 
     /// The stashed user-state exception if there is one, else `error` as a Python exception.
-    fn step_error(&self, error: dynbody::Error) -> PyErr {
+    pub(crate) fn step_error(&self, error: dynbody::Error) -> PyErr {
         match self.user_state_error.lock().ok().and_then(|mut e| e.take()) {
             Some(e) => e,
             None => crate::errors::to_py(error),

@@ -89,6 +89,42 @@ pub trait LoadModel {
     fn evaluate(&self, input: &ModelInput<'_>) -> Result<Load>;
 }
 
+/// A load model given as a function (e.g. a Python callable from the bindings), called at
+/// every stage with the stage's [`ModelInput`].
+pub type LoadFunction = std::sync::Arc<dyn Fn(&ModelInput<'_>) -> Result<Load> + Send + Sync>;
+
+/// A model given as a [`LoadFunction`]. Functions are not serialized: a World restored from
+/// a serialized one has the model without its function, and a step then fails with an
+/// error saying so until the model is added again.
+#[derive(Clone, Default, Serialize, Deserialize)]
+pub struct FunctionModel {
+    /// The function.
+    #[serde(skip)]
+    pub function: Option<LoadFunction>,
+    /// The planets it is given (by name, in this order).
+    pub planets: Vec<String>,
+}
+
+impl std::fmt::Debug for FunctionModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("FunctionModel")
+            .field("function", &self.function.as_ref().map(|_| "<function>"))
+            .field("planets", &self.planets)
+            .finish()
+    }
+}
+
+impl PartialEq for FunctionModel {
+    fn eq(&self, other: &Self) -> bool {
+        let same = match (&self.function, &other.function) {
+            (Some(a), Some(b)) => std::sync::Arc::ptr_eq(a, b),
+            (None, None) => true,
+            _ => false,
+        };
+        same && self.planets == other.planets
+    }
+}
+
 /// The built-in models.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum ModelKind {
@@ -96,6 +132,8 @@ pub enum ModelKind {
     Drag(Drag),
     /// Solar radiation pressure with conical shadows.
     SolarRadiation(SolarRadiation),
+    /// A function's load.
+    Function(FunctionModel),
 }
 
 impl ModelKind {
@@ -107,6 +145,7 @@ impl ModelKind {
             ModelKind::SolarRadiation(r) => std::iter::once("Sun")
                 .chain(r.occulters.iter().map(String::as_str))
                 .collect(),
+            ModelKind::Function(f) => f.planets.iter().map(String::as_str).collect(),
         }
     }
 
@@ -115,6 +154,7 @@ impl ModelKind {
         match self {
             ModelKind::Drag(_) => "drag",
             ModelKind::SolarRadiation(_) => "solar radiation",
+            ModelKind::Function(_) => "function",
         }
     }
 
@@ -123,6 +163,7 @@ impl ModelKind {
         match self {
             ModelKind::Drag(d) => d.validate(what),
             ModelKind::SolarRadiation(r) => r.validate(what),
+            ModelKind::Function(_) => Ok(()),
         }
     }
 }
@@ -132,6 +173,17 @@ impl LoadModel for ModelKind {
         match self {
             ModelKind::Drag(d) => d.evaluate(input),
             ModelKind::SolarRadiation(r) => r.evaluate(input),
+            ModelKind::Function(f) => match &f.function {
+                Some(function) => {
+                    let load = function(input)?;
+                    load.check_finite(|| "the load of a function model".into())?;
+                    Ok(load)
+                }
+                None => Err(crate::error::Error::InvalidValue {
+                    what: "a function load model".into(),
+                    rule: "its function was not restored with the World: add the model again".into(),
+                }),
+            },
         }
     }
 }

@@ -134,7 +134,8 @@ impl Load {
         }
     }
 
-    pub(crate) fn check_finite(&self, what: impl Fn() -> String) -> Result<()> {
+    /// An error unless every vector of the load is finite.
+    pub fn check_finite(&self, what: impl Fn() -> String) -> Result<()> {
         let vectors: [&Vector3; 3] = match self {
             Load::Force(f) => [f, f, f],
             Load::Torque(t) => [t, t, t],
