@@ -89,7 +89,7 @@ def test_list_and_unknown_cases(capsys):
     assert "\nforce_torque: spec Test DynBody_3" in "\n" + out
     assert cli.main(["verify", "no_such_case"]) == 2
     assert (
-        "unknown verification case 'no_such_case' (cases: attach_detach_child_derivatives, attach_detach_complex, attach_detach_simple, drag_decay, force_torque, frame_switch, plate_torque, srp_eclipse, state_init, structure_integration, torque_free)"
+        "unknown verification case 'no_such_case' (cases: attach_detach_child_derivatives, attach_detach_complex, attach_detach_simple, drag_decay, force_torque, frame_switch, plate_torque, reaction_wheels, srp_eclipse, state_init, structure_integration, torque_free)"
         in capsys.readouterr().err
     )
     assert verify.case_names() == [
@@ -100,6 +100,7 @@ def test_list_and_unknown_cases(capsys):
         "force_torque",
         "frame_switch",
         "plate_torque",
+        "reaction_wheels",
         "srp_eclipse",
         "state_init",
         "structure_integration",

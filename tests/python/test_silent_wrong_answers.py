@@ -326,3 +326,31 @@ def test_item10_a_closed_output_pipe_is_not_an_error(tmp_path, monkeypatch, caps
     code = cli.main(["run", str(example_path("tumbling_tug")), "--out", str(tmp_path), "--no-progress"])
     assert code == 0
     assert "Broken pipe" not in capsys.readouterr().err
+
+
+def test_a_step_whose_propagation_would_overflow_is_refused():
+    """The integrated state stays finite but a body frame 1e6 m from it would overflow: the
+    step is refused before anything is committed (found by the stateful tests: a run once
+    left a structure frame at [5.4e307, inf, inf])."""
+    w = dynbody.World()
+    w.add_frame("inertial", inertial=True)
+    w.add_body(
+        "far", integration_frame="inertial", mass=1.0, center_of_mass=[0.0, 0.0, 0.0], principal_moments=[1, 1, 1]
+    )
+    w.add_mass_point("far", "tip", position=[1.0e6, 0.0, 0.0])
+    w.register_vehicle_point("far", "tip")
+    w.set_state(
+        "far",
+        "far.composite_body",
+        "all",
+        position=[1.79e308, 0.0, 0.0],
+        velocity=[0.0, 0.0, 0.0],
+        quaternion=[1, 0, 0, 0],
+        ang_vel=[0.0, 0.0, 0.0],
+    )
+    w.propagate_full_state("far")
+    before = w.relative_state("far.composite_body", "inertial").position.copy()
+    with pytest.raises(dynbody.InvalidValueError, match="would overflow"):
+        w.step(0.1)
+    assert np.array_equal(w.relative_state("far.composite_body", "inertial").position, before)
+    assert w.time == 0.0

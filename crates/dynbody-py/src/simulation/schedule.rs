@@ -80,7 +80,9 @@ fn references(
         out.push(SimulationReference {
             user: format!("recording variable '{name}'"),
             bodies: match *probe {
-                Probe::Mass { body, .. } | Probe::Loads { body, .. } => vec![body],
+                Probe::Mass { body, .. } | Probe::Loads { body, .. } | Probe::Wheels { body, .. } => {
+                    vec![body]
+                }
                 _ => Vec::new(),
             },
             frames: probe_frames(probe),
@@ -136,7 +138,7 @@ fn probe_frames(probe: &Probe) -> Vec<FrameId> {
         | Probe::Euler { frame, reference, .. }
         | Probe::Elements { frame, reference, .. } => vec![frame, reference],
         Probe::Derivative { frame, .. } => vec![frame],
-        Probe::Mass { .. } | Probe::Loads { .. } => Vec::new(),
+        Probe::Mass { .. } | Probe::Loads { .. } | Probe::Wheels { .. } => Vec::new(),
         Probe::Geodetic { frame, fixed, .. } | Probe::Ned { frame, fixed, .. } => vec![frame, fixed],
         Probe::Lvlh {
             frame,
@@ -162,9 +164,11 @@ fn action_references(world: &dynbody::world::World, action: &Event) -> (Vec<Body
             body_frame,
             ..
         } => (vec![*body], vec![*reference, *body_frame]),
-        Event::DetachFromFrame(body) | Event::SetMass { body, .. } | Event::SetGravity { body, .. } => {
-            (vec![*body], Vec::new())
-        }
+        Event::DetachFromFrame(body)
+        | Event::SetMass { body, .. }
+        | Event::SetGravity { body, .. }
+        | Event::SetWheelTorque { body, .. }
+        | Event::SetModelActive { body, .. } => (vec![*body], Vec::new()),
         Event::SwitchFrame { body, frame } | Event::SetState { body, frame, .. } => {
             (vec![*body], vec![*frame])
         }

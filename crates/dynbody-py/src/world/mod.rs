@@ -8,6 +8,7 @@ mod loads;
 mod queries;
 mod running;
 mod states;
+mod wheels;
 
 use std::sync::{Arc, Mutex};
 

@@ -15,12 +15,14 @@
 pub mod atmosphere;
 pub mod drag;
 pub mod radiation;
+pub mod wheel;
 
 use serde::{Deserialize, Serialize};
 
 pub use atmosphere::Atmosphere;
 pub use drag::{Drag, DragShape, Plate};
 pub use radiation::{RadiationShape, ReflectingPlate, SolarRadiation, SUN_RADIUS};
+pub use wheel::{ReactionWheel, WheelEntry};
 
 use crate::derived::PlanetShape;
 use crate::error::Result;

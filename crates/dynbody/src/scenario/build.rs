@@ -347,6 +347,28 @@ pub(super) fn build(file: &ScenarioFile, file_name: &str, locator: &Locator<'_>)
         add_drag(&mut world, source, &format!("drag[{i}]"), d)
             .map_err(|e| locator.locate(e, &format!("drag[{i}]")))?;
     }
+    for (i, w) in file.reaction_wheels.iter().enumerate() {
+        let at = format!("reaction_wheels[{i}] '{}.{}'", w.body, w.name);
+        let add = |world: &mut World| -> Result<()> {
+            let body = located(source, &at, world.body_id(&w.body))?;
+            let wheel = crate::forces::ReactionWheel {
+                axis: v3(w.axis),
+                spin_inertia: w.spin_inertia,
+                max_torque: w.max_torque.unwrap_or(f64::INFINITY),
+                max_speed: w.max_speed.unwrap_or(f64::INFINITY),
+            };
+            located(
+                source,
+                &at,
+                world.add_reaction_wheel(body, &w.name, wheel, w.speed.unwrap_or(0.0)),
+            )?;
+            if let Some(t) = w.torque {
+                located(source, &at, world.set_wheel_torque(body, &w.name, t))?;
+            }
+            Ok(())
+        };
+        add(&mut world).map_err(|e| locator.locate(e, &format!("reaction_wheels[{i}]")))?;
+    }
     for (i, r) in file.solar_radiation.iter().enumerate() {
         add_solar_radiation(&mut world, source, &format!("solar_radiation[{i}]"), r)
             .map_err(|e| locator.locate(e, &format!("solar_radiation[{i}]")))?;
@@ -772,13 +794,45 @@ fn event_actions(world: &World, source: Origin<'_>, at: &str, e: &EventSpec) -> 
         e.switch_frame.is_some(),
         e.initialize.is_some(),
         e.set_mass.is_some(),
+        e.set_wheel_torque.is_some(),
+        e.set_model.is_some(),
     ];
     if forms.iter().filter(|f| **f).count() != 1 {
         return Err(invalid(
             source,
             &at,
-            "give exactly one of set_load, set_state, attach, reattach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame, initialize, set_mass",
+            "give exactly one of set_load, set_state, attach, reattach, detach, attach_to_frame, detach_from_frame, set_gravity, switch_frame, initialize, set_mass, set_wheel_torque, set_model",
         ));
+    }
+    if let Some(w) = &e.set_wheel_torque {
+        let body = located(source, &at, world.body_id(&w.body))?;
+        let mut probe_world = world.clone();
+        located(source, &at, probe_world.set_wheel_torque(body, &w.name, w.torque))?;
+        out.push(Event::SetWheelTorque {
+            body,
+            wheel: w.name.clone(),
+            torque: w.torque,
+        });
+        return Ok(out);
+    }
+    if let Some(m) = &e.set_model {
+        let body = located(source, &at, world.body_id(&m.body))?;
+        if !located(source, &at, world.load_models(body))?
+            .iter()
+            .any(|x| x.name == m.name)
+        {
+            return Err(invalid(
+                source,
+                &at,
+                &format!("body '{}' has no load model '{}'", m.body, m.name),
+            ));
+        }
+        out.push(Event::SetModelActive {
+            body,
+            model: m.name.clone(),
+            active: m.active,
+        });
+        return Ok(out);
     }
     if let Some(spec) = &e.initialize {
         let init = super::convert::state_init(spec, source, &at)?;
@@ -1094,6 +1148,22 @@ fn probe(world: &World, source: Origin<'_>, variable: &str) -> Result<Probe> {
                 reference,
                 follow,
                 sequence,
+            })
+        }
+        "wheel_speeds" | "wheel_momenta" => {
+            let (body, count) = match owner {
+                Some((body, _)) if !frame_is_core(world, frame) && owner.is_some_and(|(b, i)| {
+                    world.body(b).is_ok_and(|x| x.frames()[i].kind == crate::body::BodyFrameKind::CompositeBody)
+                }) => (body, located(source, &at, world.wheels(body))?.len()),
+                _ => return Err(invalid(source, &at, "wheel speeds and momenta are read from '<body>.composite_body'")),
+            };
+            if count == 0 {
+                return Err(invalid(source, &at, "the body has no reaction wheels (declare them in [[reaction_wheels]])"));
+            }
+            Ok(Probe::Wheels {
+                body,
+                item: u8::from(item == "wheel_momenta"),
+                count,
             })
         }
         "mass" => body_property(&|body, composite| Probe::Mass { body, composite, item: 0 }),

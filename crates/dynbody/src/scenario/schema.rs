@@ -34,6 +34,9 @@ pub struct ScenarioFile {
     /// Solar radiation pressure models, evaluated at every integrator stage.
     #[serde(default)]
     pub solar_radiation: Vec<SolarRadiationSpec>,
+    /// Reaction wheels.
+    #[serde(default)]
+    pub reaction_wheels: Vec<ReactionWheelSpec>,
     /// Timed events.
     #[serde(default)]
     pub events: Vec<EventSpec>,
@@ -606,6 +609,53 @@ pub struct SolarRadiationSpec {
     pub active: Option<bool>,
 }
 
+/// `[[reaction_wheels]]`: a reaction wheel on a body, its spin momentum integrated with the
+/// state.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReactionWheelSpec {
+    /// The body.
+    pub body: String,
+    /// Unique among the body's wheels.
+    pub name: String,
+    /// Spin axis, unit, structural frame.
+    pub axis: [f64; 3],
+    /// Spin inertia about the axis, kg·m² (part of the body's inertia).
+    pub spin_inertia: f64,
+    /// Largest motor torque, N·m (default none).
+    pub max_torque: Option<f64>,
+    /// Largest speed relative to the body, rad/s (default none).
+    pub max_speed: Option<f64>,
+    /// Initial speed relative to the body, rad/s (default 0).
+    pub speed: Option<f64>,
+    /// Initial torque command, N·m (default 0).
+    pub torque: Option<f64>,
+}
+
+/// `set_wheel_torque = { body, name, torque }`: a wheel's motor torque command.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SetWheelTorqueSpec {
+    /// The body.
+    pub body: String,
+    /// The wheel.
+    pub name: String,
+    /// N·m.
+    pub torque: f64,
+}
+
+/// `set_model = { body, name, active }`: switch a load model (drag, radiation) on or off.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SetModelSpec {
+    /// The body.
+    pub body: String,
+    /// The model.
+    pub name: String,
+    /// On or off.
+    pub active: bool,
+}
+
 /// One flat plate of a `[[solar_radiation]]` model.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -660,6 +710,10 @@ pub struct EventSpec {
     pub detach_from_frame: Option<BodyRef>,
     /// Change one gravity control of a body.
     pub set_gravity: Option<SetGravitySpec>,
+    /// Command a reaction wheel's torque.
+    pub set_wheel_torque: Option<SetWheelTorqueSpec>,
+    /// Switch a load model on or off.
+    pub set_model: Option<SetModelSpec>,
     /// Switch a body's integration frame.
     pub switch_frame: Option<SwitchFrameSpec>,
     /// Override a state relative to any reference (the form of `[[initializers]]`; the

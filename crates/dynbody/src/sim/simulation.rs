@@ -72,6 +72,24 @@ pub enum Event {
         /// The new core properties.
         properties: Box<crate::mass::MassProperties>,
     },
+    /// Command a reaction wheel's motor torque (N·m).
+    SetWheelTorque {
+        /// The body.
+        body: BodyId,
+        /// The wheel.
+        wheel: String,
+        /// The torque.
+        torque: f64,
+    },
+    /// Switch a load model on or off.
+    SetModelActive {
+        /// The body.
+        body: BodyId,
+        /// The model.
+        model: String,
+        /// On or off.
+        active: bool,
+    },
     /// Add or replace one gravity control of a body.
     SetGravity {
         /// The body.
@@ -242,6 +260,16 @@ pub enum Probe {
         /// Which property.
         item: u8,
     },
+    /// The reaction wheels of `body`, in the order they were added (the first `count`):
+    /// their speeds relative to the body (rad/s; item 0) or spin momenta (N·m·s; item 1).
+    Wheels {
+        /// The body.
+        body: crate::handles::BodyId,
+        /// Speeds (0) or momenta (1).
+        item: u8,
+        /// How many wheels (the columns).
+        count: usize,
+    },
     /// The loads collected on `body` (its own and those transmitted from the bodies below
     /// it; spec eqs. 3.7–3.12), structural frame, about its composite CoM: force (N) of the
     /// effector (0), environmental (1), non-transmitted (2) category or their total (6);
@@ -325,7 +353,7 @@ impl Probe {
             Probe::Elements { reference, .. } => Some(reference),
             Probe::Geodetic { fixed, .. } | Probe::Ned { fixed, .. } => Some(fixed),
             Probe::Lvlh { vehicle, .. } => Some(vehicle),
-            Probe::Derivative { .. } => None,
+            Probe::Derivative { .. } | Probe::Wheels { .. } => None,
             Probe::Mass { body, .. } | Probe::Loads { body, .. } => world
                 .body(body)
                 .ok()
@@ -341,6 +369,7 @@ impl Probe {
             Probe::Elements { .. } => ELEMENT_COLUMNS.len(),
             Probe::Mass { item: 0, .. } => 1,
             Probe::Mass { item: 2, .. } => 9,
+            Probe::Wheels { count, .. } => *count,
             _ => 3,
         }
     }
@@ -747,6 +776,12 @@ impl Simulation {
             Event::DetachFromFrame(body) => self.world.detach_from_frame(body)?,
             Event::SwitchFrame { body, frame } => self.world.switch_integration_frame(body, frame)?,
             Event::SetGravity { body, control } => self.world.set_gravity_control(body, control)?,
+            Event::SetWheelTorque { body, wheel, torque } => {
+                self.world.set_wheel_torque(body, &wheel, torque)?
+            }
+            Event::SetModelActive { body, model, active } => {
+                self.world.set_load_model_active(body, &model, active)?
+            }
             Event::Initialize(init) => self.world.initialize_now(&init)?,
             Event::SetMass { body, properties } => self.world.set_core_properties(body, *properties)?,
         }
@@ -937,6 +972,14 @@ impl Simulation {
                                 }
                             }
                         }
+                    }
+                }
+                Probe::Wheels { body, item, count } => {
+                    for k in 0..count {
+                        let (momentum, speed) = self.world.wheel_state_at(body, k)?;
+                        self.recording
+                            .values
+                            .push(if item == 0 { speed } else { momentum });
                     }
                 }
                 Probe::Loads { body, item } => {

@@ -22,7 +22,7 @@ use crate::math::{LeftQuaternion, Matrix3, Pose, Vector3};
 use crate::time::Duration;
 use crate::world::environment::SlowTerms;
 use crate::world::World;
-use crate::world::{planets_at_stage, StageModel};
+use crate::world::{planets_at_stage, wheel_torque, StageModel, StageWheel};
 use std::ops::Range;
 
 /// The environment as one root body sees it during a step.
@@ -106,6 +106,7 @@ struct BodyDynamics<'a> {
     user: TreeUserStates<'a>,
     environment: Option<BodyEnvironment<'a>>,
     models: StageModels<'a>,
+    wheels: &'a [StageWheel],
 }
 
 /// The load models of one tree at the stages.
@@ -201,6 +202,9 @@ impl Dynamics for BodyDynamics<'_> {
             terms.force += force;
             terms.torque += torque;
         }
+        if !self.wheels.is_empty() {
+            terms.torque += wheel_torque(self.wheels, &state.ang_vel, extra, extra_derivative);
+        }
         let a = self
             .model
             .accelerations_with(&state.position, &t_ix, &state.ang_vel, &terms);
@@ -286,6 +290,7 @@ impl World {
         self.pending.clear();
         self.pending_user_states.clear();
         self.pending_user_segments.clear();
+        self.pending_wheels.clear();
         Ok(h)
     }
 
@@ -320,6 +325,7 @@ impl World {
             ang_vel: s.ang_vel,
         };
         let (range, segments) = self.gather_user_states(root)?;
+        let range = range.start..self.gather_wheels(root, range.start);
         let (kind, attitude) = (self.integrator_kind, self.attitude_integration);
         let integrator = match self.integrators.get_mut(root) {
             Some(i) if i.kind() == kind && i.attitude() == attitude && i.extra_len() == range.len() => i,
@@ -374,6 +380,7 @@ impl World {
                         entries: &self.stage_models,
                         models: &self.load_models,
                     },
+                    wheels: &self.stage_wheels,
                 },
             )
             .map_err(|error| Error::InBody {
@@ -392,6 +399,7 @@ impl World {
             state.ang_vel = s.ang_vel;
         }
         self.check_integrated(root, t, &state, range)?;
+        self.check_propagation_bounded(root, t, &state)?;
         self.pending.push((root, state, model, segments));
         Ok(())
     }
@@ -455,6 +463,32 @@ impl World {
         Ok(())
     }
 
+    /// An error unless every body frame of `root`'s tree stays finite when the new state is
+    /// propagated to it (the commit cannot fail): with `d` the largest distance of a body
+    /// frame from the integrated frame's origin, `|r| + d` and `|v| + |ω| d` must stay below
+    /// 1e307 (m, m/s), far from overflow whatever the rounding of the rigid offsets.
+    fn check_propagation_bounded(&mut self, root: BodyId, t: f64, state: &RigidState) -> Result<()> {
+        if self.bodies[root].frame_offsets.is_none() {
+            let offsets = self.frame_offsets(root);
+            self.bodies[root].frame_offsets = Some(offsets);
+        }
+        let reach = self.bodies[root].frame_offsets.as_ref().map_or(0.0, |o| {
+            o.iter().fold(0.0f64, |d, f| d.max(f.pose.position().norm()))
+        });
+        const BOUND: f64 = 1e307;
+        let position = state.position.norm() + reach;
+        let velocity = state.velocity.norm() + state.ang_vel.norm() * reach;
+        if position < BOUND && velocity < BOUND {
+            return Ok(());
+        }
+        Err(Error::InvalidValue {
+            what: format!("state of body '{}' after the step from t = {t} s", self.bodies[root].name),
+            rule: format!(
+                "propagated to its frames it would overflow (|r| + reach = {position:e} m, |v| + |ω| reach = {velocity:e} m/s); the run stops with the last good state kept"
+            ),
+        })
+    }
+
     /// Stage 4: the planets at the step's end, into the snapshot (before anything is
     /// committed: an ephemeris error leaves the World as it was).
     fn planets_at_step_end(&mut self, step_start: Option<EnvironmentTime>, h: f64) -> Result<()> {
@@ -488,6 +522,12 @@ impl World {
                 target.ang_vel = state.ang_vel;
             }
             self.propagate_items_from_integrated(root, StateItems::ALL);
+        }
+        for k in 0..self.pending_wheels.len() {
+            let (body, index, slot) = self.pending_wheels[k];
+            if let Some(e) = self.wheels.get_mut(body).and_then(|w| w.get_mut(index)) {
+                e.momentum = self.pending_user_states[slot];
+            }
         }
     }
 
@@ -557,6 +597,23 @@ impl World {
                 t_sb.transpose() * comp.inverse_inertia() * t_sb,
             ),
         };
+        // Wheels: Euler's equation with I' = I − Σ J â âᵀ (the rotors' spin is integrated).
+        let (inertia, inverse_inertia) = if self.wheels.is_empty() {
+            (inertia, inverse_inertia)
+        } else {
+            let spin = self.wheel_spin_inertia(root);
+            if spin == Matrix3::zeros() {
+                (inertia, inverse_inertia)
+            } else {
+                let reduced = inertia - spin;
+                let inverse = reduced.try_inverse().ok_or_else(|| Error::InvalidValue {
+                    what: format!("reaction wheels of body '{}'", self.bodies[root].name),
+                    rule: "the body's inertia less the wheels' spin inertias is singular: the wheels' inertia must be part of the body's".into(),
+                })?;
+                (reduced, inverse)
+            }
+        };
+        let b = &self.bodies[root];
         Ok(RigidBodyModel {
             mass: comp.mass(),
             inertia,
@@ -603,6 +660,7 @@ impl World {
                 Ok(x) => x,
                 Err(_) => return,
             };
+        terms.torque += self.wheel_torque_now(root, &s.ang_vel);
         // The load models at the committed state (the planets at the step's end).
         self.gather_stage_models(root);
         if !self.stage_models.is_empty() {

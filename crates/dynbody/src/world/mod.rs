@@ -30,9 +30,11 @@ mod remove;
 mod set_state;
 mod transaction;
 mod user_states;
+mod wheels;
 
 pub(crate) use load_models::{planets_at_stage, StageModel};
 pub use user_states::{UserStateDerivative, UserStates};
+pub(crate) use wheels::{wheel_torque, StageWheel};
 
 use std::collections::HashMap;
 
@@ -102,6 +104,15 @@ pub struct World {
     /// Step scratch: the active models of the tree being integrated.
     #[serde(skip)]
     pub(crate) stage_models: Vec<load_models::StageModel>,
+    /// Reaction wheels per body ([`crate::forces::wheel`]).
+    #[serde(default)]
+    pub(crate) wheels: SecondaryMap<BodyId, Vec<crate::forces::WheelEntry>>,
+    /// Step scratch: the wheels of the tree being integrated.
+    #[serde(skip)]
+    pub(crate) stage_wheels: Vec<wheels::StageWheel>,
+    /// Step scratch: every integrated wheel, `(body, index, slot in pending_user_states)`.
+    #[serde(skip)]
+    pub(crate) pending_wheels: Vec<(BodyId, usize, usize)>,
     /// No gravity controls: the environment of a body with load models but no gravity.
     #[serde(skip)]
     pub(crate) no_gravity: crate::env::BodyGravity,
@@ -160,6 +171,9 @@ impl Default for World {
             load_models: Default::default(),
             stage_models: Vec::new(),
             no_gravity: Default::default(),
+            wheels: Default::default(),
+            stage_wheels: Vec::new(),
+            pending_wheels: Vec::new(),
             environment_slow: Vec::new(),
             environment_snapshot: Vec::new(),
             environment_slow_time: None,

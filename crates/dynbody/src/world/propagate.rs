@@ -117,7 +117,7 @@ impl World {
 
     /// Every body frame of `root`'s tree but the integrated one, with its pose in the
     /// integrated frame: `P_I⁻¹ ∘ P_F`.
-    fn frame_offsets(&self, root: BodyId) -> Vec<FrameOffset> {
+    pub(crate) fn frame_offsets(&self, root: BodyId) -> Vec<FrameOffset> {
         let integrated = self.integrated_index(root);
         let pose_integrated_inverse = self.pose_in_root_structure(root, root, integrated).inverse();
         let mut out = Vec::new();

@@ -63,6 +63,7 @@ impl World {
         self.user_states.remove(body);
         self.body_gravity.remove(body);
         self.load_models.remove(body);
+        self.wheels.remove(body);
         let name = self.bodies[body].name.clone();
         self.body_names.remove(&name);
         self.bodies.remove(body);
