@@ -16,7 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Atmosphere, LoadModel, ModelInput};
+use super::{checks, no_load, Atmosphere, LoadModel, ModelInput};
 use crate::error::{Error, Result};
 use crate::loads::Load;
 use crate::math::Vector3;
@@ -67,46 +67,31 @@ impl Drag {
     /// Checks the parameters: areas > 0 and finite, coefficients ≥ 0 and finite, unit
     /// normals (to 1e-9), finite centres of pressure, 1 to [`MAX_PLATES`] plates.
     pub fn validate(&self, what: &str) -> Result<()> {
-        let invalid = |rule: String| Error::InvalidValue {
-            what: what.to_string(),
-            rule,
-        };
-        let check_area = |area: f64, cd: f64, at: &str| -> Result<()> {
-            if !(area.is_finite() && area > 0.0) {
-                return Err(invalid(format!(
-                    "{at}area must be finite and > 0 m² (got {area})"
-                )));
+        let coefficient = |cd: f64, at: &str| -> Result<()> {
+            if cd.is_finite() && cd >= 0.0 {
+                Ok(())
+            } else {
+                Err(Error::InvalidValue {
+                    what: what.to_string(),
+                    rule: format!("{at}drag coefficient must be finite and ≥ 0 (got {cd})"),
+                })
             }
-            if !(cd.is_finite() && cd >= 0.0) {
-                return Err(invalid(format!(
-                    "{at}drag coefficient must be finite and ≥ 0 (got {cd})"
-                )));
-            }
-            Ok(())
         };
         match &self.shape {
             DragShape::Cannonball {
                 area,
                 drag_coefficient,
-            } => check_area(*area, *drag_coefficient, ""),
+            } => {
+                checks::area(what, "", *area)?;
+                coefficient(*drag_coefficient, "")
+            }
             DragShape::Plates(plates) => {
-                if plates.is_empty() || plates.len() > MAX_PLATES {
-                    return Err(invalid(format!(
-                        "it has {} plates; give 1 to {MAX_PLATES}",
-                        plates.len()
-                    )));
-                }
+                checks::plate_count(what, plates.len())?;
                 for (k, p) in plates.iter().enumerate() {
                     let at = format!("plates[{k}] ");
-                    check_area(p.area, p.drag_coefficient, &at)?;
-                    let n = p.normal.norm();
-                    if !(n.is_finite() && (n - 1.0).abs() <= 1e-9) {
-                        return Err(invalid(format!("{at}normal must be a unit vector (norm {n})")));
-                    }
-                    Error::check_finite(
-                        || format!("{what} {at}center_of_pressure"),
-                        p.center_of_pressure.as_slice(),
-                    )?;
+                    checks::area(what, &at, p.area)?;
+                    coefficient(p.drag_coefficient, &at)?;
+                    checks::plate_geometry(what, &at, &p.normal, &p.center_of_pressure)?;
                 }
                 Ok(())
             }
@@ -129,14 +114,7 @@ impl LoadModel for Drag {
         let rho = self.atmosphere.density(height);
         let speed = v_rel.norm();
         if speed == 0.0 || rho == 0.0 {
-            return Ok(match self.shape {
-                DragShape::Cannonball { .. } => Load::Force(Vector3::zeros()),
-                DragShape::Plates(_) => Load::Wrench {
-                    force: Vector3::zeros(),
-                    torque: Vector3::zeros(),
-                    point: Vector3::zeros(),
-                },
-            });
+            return Ok(no_load(matches!(self.shape, DragShape::Plates(_))));
         }
         // Flow direction and dynamic pressure, the flow in structural axes.
         let q = 0.5 * rho * speed * speed;

@@ -205,3 +205,79 @@ pub struct ModelEntry {
     /// The environment nodes of the model's planets and their shapes.
     pub(crate) planets: Vec<(usize, PlanetShape)>,
 }
+
+/// The shared parameter checks of the models, each an `Error::InvalidValue` naming `what`.
+pub(crate) mod checks {
+    use crate::error::{Error, Result};
+    use crate::math::Vector3;
+
+    fn invalid(what: &str, rule: String) -> Error {
+        Error::InvalidValue {
+            what: what.to_string(),
+            rule,
+        }
+    }
+
+    /// `{at}area` finite and > 0 m².
+    pub(crate) fn area(what: &str, at: &str, area: f64) -> Result<()> {
+        if area.is_finite() && area > 0.0 {
+            Ok(())
+        } else {
+            Err(invalid(
+                what,
+                format!("{at}area must be finite and > 0 m² (got {area})"),
+            ))
+        }
+    }
+
+    /// `{at}{name}` a unit vector (to 1e-9).
+    pub(crate) fn unit(what: &str, at: &str, name: &str, v: &Vector3) -> Result<()> {
+        let n = v.norm();
+        if n.is_finite() && (n - 1.0).abs() <= 1e-9 {
+            Ok(())
+        } else {
+            Err(invalid(
+                what,
+                format!("{at}{name} must be a unit vector (norm {n})"),
+            ))
+        }
+    }
+
+    /// 1 to [`super::drag::MAX_PLATES`] plates.
+    pub(crate) fn plate_count(what: &str, count: usize) -> Result<()> {
+        let max = super::drag::MAX_PLATES;
+        if (1..=max).contains(&count) {
+            Ok(())
+        } else {
+            Err(invalid(what, format!("it has {count} plates; give 1 to {max}")))
+        }
+    }
+
+    /// A plate's unit normal and finite centre of pressure (`at`: `"plates[k] "`).
+    pub(crate) fn plate_geometry(
+        what: &str,
+        at: &str,
+        normal: &Vector3,
+        center_of_pressure: &Vector3,
+    ) -> Result<()> {
+        unit(what, at, "normal", normal)?;
+        Error::check_finite(
+            || format!("{what} {at}center_of_pressure"),
+            center_of_pressure.as_slice(),
+        )
+    }
+}
+
+/// No load, of the kind a model's shape gives: a force through the CoM for a cannonball, a
+/// wrench at the structural origin for plates.
+pub(crate) fn no_load(plates: bool) -> Load {
+    if plates {
+        Load::Wrench {
+            force: Vector3::zeros(),
+            torque: Vector3::zeros(),
+            point: Vector3::zeros(),
+        }
+    } else {
+        Load::Force(Vector3::zeros())
+    }
+}

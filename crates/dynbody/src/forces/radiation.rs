@@ -24,7 +24,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{LoadModel, ModelInput, PlanetAtStage};
+use super::{checks, no_load, LoadModel, ModelInput, PlanetAtStage};
 use crate::error::{Error, Result};
 use crate::loads::Load;
 use crate::math::Vector3;
@@ -97,18 +97,9 @@ impl SolarRadiation {
                 "the Sun cannot shadow itself: remove it from the occulters".into(),
             ));
         }
-        let check_area = |area: f64, at: &str| -> Result<()> {
-            if area.is_finite() && area > 0.0 {
-                Ok(())
-            } else {
-                Err(invalid(format!(
-                    "{at}area must be finite and > 0 m² (got {area})"
-                )))
-            }
-        };
         match &self.shape {
             RadiationShape::Cannonball { area, coefficient } => {
-                check_area(*area, "")?;
+                checks::area(what, "", *area)?;
                 if !(coefficient.is_finite() && (0.0..=2.0).contains(coefficient)) {
                     return Err(invalid(format!(
                         "the radiation pressure coefficient must be between 0 and 2 (got {coefficient})"
@@ -117,16 +108,10 @@ impl SolarRadiation {
                 Ok(())
             }
             RadiationShape::Plates(plates) => {
-                if plates.is_empty() || plates.len() > super::drag::MAX_PLATES {
-                    return Err(invalid(format!(
-                        "it has {} plates; give 1 to {}",
-                        plates.len(),
-                        super::drag::MAX_PLATES
-                    )));
-                }
+                checks::plate_count(what, plates.len())?;
                 for (k, p) in plates.iter().enumerate() {
                     let at = format!("plates[{k}] ");
-                    check_area(p.area, &at)?;
+                    checks::area(what, &at, p.area)?;
                     let reflectivities_ok = p.specular.is_finite()
                         && p.diffuse.is_finite()
                         && p.specular >= 0.0
@@ -138,14 +123,7 @@ impl SolarRadiation {
                             p.specular, p.diffuse
                         )));
                     }
-                    let n = p.normal.norm();
-                    if !(n.is_finite() && (n - 1.0).abs() <= 1e-9) {
-                        return Err(invalid(format!("{at}normal must be a unit vector (norm {n})")));
-                    }
-                    Error::check_finite(
-                        || format!("{what} {at}center_of_pressure"),
-                        p.center_of_pressure.as_slice(),
-                    )?;
+                    checks::plate_geometry(what, &at, &p.normal, &p.center_of_pressure)?;
                 }
                 Ok(())
             }
@@ -195,16 +173,8 @@ impl LoadModel for SolarRadiation {
             let PlanetAtStage { position, shape, .. } = o;
             fraction *= shadow_fraction(&to_sun, &(position - body.position), shape.equatorial_radius());
         }
-        let zero = || match self.shape {
-            RadiationShape::Cannonball { .. } => Load::Force(Vector3::zeros()),
-            RadiationShape::Plates(_) => Load::Wrench {
-                force: Vector3::zeros(),
-                torque: Vector3::zeros(),
-                point: Vector3::zeros(),
-            },
-        };
         if fraction == 0.0 || distance == 0.0 {
-            return Ok(zero());
+            return Ok(no_load(matches!(self.shape, RadiationShape::Plates(_))));
         }
         let ratio = ASTRONOMICAL_UNIT / distance;
         let pressure = fraction * SOLAR_FLUX_AT_1_AU / SPEED_OF_LIGHT * ratio * ratio;

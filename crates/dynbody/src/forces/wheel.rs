@@ -38,10 +38,7 @@ impl ReactionWheel {
             what: what.to_string(),
             rule,
         };
-        let n = self.axis.norm();
-        if !(n.is_finite() && (n - 1.0).abs() <= 1e-9) {
-            return Err(invalid(format!("the axis must be a unit vector (norm {n})")));
-        }
+        super::checks::unit(what, "the ", "axis", &self.axis)?;
         if !(self.spin_inertia.is_finite() && self.spin_inertia > 0.0) {
             return Err(invalid(format!(
                 "the spin inertia must be finite and > 0 kg·m² (got {})",
